@@ -1,0 +1,90 @@
+#include "app/bench.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "app/lammps_data.h"
+#include "core/contact_law.h"
+#include "core/measure.h"
+#include "core/parallel.h"
+#include "core/particles.h"
+#include "core/step.h"
+
+namespace qs::app {
+
+void setUpBed(const std::string& path, int threads, core::Model& model, core::State& state) {
+  const LammpsData data = readLammpsData(path);
+  model = core::Model{};
+  model.domain.lo = data.lo;
+  model.domain.hi = data.hi;
+  model.domain.periodic = {true, true, false};
+  model.gravity = core::Vec3(0.0, 0.0, -9.81);
+  model.dt = 1.0e-5;
+  model.skin = 0.4e-3;
+  model.n_threads = threads;
+  core::ContactLaw& law = model.contact;
+  law.stiffness = core::StiffnessRule::kDirect;
+  law.damping = core::DampingRule::kPerMass;
+  law.kn = 634.0;
+  law.kt = 2.0 / 7.0 * law.kn;
+  law.damping_normal = 4605.0;
+  law.damping_tangential = 0.5 * 4605.0;
+  law.friction = 0.5;
+  law.wall_friction = 0.5;
+  core::Wall floor;
+  floor.point = core::Vec3(0.0, 0.0, 0.0);
+  floor.normal = core::Vec3::UnitZ();
+  model.walls = {floor};
+  state = core::State{};
+  core::addPacking(state, data.packing);
+  core::sortSpatially(state, model.domain.lo, 2.0 * data.packing.radius.front());
+  core::prepareState(state, model.walls.size());
+}
+
+int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
+  core::Model model;
+  core::State state;
+  setUpBed(opt.bed, opt.threads, model, state);
+  core::Workspace ws;
+  const double dt_limit = core::stableTimeStep(model.contact, state.radius, state.mass);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "bed %s: %zu spheres, dt %.3g s (stable limit %.3g s), %d threads\n",
+                opt.bed.c_str(), state.size(), model.dt, dt_limit, core::threadCount(model));
+  out << buf;
+
+  using Clock = std::chrono::steady_clock;
+  core::evaluateForces(model, state, ws);
+  auto t0 = Clock::now();
+  core::advance(model, state, ws, opt.warmup);
+  const double warm_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::snprintf(buf, sizeof buf, "warm-up: %lld steps in %.3f s (untimed)\n",
+                static_cast<long long>(opt.warmup), warm_s);
+  out << buf;
+
+  ws.stage_seconds.fill(0.0);
+  const auto rebuilds0 = ws.n_rebuilds;
+  t0 = Clock::now();
+  core::advance(model, state, ws, opt.steps);
+  const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double rate = static_cast<double>(state.size()) * opt.steps / run_s;
+  std::snprintf(buf, sizeof buf, "steps: %lld in %.3f s\nparticle-steps/s: %.4g\n",
+                static_cast<long long>(opt.steps), run_s, rate);
+  out << buf;
+  std::snprintf(buf, sizeof buf, "coordination: %.3f\nneighbour rebuilds: %lld\n",
+                core::coordinationNumber(state, ws),
+                static_cast<long long>(ws.n_rebuilds - rebuilds0));
+  out << buf;
+  std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(state));
+  out << buf;
+  out << "stage times:\n";
+  for (std::size_t s = 0; s < core::kStageCount; ++s) {
+    if (ws.stage_seconds[s] == 0.0) continue;
+    std::snprintf(buf, sizeof buf, "  %-14s %8.3f s  %5.1f %%\n",
+                  std::string(core::kStageNames[s]).c_str(), ws.stage_seconds[s],
+                  100.0 * ws.stage_seconds[s] / run_s);
+    out << buf;
+  }
+  return 0;
+}
+
+}  // namespace qs::app

@@ -1,0 +1,18 @@
+# tests/: one GoogleTest binary per source folder, every *_test.cpp in it.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(qs_test_binary name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${dir}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE QS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             QS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+qs_test_binary(core_tests core qs::core qs::app)
+qs_test_binary(app_tests app qs::app)

@@ -1,0 +1,181 @@
+#include "core/contact_force.h"
+
+#include <cmath>
+
+#include "core/parallel.h"
+
+namespace qs::core {
+
+namespace {
+
+// Spring and dashpot constants of one contact, by the model's rules (contact_law.h).
+template <StiffnessRule kStiff, DampingRule kDamp>
+struct Constants {
+  double kn_per_r, kt_per_r;  // kWave
+  double kn, kt;              // kDirect
+  double dn, dt;              // zeta or gamma
+
+  explicit Constants(const ContactLaw& law)
+      : kn_per_r(normalStiffnessPerRadius(law)),
+        kt_per_r(tangentialStiffnessPerRadius(law)),
+        kn(law.kn),
+        kt(law.kt),
+        dn(law.damping_normal),
+        dt(law.damping_tangential) {}
+
+  // rbar = 2 r_i r_j / (r_i + r_j) (2 r_i for a wall); m_eff reduced mass.
+  void eval(double rbar, double m_eff, double& k_n, double& k_t, double& c_n,
+            double& c_t) const {
+    if constexpr (kStiff == StiffnessRule::kWave) {
+      k_n = kn_per_r * rbar;
+      k_t = kt_per_r * rbar;
+    } else {
+      k_n = kn;
+      k_t = kt;
+    }
+    if constexpr (kDamp == DampingRule::kCriticalFraction) {
+      c_n = 2.0 * dn * std::sqrt(m_eff * k_n);
+      c_t = 2.0 * dt * std::sqrt(m_eff * k_t);
+    } else {
+      c_n = dn * m_eff;
+      c_t = dt * m_eff;
+    }
+  }
+};
+
+// The contact law at one contact. n is the unit normal from the particle towards the other body,
+// vr the velocity of the other body relative to the particle at the contact point, delta > 0 the
+// overlap, xi the tangential spring (updated in place). Returns the force on the particle.
+inline Vec3 contactForce(const Vec3& n, const Vec3& vr, double delta, double k_n, double k_t,
+                         double c_n, double c_t, double mu, double dt, Vec3& xi) {
+  const double vn = vr.dot(n);
+  const Vec3 vt = vr - vn * n;
+  // Normal: spring + dashpot, never pulling.
+  double fn = k_n * delta - c_n * vn;
+  if (fn < 0.0) fn = 0.0;
+  // Tangential: rotate the stored spring onto the current contact plane keeping its length,
+  // then add this step's tangential displacement.
+  const double xi2 = xi.squaredNorm();
+  if (xi2 > 0.0) {
+    xi -= xi.dot(n) * n;
+    const double now2 = xi.squaredNorm();
+    if (now2 > 0.0) xi *= std::sqrt(xi2 / now2);
+  }
+  xi += vt * dt;
+  Vec3 ft = k_t * xi + c_t * vt;
+  // Coulomb slider: cap |ft| at mu*fn; the spring keeps only what the cap allows.
+  const double ft2 = ft.squaredNorm();
+  const double cap = mu * fn;
+  if (ft2 > cap * cap) {
+    ft *= cap / std::sqrt(ft2);
+    xi = (ft - c_t * vt) / k_t;
+  }
+  return ft - fn * n;
+}
+
+template <StiffnessRule kStiff, DampingRule kDamp>
+void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
+  const Constants<kStiff, kDamp> law(model.contact);
+  const double mu = model.contact.friction;
+  const double mu_wall = model.contact.wall_friction;
+  const double dt = model.dt;
+  const std::size_t n = state.size();
+  const int nt = threadCount(model);
+  ContactList& cl = state.contacts;
+  const Vec3* x = state.x.data();
+  const Vec3* v = state.v.data();
+  const Vec3* w = state.w.data();
+  const double* rad = state.radius.data();
+  const double* mass = state.mass.data();
+
+  // Pass 1: every candidate pair, each writing only its own slots.
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
+      const std::uint32_t j = cl.partner[p];
+      const Vec3 d = minimumImage(model.domain, x[j] - x[i]);
+      const double rsum = rad[i] + rad[j];
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= rsum * rsum) {
+        cl.spring[p].setZero();
+        ws.pair_force[p].setZero();
+        ws.pair_torque_i[p].setZero();
+        ws.pair_torque_j[p].setZero();
+        ws.pair_touching[p] = 0;
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = d / dist;
+      // Contact point on the line of centres where the two spheres' surfaces intersect:
+      // a_i + a_j = dist, which makes the pair's moments conserve angular momentum exactly.
+      const double a_i = (dist2 + rad[i] * rad[i] - rad[j] * rad[j]) / (2.0 * dist);
+      const double a_j = dist - a_i;
+      const Vec3 vr = (v[j] - w[j].cross(a_j * nrm)) - (v[i] + w[i].cross(a_i * nrm));
+      const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      double k_n, k_t, c_n, c_t;
+      law.eval(2.0 * rad[i] * rad[j] / rsum, m_eff, k_n, k_t, c_n, c_t);
+      const Vec3 f = contactForce(nrm, vr, rsum - dist, k_n, k_t, c_n, c_t, mu, dt, cl.spring[p]);
+      const Vec3 t = nrm.cross(f);
+      ws.pair_force[p] = f;
+      ws.pair_torque_i[p] = a_i * t;
+      ws.pair_torque_j[p] = a_j * t;
+      ws.pair_touching[p] = 1;
+    }
+  }
+
+  // Pass 2: per particle, gather in ascending partner order (j < i through the reverse index,
+  // then j > i), then the walls. Fixed order: same bits for any thread count.
+  const std::size_t n_walls = model.walls.size();
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = Vec3::Zero();
+    Vec3 t = Vec3::Zero();
+    for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
+      const std::uint32_t p = ws.rev_pair[q];
+      f -= ws.pair_force[p];
+      t += ws.pair_torque_j[p];
+    }
+    for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
+      f += ws.pair_force[p];
+      t += ws.pair_torque_i[p];
+    }
+    for (std::size_t k = 0; k < n_walls; ++k) {
+      const Wall& wall = model.walls[k];
+      Vec3& xi = state.wall_spring[k * n + i];
+      const double s = (x[i] - wall.pointAt(state.time)).dot(wall.normal);
+      if (!wall.active || s >= rad[i]) {
+        xi.setZero();
+        continue;
+      }
+      const Vec3 nrm = -wall.normal;
+      const double a = s;  // lever arm: centre to the wall plane
+      const Vec3 vr = wall.velocity - (v[i] + w[i].cross(a * nrm));
+      double k_n, k_t, c_n, c_t;
+      law.eval(2.0 * rad[i], mass[i], k_n, k_t, c_n, c_t);
+      const Vec3 fw = contactForce(nrm, vr, rad[i] - s, k_n, k_t, c_n, c_t, mu_wall, dt, xi);
+      f += fw;
+      t += a * nrm.cross(fw);
+    }
+    state.force[i] = f;
+    state.torque[i] = t;
+  }
+}
+
+}  // namespace
+
+void computeContactForces(const Model& model, State& state, Workspace& ws) {
+  const ContactLaw& law = model.contact;
+  const bool wave = law.stiffness == StiffnessRule::kWave;
+  const bool crit = law.damping == DampingRule::kCriticalFraction;
+  if (wave && crit) {
+    contactForcesImpl<StiffnessRule::kWave, DampingRule::kCriticalFraction>(model, state, ws);
+  } else if (wave) {
+    contactForcesImpl<StiffnessRule::kWave, DampingRule::kPerMass>(model, state, ws);
+  } else if (crit) {
+    contactForcesImpl<StiffnessRule::kDirect, DampingRule::kCriticalFraction>(model, state, ws);
+  } else {
+    contactForcesImpl<StiffnessRule::kDirect, DampingRule::kPerMass>(model, state, ws);
+  }
+}
+
+}  // namespace qs::core

@@ -1,0 +1,28 @@
+// The stages of one step, in the order step() runs them. The enum names the stage timers
+// (Workspace::stage_seconds) that `quicksand bench` prints.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+namespace qs::core {
+
+enum class Stage : std::size_t {
+  kIntegrate,     // velocity-Verlet half kicks and the drift
+  kNeighbours,    // Verlet-skin check and, when needed, the cell-list rebuild
+  kContacts,      // particle-particle and particle-wall contact forces
+  kPoreVolume,    // exact sphere-box volumes -> cell pore volumes
+  kPorePressure,  // water content, excess pore pressure, Darcy flow
+  kFluidForces,   // pressure-gradient, drag and buoyancy forces on the elements
+  kBoundaries,    // gravity, prescribed forces and motions (plates, cell pressure)
+  kCount
+};
+
+inline constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::kCount);
+
+inline constexpr std::array<std::string_view, kStageCount> kStageNames = {
+    "integrate", "neighbours", "contacts", "pore-volume", "pore-pressure", "fluid-forces",
+    "boundaries"};
+
+}  // namespace qs::core

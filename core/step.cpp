@@ -1,0 +1,92 @@
+// The step, stage by stage (see stage.h). Velocity Verlet: the first half kick and the drift use
+// the forces of the previous evaluation, every force stage then sees the new positions, and the
+// second half kick uses the new forces.
+#include "core/step.h"
+
+#include <chrono>
+
+#include "core/contact_force.h"
+#include "core/integrate.h"
+#include "core/neighbour.h"
+#include "core/pore_water.h"
+
+namespace qs::core {
+
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(Workspace& ws, Stage s) : ws_(ws), s_(s), t0_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    const auto t1 = std::chrono::steady_clock::now();
+    ws_.stage_seconds[static_cast<std::size_t>(s_)] +=
+        std::chrono::duration<double>(t1 - t0_).count();
+  }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  Workspace& ws_;
+  Stage s_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// Every force on every element for the current positions, velocities and springs.
+void forceStages(const Model& model, State& state, Workspace& ws) {
+  {
+    // Candidate pairs: rebuilt only when a particle has moved half the skin.
+    StageTimer t(ws, Stage::kNeighbours);
+    updateNeighbours(model, state, ws);
+  }
+  {
+    // Contact forces and moments (overwrite State::force/torque).
+    StageTimer t(ws, Stage::kContacts);
+    computeContactForces(model, state, ws);
+  }
+  if (model.fluid.enabled) {
+    {
+      // Exact pore volume of every cell from the sphere-box intersections.
+      StageTimer t(ws, Stage::kPoreVolume);
+      computePoreVolumes(model, state, ws);
+    }
+    {
+      // Excess pore pressure from water content and pore volume; Darcy flow between cells.
+      StageTimer t(ws, Stage::kPorePressure);
+      updatePorePressure(model, state, ws);
+    }
+    {
+      // Pressure-gradient force, drag and buoyancy on every element.
+      StageTimer t(ws, Stage::kFluidForces);
+      addFluidForces(model, state, ws);
+    }
+  }
+  {
+    // Gravity (weight per element type) and prescribed boundary loads.
+    StageTimer t(ws, Stage::kBoundaries);
+    addGravity(model, state);
+  }
+}
+
+}  // namespace
+
+void step(const Model& model, State& state, Workspace& ws) {
+  {
+    StageTimer t(ws, Stage::kIntegrate);
+    kickDrift(model, state);
+  }
+  forceStages(model, state, ws);
+  {
+    StageTimer t(ws, Stage::kIntegrate);
+    kick(model, state);
+  }
+}
+
+void advance(const Model& model, State& state, Workspace& ws, std::int64_t n) {
+  for (std::int64_t k = 0; k < n; ++k) step(model, state, ws);
+}
+
+void evaluateForces(const Model& model, State& state, Workspace& ws) {
+  forceStages(model, state, ws);
+}
+
+}  // namespace qs::core

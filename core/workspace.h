@@ -1,0 +1,53 @@
+// Workspace: what can be rebuilt at any step boundary (cell list, reverse pair index, per-pair
+// forces, scratch buffers, stage timers). A fresh Workspace is always valid to step with: the
+// first step rebuilds what it needs.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/pore_model.h"
+#include "core/stage.h"
+#include "core/vec.h"
+
+namespace qs::core {
+
+struct CellList {
+  Vec3i n = Vec3i::Zero();          // cells per axis
+  Vec3 size = Vec3::Zero();         // cell widths, m
+  std::vector<std::uint32_t> start;     // n.prod() + 1 offsets into `particles`
+  std::vector<std::uint32_t> particles; // particle indices, ascending within a cell
+  std::vector<std::uint32_t> cell_of;   // cell of each particle
+  std::vector<std::uint32_t> fill;      // counting-sort scratch
+};
+
+struct Workspace {
+  bool neighbours_valid = false;    // false: rebuild before the next contact evaluation
+  std::vector<Vec3> x_ref;          // positions at the last rebuild, m
+  double max_radius = 0.0;          // largest radius at the last rebuild, m
+  CellList cells;
+
+  // Rebuild scratch, swapped with State::contacts after the history is carried over.
+  std::vector<std::uint32_t> new_offset;
+  std::vector<std::uint32_t> new_partner;
+  std::vector<Vec3> new_spring;
+  std::vector<std::uint32_t> row_count;
+
+  // Reverse index: for each particle j, the pairs (i, j) with i < j, ascending i.
+  std::vector<std::uint32_t> rev_offset;
+  std::vector<std::uint32_t> rev_pair;
+
+  // Per pair, written by the pair pass, read by the per-particle gather.
+  std::vector<Vec3> pair_force;     // force on i from j, N
+  std::vector<Vec3> pair_torque_i;  // torque on i, N m
+  std::vector<Vec3> pair_torque_j;  // torque on j, N m
+  std::vector<std::uint8_t> pair_touching;
+
+  FluidWorkspace fluid;
+
+  std::array<double, kStageCount> stage_seconds{};  // wall time per stage since reset, s
+  std::int64_t n_rebuilds = 0;
+};
+
+}  // namespace qs::core
