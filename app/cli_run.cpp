@@ -1,0 +1,20 @@
+#include <iostream>
+
+#include "app/command.h"
+#include "app/error.h"
+
+namespace qs::app {
+
+// Not built yet: says so honestly.
+void addRunCommand(CLI::App& cli, Action& action) {
+  CLI::App* cmd = cli.add_subcommand("run", "run a scenario (not built yet)");
+  cmd->allow_extras();
+  cmd->callback([&action] {
+    action = [] {
+      std::cerr << "quicksand run: not built yet in this version\n";
+      return kExitFailure;
+    };
+  });
+}
+
+}  // namespace qs::app
