@@ -33,6 +33,9 @@ target_link_libraries(quicksand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(quicksand_core PUBLIC EIGEN_DONT_PARALLELIZE)
 
 include(cmake/app.cmake)
+if(QS_WITH_RENDER)
+  include(cmake/render.cmake)
+endif()
 
 if(QS_BUILD_TESTS)
   enable_testing()
