@@ -1,0 +1,109 @@
+// Scenario: what a scenario file says, as plain data in SI units. A scenario is a TOML file
+// (toml++); every key, its unit, default and range are documented in docs/scenario.md and in the
+// key table of scenario_keys.cpp, which is the one list the parser, the `--set` overrides and the
+// resolved `scenario.toml` writer all use. Unknown keys, wrong types, out-of-range values and a
+// missing file throw InputError naming the file, the key, the value and what was expected.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace qs::app {
+
+enum class Procedure { kPacking, kCyclicTorsion, kSandBoiling };
+
+struct Cell { int j = 1, k = 1, l = 1; };  // 1-based cell indices, as in the seed paper
+
+struct Scenario {
+  // [scenario]
+  std::string name = "scenario";      // short name (default output folder out/<name>)
+  std::string description;            // one line for `quicksand scenarios`
+  Procedure procedure = Procedure::kPacking;
+  std::string source;                 // the file it was read from (not a key)
+
+  // [specimen]: the seed's grid placement and the grains.
+  std::array<int, 3> lattice = {5, 5, 14};  // placement cells per axis, eight elements each
+  double spacing = 2.7e-3;            // distance between neighbouring placed elements, m
+  double radius_mean = 1.0e-3;        // log-normal mean radius, m
+  double radius_sd = 0.15e-3;         // log-normal standard deviation, m
+  double radius_min = 0.7e-3;         // cut-off, m
+  double radius_max = 1.3e-3;         // cut-off, m
+  double grain_density = 2650.0;      // kg/m^3
+  std::uint64_t seed = 1;             // random seed of the radii
+  std::string cache_dir = "out/specimens";  // where packed specimens are kept and looked up
+
+  // [contact]
+  double youngs_modulus = 7.0e7;      // grain E for the wave-theory springs, Pa
+  double poisson_ratio = 0.25;        // -
+  double damping = 0.2;               // fraction of critical, normal and tangential, -
+  double friction = 0.5;              // Coulomb coefficient in the test, -
+  double wall_friction = 0.0;         // Coulomb coefficient against walls, -
+
+  // [time]
+  double dt = 1.0e-5;                 // s
+  double end_time = 1.0;              // simulated end time of the scenario, s (after packing)
+  double output_interval = 1.0e-3;    // history rows, s
+  std::int64_t checkpoint_steps = 5000;  // steps between checkpoints
+  double vtk_interval = 1.0e-2;       // with --vtk, s
+  int threads = 0;                    // 0 = all cores
+
+  // [water]: the test's water.
+  std::array<int, 3> cells = {6, 6, 6};  // pore-water cells over the specimen per axis
+  double bulk_modulus = 2.2e9;        // E_w, Pa
+  double water_density = 1000.0;      // kg/m^3
+  std::array<double, 3> permeability = {1.0e-4, 1.0e-4, 1.0e-4};  // K_x,K_y,K_z, m/s
+  bool kozeny_carman = false;
+  bool implicit = true;               // backward Euler (true) or the seed's explicit update
+
+  // [packing]
+  double packing_friction = 0.5;      // large coefficient for a loose packing, -
+  double packing_bulk_modulus = 2.0e7; // softer water while settling, Pa
+  double packing_permeability = 1.0e-2; // larger K while settling, m/s
+  double packing_ke_threshold = 1.0e-9; // kinetic energy per element that counts as settled, J
+  double packing_u_threshold = 5.0;   // |excess pressure| that counts as dissipated, Pa
+  double packing_min_time = 0.05;     // s
+  double packing_max_time = 1.0;      // s
+
+  // [cyclic]
+  double confining_pressure = 20.0e3; // P_c, Pa
+  double vertical_stress = 20.0e3;    // sigma_v from the loading plate, Pa
+  double amplitude = 0.3e-3;          // shear displacement amplitude, m
+  double period = 0.05;               // s
+  int cycles = 10;                    // -
+  double side_thickness = 2.0e-3;     // y_c: side layer thickness, m
+  double plate_thickness = 2.5e-3;    // loading plate: centres within this of the top, m
+  double consolidation_time = 0.03;   // drained consolidation under P_c, sigma_v before loading, s
+  double liquefied_r_u = 0.9;         // r_u that the caption calls liquefied, -
+
+  // [boiling]
+  Cell injection = {3, 3, 2};         // 1-based injection cell
+  double injection_rate = 2.0e-7;     // water volume injected per second, m^3/s
+  double injection_start = 0.02;      // s after the test begins
+  double injection_end = 1.0;         // s after the test begins
+  double kz_factor = 10.0;            // K_z raised by this factor, -
+  std::vector<Cell> strip;            // cells whose elements' displacements are recorded
+
+  // [output]
+  std::vector<Cell> probes = {{3, 3, 2}, {3, 3, 3}, {3, 3, 4}};  // history columns u_/e_j_k_l
+};
+
+// The built-in names in assets/scenarios/ (packing, cyclic-torsion, sand-boiling, demo).
+std::vector<std::string> builtinScenarios();
+// Path of a built-in's file, or "" if there is none by that name.
+std::string builtinScenarioPath(const std::string& name);
+// First line of a built-in's `scenario.description`.
+std::string builtinDescription(const std::string& name);
+
+// Reads a scenario file (built-in name or path) and applies `key=value` overrides in order.
+Scenario readScenario(const std::string& name_or_path, const std::vector<std::string>& sets);
+// Parses scenario text (for tests); `source` names it in messages.
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& sets = {});
+// Every key with its value, as TOML that parseScenario reads back to the same Scenario.
+std::string resolvedToml(const Scenario& s);
+// Every documented key, "section.key", in file order.
+std::vector<std::string> scenarioKeys();
+
+}  // namespace qs::app

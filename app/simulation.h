@@ -1,0 +1,110 @@
+// Simulation: the one object the headless `run`, the window and the tests all drive. It holds the
+// scenario it was made from, the engine's Model/State/Workspace, the procedure controller (which
+// phase is running, what the loading plate is doing), the live parameters the window may edit
+// between steps, and the time history recorded at every output interval.
+//
+// Data flows one way: Scenario -> makeSimulation (Model, State) -> advanceSimulation (core::step
+// plus the procedure's control between steps) -> history rows -> writers. advanceSimulation is
+// the SAME function for the headless runner and the window, so frame k is the same state
+// whichever path made it. Nothing in here writes files; the writers (history_writer.h,
+// vtk_writer.h, checkpoint.h) take a Simulation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/history.h"
+#include "app/scenario.h"
+#include "core/model.h"
+#include "core/state.h"
+#include "core/workspace.h"
+
+namespace qs::app {
+
+// The phases a scenario goes through, in order. Packing ends on the kinetic-energy and
+// excess-pressure thresholds (then the packing scenario is done); cyclic torsion consolidates
+// under P_c and the vertical stress (drained), then loads undrained; sand boiling rests, then
+// injects. kDone: the scenario's end time or end condition was reached.
+enum class Phase : int {
+  kPacking = 0,
+  kConsolidating = 1,
+  kLoading = 2,
+  kInjecting = 3,
+  kDone = 4,
+};
+
+// Parameters the window may change between steps (applied by advanceSimulation before the next
+// step; a change is logged in Simulation::log). SI units. They start from the scenario's values.
+struct LiveParameters {
+  double amplitude = 0.0;           // cyclic shear displacement amplitude, m
+  double period = 1.0;              // cyclic period, s
+  double confining_pressure = 0.0;  // P_c on the y sides, Pa
+  double vertical_stress = 0.0;     // vertical stress applied by the loading plate, Pa
+  core::Vec3 permeability = core::Vec3::Constant(1.0e-4);  // K_x, K_y, K_z, m/s
+  double bulk_modulus = 2.2e9;      // E_w, Pa
+  double friction = 0.5;            // particle-particle Coulomb coefficient, -
+  bool injection_on = true;         // sand boiling: the source in the injection cell flows
+  int injection_cell[3] = {3, 3, 2};  // 1-based (j,k,l) of the injection cell
+};
+
+// The procedure controller's state: everything beyond core::State that a resumed run needs to
+// continue bit for bit (saved in the checkpoint).
+struct Controller {
+  Phase phase = Phase::kPacking;
+  double phase_start = 0.0;       // simulated time the current phase began, s
+  double shear_phase = 0.0;       // accumulated phase of the cyclic displacement, rad
+  double shear_displacement = 0.0;  // prescribed x displacement of the loading plate, m
+  double sigma_v0 = 0.0;          // vertical effective stress when loading began, Pa (r_u basis)
+  double void_ratio0 = 0.0;       // specimen void ratio when the test phase began, -
+  double specimen_top = 0.0;      // top of the packed specimen (highest z + r), m
+  double plate_level = 0.0;       // z above which centres belong to the loading plate, m
+  double next_output = 0.0;       // simulated time of the next history row, s
+  std::int64_t quiet_steps = 0;   // packing: consecutive output rows below the thresholds
+  bool liquefied = false;         // r_u has reached the liquefaction threshold
+  std::vector<double> strip_x0;   // sand boiling: reference positions (x,y,z per strip element)
+  std::vector<std::uint32_t> strip; // sand boiling: indices of the elements in the strip
+};
+
+struct Simulation {
+  Scenario scenario;       // as resolved (every key has its value)
+  core::Model model;       // the current phase's model (the phase switch replaces parts)
+  core::State state;
+  core::Workspace ws;
+  Controller control;
+  LiveParameters live;     // edited by the window; applied before the next step
+  LiveParameters applied;  // what the model currently holds (to detect edits)
+  History history;         // one row per output interval
+  std::vector<std::string> log;  // phase changes and parameter edits, for the window and stderr
+};
+
+// Builds the Model and State of a scenario. Scenarios that start from the packed specimen load it
+// from the specimen cache (Scenario::specimen.cache_dir) when it is there; otherwise the packing
+// runs first as the kPacking phase of the same simulation (and is cached by the runner).
+// Throws InputError for a scenario the engine refuses (e.g. a time step above the stable limit).
+Simulation makeSimulation(const Scenario& scenario);
+
+// n steps: applies live edits, steps, runs the procedure control between steps, appends a
+// history row at every output interval and checks for divergence there (throws DivergedError,
+// with the state as it was at the last good row still on disk if the runner wrote one).
+// Stops early when the scenario is done.
+void advanceSimulation(Simulation& sim, std::int64_t n);
+
+// True when the scenario has reached its end (end time or the packing's end condition).
+bool simulationDone(const Simulation& sim);
+
+// The quantities of the current state (computed now, not taken from the buffer).
+HistoryRow latestHistory(const Simulation& sim);
+
+// One line saying what is happening: "packing", "consolidating", "loading", "liquefied",
+// "boiling", "done".
+std::string phaseCaption(const Simulation& sim);
+
+// The built-in name or path, with `key=value` overrides applied (scenario.h).
+Scenario loadScenario(const std::string& name_or_path, const std::vector<std::string>& sets);
+
+// Excess pore pressure (Pa) and void ratio (-) of a cell given 1-based (j,k,l), for probes and
+// the window's inspector. Returns false when the cell is outside the grid.
+bool cellValues(const Simulation& sim, int j, int k, int l, double& u, double& e);
+
+}  // namespace qs::app
