@@ -14,6 +14,7 @@ struct Constants {
   double kn_per_r, kt_per_r;  // kWave
   double kn, kt;              // kDirect
   double dn, dt;              // zeta or gamma
+  double t_over_n;            // kCriticalFraction: c_t / c_n
 
   explicit Constants(const ContactLaw& law)
       : kn_per_r(normalStiffnessPerRadius(law)),
@@ -21,7 +22,12 @@ struct Constants {
         kn(law.kn),
         kt(law.kt),
         dn(law.damping_normal),
-        dt(law.damping_tangential) {}
+        dt(law.damping_tangential),
+        t_over_n(law.damping_normal > 0.0
+                     ? law.damping_tangential / law.damping_normal *
+                           std::sqrt(tangentialStiffness(law, 1.0, 1.0) /
+                                     normalStiffness(law, 1.0, 1.0))
+                     : 0.0) {}
 
   // rbar = 2 r_i r_j / (r_i + r_j) (2 r_i for a wall); m_eff reduced mass.
   void eval(double rbar, double m_eff, double& k_n, double& k_t, double& c_n,
@@ -34,8 +40,9 @@ struct Constants {
       k_t = kt;
     }
     if constexpr (kDamp == DampingRule::kCriticalFraction) {
+      // c_t/c_n = (zeta_t/zeta_n)*sqrt(k_t/k_n) is the same for every pair: one root per contact.
       c_n = 2.0 * dn * std::sqrt(m_eff * k_n);
-      c_t = 2.0 * dt * std::sqrt(m_eff * k_t);
+      c_t = c_n * t_over_n;
     } else {
       c_n = dn * m_eff;
       c_t = dt * m_eff;
@@ -46,7 +53,7 @@ struct Constants {
 // The contact law at one contact. n is the unit normal from the particle towards the other body,
 // vr the velocity of the other body relative to the particle at the contact point, delta > 0 the
 // overlap, xi the tangential spring (updated in place). Returns the force on the particle.
-inline Vec3 contactForce(const Vec3& n, const Vec3& vr, double delta, double k_n, double k_t,
+[[gnu::always_inline]] inline Vec3 contactForce(const Vec3& n, const Vec3& vr, double delta, double k_n, double k_t,
                          double c_n, double c_t, double mu, double dt, Vec3& xi) {
   const double vn = vr.dot(n);
   const Vec3 vt = vr - vn * n;
@@ -87,28 +94,30 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   const Vec3* w = state.w.data();
   const double* rad = state.radius.data();
   const double* mass = state.mass.data();
+  const PeriodicImage box(model.domain);
 
   // Pass 1: every candidate pair, each writing only its own slots.
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
       const std::uint32_t j = cl.partner[p];
-      const Vec3 d = minimumImage(model.domain, x[j] - x[i]);
+      const Vec3 d = box.image(x[j] - x[i]);
       const double rsum = rad[i] + rad[j];
       const double dist2 = d.squaredNorm();
       if (dist2 >= rsum * rsum) {
-        cl.spring[p].setZero();
-        ws.pair_force[p].setZero();
-        ws.pair_torque_i[p].setZero();
-        ws.pair_torque_j[p].setZero();
-        ws.pair_touching[p] = 0;
+        // Not touching: the spring history ends (it is already zero if it was not touching).
+        if (ws.pair_touching[p]) {
+          cl.spring[p].setZero();
+          ws.pair_touching[p] = 0;
+        }
         continue;
       }
       const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d / dist;
+      const double inv_dist = 1.0 / dist;
+      const Vec3 nrm = d * inv_dist;
       // Contact point on the line of centres where the two spheres' surfaces intersect:
       // a_i + a_j = dist, which makes the pair's moments conserve angular momentum exactly.
-      const double a_i = (dist2 + rad[i] * rad[i] - rad[j] * rad[j]) / (2.0 * dist);
+      const double a_i = 0.5 * (dist + (rad[i] - rad[j]) * rsum * inv_dist);
       const double a_j = dist - a_i;
       const Vec3 vr = (v[j] - w[j].cross(a_j * nrm)) - (v[i] + w[i].cross(a_i * nrm));
       const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
@@ -116,9 +125,10 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       law.eval(2.0 * rad[i] * rad[j] / rsum, m_eff, k_n, k_t, c_n, c_t);
       const Vec3 f = contactForce(nrm, vr, rsum - dist, k_n, k_t, c_n, c_t, mu, dt, cl.spring[p]);
       const Vec3 t = nrm.cross(f);
-      ws.pair_force[p] = f;
-      ws.pair_torque_i[p] = a_i * t;
-      ws.pair_torque_j[p] = a_j * t;
+      PairResult& out = ws.pair[p];
+      out.force = f;
+      out.torque_i = a_i * t;
+      out.torque_j = a_j * t;
       ws.pair_touching[p] = 1;
     }
   }
@@ -132,12 +142,14 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
     Vec3 t = Vec3::Zero();
     for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
       const std::uint32_t p = ws.rev_pair[q];
-      f -= ws.pair_force[p];
-      t += ws.pair_torque_j[p];
+      if (!ws.pair_touching[p]) continue;
+      f -= ws.pair[p].force;
+      t += ws.pair[p].torque_j;
     }
     for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
-      f += ws.pair_force[p];
-      t += ws.pair_torque_i[p];
+      if (!ws.pair_touching[p]) continue;
+      f += ws.pair[p].force;
+      t += ws.pair[p].torque_i;
     }
     for (std::size_t k = 0; k < n_walls; ++k) {
       const Wall& wall = model.walls[k];

@@ -32,6 +32,34 @@ inline Vec3 minimumImage(const Domain& domain, Vec3 d) {
   return d;
 }
 
+// minimumImage with the box's lengths hoisted out of a hot loop.
+struct PeriodicImage {
+  bool periodic[3];
+  double len[3];
+  double half[3];
+
+  explicit PeriodicImage(const Domain& domain) {
+    for (int a = 0; a < 3; ++a) {
+      periodic[a] = domain.periodic[a];
+      len[a] = domain.hi[a] - domain.lo[a];
+      half[a] = 0.5 * len[a];
+    }
+  }
+
+  Vec3 image(Vec3 d) const {
+    for (int a = 0; a < 3; ++a) {
+      if (periodic[a]) {
+        if (d[a] > half[a]) {
+          d[a] -= len[a];
+        } else if (d[a] < -half[a]) {
+          d[a] += len[a];
+        }
+      }
+    }
+    return d;
+  }
+};
+
 // Brings a position back into [lo, hi) on the periodic axes.
 inline void wrapPosition(const Domain& domain, Vec3& x) {
   for (int a = 0; a < 3; ++a) {

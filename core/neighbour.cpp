@@ -177,10 +177,9 @@ void rebuildNeighbours(const Model& model, State& state, Workspace& ws) {
     }
   }
 
-  ws.pair_force.resize(n_pairs);
-  ws.pair_torque_i.resize(n_pairs);
-  ws.pair_torque_j.resize(n_pairs);
-  ws.pair_touching.resize(n_pairs);
+  ws.pair.resize(n_pairs);
+  // Every pair counts as touching until its first evaluation, so stale springs get cleared.
+  ws.pair_touching.assign(n_pairs, 1);
   ws.x_ref = state.x;
   ws.max_radius = r_max;
   ws.neighbours_valid = true;

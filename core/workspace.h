@@ -22,6 +22,13 @@ struct CellList {
   std::vector<std::uint32_t> fill;      // counting-sort scratch
 };
 
+// What one touching pair (i, j), i < j, contributes.
+struct PairResult {
+  Vec3 force;     // force on i from j (j receives -force), N
+  Vec3 torque_i;  // torque on i, N m
+  Vec3 torque_j;  // torque on j, N m
+};
+
 struct Workspace {
   bool neighbours_valid = false;    // false: rebuild before the next contact evaluation
   std::vector<Vec3> x_ref;          // positions at the last rebuild, m
@@ -38,11 +45,9 @@ struct Workspace {
   std::vector<std::uint32_t> rev_offset;
   std::vector<std::uint32_t> rev_pair;
 
-  // Per pair, written by the pair pass, read by the per-particle gather.
-  std::vector<Vec3> pair_force;     // force on i from j, N
-  std::vector<Vec3> pair_torque_i;  // torque on i, N m
-  std::vector<Vec3> pair_torque_j;  // torque on j, N m
-  std::vector<std::uint8_t> pair_touching;
+  // Per pair, written by the pair pass, read by the per-particle gather (only where touching).
+  std::vector<PairResult> pair;
+  std::vector<std::uint8_t> pair_touching;  // 1 if the pair was in contact at the last evaluation
 
   FluidWorkspace fluid;
 
