@@ -1,0 +1,168 @@
+// Exact sphere-box volumes against closed forms, Monte Carlo and partitions of the sphere.
+#include "core/sphere_box.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/rng.h"
+
+namespace qs::core {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRel = 1.0e-12;  // closed forms and partitions: round-off only
+constexpr double kBig = 1.0e3;    // a box face this far away does not cut the sphere
+
+double sphereVolume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+
+TEST(SphereBox, SphereInsideIsWholeVolume) {
+  const double r = 1.3e-3;
+  const Vec3 c(0.2, -0.1, 0.05);
+  const double v = sphereBoxVolume(c, r, c - Vec3::Constant(1.5 * r), c + Vec3(r, 2 * r, 3 * r));
+  EXPECT_NEAR(v, sphereVolume(r), kRel * sphereVolume(r));
+}
+
+TEST(SphereBox, BoxMissingTheSphereIsEmpty) {
+  const double r = 1.0;
+  EXPECT_EQ(sphereBoxVolume(Vec3::Zero(), r, Vec3(1.0, -1, -1), Vec3(2, 1, 1)), 0.0);
+  // The box corner region beyond the sphere although every slab overlaps it.
+  EXPECT_EQ(sphereBoxVolume(Vec3::Zero(), r, Vec3(0.75, 0.75, -1), Vec3(2, 2, 1)), 0.0);
+}
+
+TEST(SphereBox, OnePlaneGivesSphericalCap) {
+  const double r = 2.0e-3;
+  const Vec3 c(1.0, 2.0, 3.0);
+  for (double a : {-0.95, -0.6, -0.2, 0.0, 0.1, 0.5, 0.9, 0.99}) {
+    const double h = r - a * r;  // cap height above the plane x = c.x + a r
+    const double cap = kPi * h * h * (3.0 * r - h) / 3.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3 lo = c - Vec3::Constant(kBig);
+      const Vec3 hi = c + Vec3::Constant(kBig);
+      lo[axis] = c[axis] + a * r;
+      EXPECT_NEAR(sphereBoxVolume(c, r, lo, hi), cap, kRel * sphereVolume(r)) << a << " " << axis;
+    }
+    EXPECT_NEAR(sphereCapVolume(r, a * r), cap, kRel * cap);
+    EXPECT_NEAR(4.0 * sphereCornerVolume(r, std::max(a, 0.0) * r, 0, 0),
+                a >= 0 ? cap : 0.5 * sphereVolume(r), kRel * sphereVolume(r));
+  }
+}
+
+TEST(SphereBox, PlanesThroughTheCentreGiveHalfQuarterEighth) {
+  const double r = 0.7;
+  const double v = sphereVolume(r);
+  const Vec3 c = Vec3::Zero();
+  const Vec3 hi = Vec3::Constant(kBig);
+  EXPECT_NEAR(sphereBoxVolume(c, r, Vec3(0, -kBig, -kBig), hi), v / 2, kRel * v);
+  EXPECT_NEAR(sphereBoxVolume(c, r, Vec3(-kBig, 0, -kBig), hi), v / 2, kRel * v);
+  EXPECT_NEAR(sphereBoxVolume(c, r, Vec3(0, 0, -kBig), hi), v / 4, kRel * v);
+  EXPECT_NEAR(sphereBoxVolume(c, r, Vec3(-kBig, 0, 0), hi), v / 4, kRel * v);
+  EXPECT_NEAR(sphereBoxVolume(c, r, Vec3(0, 0, 0), hi), v / 8, kRel * v);
+  EXPECT_NEAR(sphereBoxVolume(c, r, -hi, Vec3(0, 0, 0)), v / 8, kRel * v);
+  EXPECT_NEAR(sphereCornerVolume(r, 0, 0, 0), v / 8, kRel * v);
+}
+
+TEST(SphereBox, CornerVolumeIsSymmetricInItsArguments) {
+  const double r = 1.0;
+  Rng rng(7);
+  for (int t = 0; t < 200; ++t) {
+    const double a = uniform(rng, 0.0, 0.7), b = uniform(rng, 0.0, 0.7), c = uniform(rng, 0.0, 0.7);
+    const double f = sphereCornerVolume(r, a, b, c);
+    EXPECT_NEAR(sphereCornerVolume(r, b, c, a), f, kRel * sphereVolume(r));
+    EXPECT_NEAR(sphereCornerVolume(r, c, a, b), f, kRel * sphereVolume(r));
+    EXPECT_NEAR(sphereCornerVolume(r, b, a, c), f, kRel * sphereVolume(r));
+  }
+}
+
+// Random boxes against random points: the estimate's standard error is
+// V_cube sqrt(p (1 - p) / N); 5 standard errors (plus round-off) bound a correct formula.
+TEST(SphereBox, MatchesMonteCarloOnRandomPlacements) {
+  Rng rng(12345);
+  const int n_samples = 200000;
+  for (int t = 0; t < 12; ++t) {
+    const double r = uniform(rng, 0.5, 2.0);
+    const Vec3 c(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+    Vec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      const double u = uniform(rng, -1.2 * r, 1.2 * r), w = uniform(rng, -1.2 * r, 1.2 * r);
+      lo[a] = c[a] + std::min(u, w);
+      hi[a] = c[a] + std::max(u, w) + 0.1 * r;
+    }
+    const double exact = sphereBoxVolume(c, r, lo, hi);
+    // Sample the box itself (clipped to the sphere's bounding cube).
+    Vec3 slo = lo.cwiseMax(c - Vec3::Constant(r)), shi = hi.cwiseMin(c + Vec3::Constant(r));
+    const double vbox = (shi - slo).prod();
+    int inside = 0;
+    for (int s = 0; s < n_samples; ++s) {
+      const Vec3 p(uniform(rng, slo.x(), shi.x()), uniform(rng, slo.y(), shi.y()),
+                   uniform(rng, slo.z(), shi.z()));
+      if ((p - c).squaredNorm() <= r * r) ++inside;
+    }
+    const double frac = static_cast<double>(inside) / n_samples;
+    const double estimate = vbox * frac;
+    const double se = vbox * std::sqrt(std::max(frac * (1 - frac), 1.0 / n_samples) / n_samples);
+    EXPECT_NEAR(exact, estimate, 5.0 * se + 1e-12 * vbox) << "placement " << t;
+  }
+}
+
+// Any grid covering the sphere partitions it: the pieces sum to the whole.
+TEST(SphereBox, PiecesOverAnyCoveringGridSumToTheSphere) {
+  Rng rng(99);
+  for (int t = 0; t < 40; ++t) {
+    const double r = uniform(rng, 0.3, 3.0);
+    const Vec3 c(uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2));
+    const Vec3 width(uniform(rng, 0.3 * r, 2.5 * r), uniform(rng, 0.3 * r, 2.5 * r),
+                     uniform(rng, 0.3 * r, 2.5 * r));
+    const Vec3 origin = c - Vec3::Constant(r) - width.cwiseProduct(Vec3(uniform01(rng), uniform01(rng), uniform01(rng)));
+    double sum = 0.0;
+    for (int i = 0; origin.x() + i * width.x() < c.x() + r; ++i) {
+      for (int j = 0; origin.y() + j * width.y() < c.y() + r; ++j) {
+        for (int k = 0; origin.z() + k * width.z() < c.z() + r; ++k) {
+          const Vec3 lo = origin + Vec3(i, j, k).cwiseProduct(width);
+          sum += sphereBoxVolume(c, r, lo, lo + width);
+        }
+      }
+    }
+    EXPECT_NEAR(sum, sphereVolume(r), kRel * sphereVolume(r)) << "grid " << t;
+  }
+}
+
+// The split pieces used by the pore-volume stage agree with the box volumes of the eight octant
+// boxes and sum to the sphere.
+TEST(SphereBox, SplitPiecesMatchBoxVolumes) {
+  Rng rng(5);
+  const double r = 1.0;
+  const double v = sphereVolume(r);
+  for (int t = 0; t < 300; ++t) {
+    const Vec3 p(uniform(rng, -r, r), uniform(rng, -r, r), uniform(rng, -r, r));
+    const std::array<bool, 3> split = {(t & 1) != 0, (t & 2) != 0, (t & 4) != 0};
+    const auto piece = sphereSplitVolumes(r, p, split);
+    double sum = 0.0;
+    for (int m = 0; m < 8; ++m) {
+      Vec3 lo, hi;
+      bool used = true;
+      for (int a = 0; a < 3; ++a) {
+        const bool plus = ((m >> a) & 1) != 0;
+        if (!split[a]) {
+          if (plus) used = false;
+          lo[a] = -kBig;
+          hi[a] = kBig;
+        } else {
+          lo[a] = plus ? p[a] : -kBig;
+          hi[a] = plus ? kBig : p[a];
+        }
+      }
+      if (!used) {
+        EXPECT_EQ(piece[m], 0.0);
+        continue;
+      }
+      EXPECT_NEAR(piece[m], sphereBoxVolume(Vec3::Zero(), r, lo, hi), kRel * v) << t << " " << m;
+      sum += piece[m];
+    }
+    EXPECT_NEAR(sum, v, kRel * v);
+  }
+}
+
+}  // namespace
+}  // namespace qs::core
