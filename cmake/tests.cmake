@@ -16,3 +16,6 @@ endfunction()
 
 qs_test_binary(core_tests core qs::core qs::app)
 qs_test_binary(app_tests app qs::app)
+if(QS_WITH_RENDER)
+  qs_test_binary(render_tests render qs::render qs::app)
+endif()
