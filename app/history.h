@@ -31,7 +31,8 @@ struct History {
   std::vector<HistoryRow> rows;
 };
 
-// The CSV header: time,phase,shear_displacement,...,u_j_k_l...,e_j_k_l...
+// The CSV header: time,phase,shear_displacement,...,u_j_k_l...,e_j_k_l... (the column names
+// are the field names above; units as listed there and in docs/scenario.md).
 std::string historyHeader(const History& history);
 // One CSV line (no newline) with full precision.
 std::string historyLine(const HistoryRow& row);

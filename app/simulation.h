@@ -52,19 +52,21 @@ struct LiveParameters {
 // continue bit for bit (saved in the checkpoint).
 struct Controller {
   Phase phase = Phase::kPacking;
-  double phase_start = 0.0;       // simulated time the current phase began, s
+  std::int64_t phase_start_step = 0;  // step the current phase began
   double shear_phase = 0.0;       // accumulated phase of the cyclic displacement, rad
-  double shear_displacement = 0.0;  // prescribed x displacement of the loading plate, m
+  double shear_displacement = 0.0;  // prescribed x displacement of the loading plate so far, m
   double sigma_v0 = 0.0;          // vertical effective stress when loading began, Pa (r_u basis)
-  double void_ratio0 = 0.0;       // specimen void ratio when the test phase began, -
+  double void_ratio0 = 0.0;       // specimen void ratio when loading began, -
   double specimen_top = 0.0;      // top of the packed specimen (highest z + r), m
   double plate_level = 0.0;       // z above which centres belong to the loading plate, m
-  double next_output = 0.0;       // simulated time of the next history row, s
-  std::int64_t quiet_steps = 0;   // packing: consecutive output rows below the thresholds
+  core::Vec3 stress_lo = core::Vec3::Zero();  // Love-Weber averaging region, m
+  core::Vec3 stress_hi = core::Vec3::Zero();
   bool liquefied = false;         // r_u has reached the liquefaction threshold
-  std::vector<double> strip_x0;   // sand boiling: reference positions (x,y,z per strip element)
-  std::vector<std::uint32_t> strip; // sand boiling: indices of the elements in the strip
+  std::vector<std::uint32_t> strip;      // sand boiling: elements whose centres lie in the strip
+  std::vector<core::Vec3> strip_travel0; // their unwrapped displacement when the test began, m
+  std::vector<core::Vec3> strip_x0;      // their positions when the test began, m
 };
+
 
 struct Simulation {
   Scenario scenario;       // as resolved (every key has its value)
@@ -76,7 +78,21 @@ struct Simulation {
   LiveParameters applied;  // what the model currently holds (to detect edits)
   History history;         // one row per output interval
   std::vector<std::string> log;  // phase changes and parameter edits, for the window and stderr
+
+  // Set when the packing has just finished inside a scenario that goes on to a test: the packed
+  // specimen (State at that step) for the runner to cache, and the packing's history rows.
+  bool packed_pending = false;
+  core::State packed;
+  History packing_history;
 };
+
+// Name of the packed-specimen cache file for a scenario (depends only on the keys that shape
+// the packing: [specimen], [contact], [packing], time.dt, water.cells, water.density).
+std::string specimenCacheFile(const Scenario& scenario);
+
+// Rebuilds the Model from the scenario, the controller's phase, the live parameters and the
+// element types in the state. A pure function of those, so a resumed run gets the same Model.
+void configureModel(Simulation& sim);
 
 // Builds the Model and State of a scenario. Scenarios that start from the packed specimen load it
 // from the specimen cache (Scenario::specimen.cache_dir) when it is there; otherwise the packing

@@ -23,6 +23,7 @@ void kickDrift(const Model& model, State& state) {
     }
     state.v[i] += (h / state.mass[i]) * state.force[i];
     state.w[i] += (h / state.inertia[i]) * state.torque[i];
+    holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
     const Vec3 dx = dt * state.v[i];
     state.x[i] += dx;
     state.travel[i] += dx;
@@ -39,6 +40,7 @@ void kick(const Model& model, State& state) {
     if (isFixed(model, state.type[i])) continue;
     state.v[i] += (h / state.mass[i]) * state.force[i];
     state.w[i] += (h / state.inertia[i]) * state.torque[i];
+    holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
   }
   ++state.step;
 }

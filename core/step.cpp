@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "core/boundary.h"
 #include "core/contact_force.h"
 #include "core/integrate.h"
 #include "core/neighbour.h"
@@ -64,6 +65,7 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
     // Gravity (weight per element type) and prescribed boundary loads.
     StageTimer t(ws, Stage::kBoundaries);
     addGravity(model, state);
+    addBoundaryLoads(model, state);
   }
 }
 

@@ -1,0 +1,25 @@
+// checkpoint.qs: everything a run needs to continue bit for bit — the whole core::State (every
+// particle array, the contact springs, the wall springs, the pore water, the RNG), the
+// procedure controller, the live parameters and the history so far. The Model and Workspace are
+// rebuilt (configureModel; a fresh Workspace is valid at any step boundary). Binary, native
+// byte order, for the same build on the same machine; a header names the format version and the
+// scenario's resolved text so a checkpoint is not resumed under another scenario.
+// The packed specimen is stored in the same format (State only).
+#pragma once
+
+#include <string>
+
+#include "app/simulation.h"
+#include "core/state.h"
+
+namespace qs::app {
+
+void writeCheckpoint(const Simulation& sim, const std::string& path);  // write-then-rename
+// Replaces sim's state, controller, live parameters and history from the file and rebuilds its
+// model. Throws InputError if the file is missing, damaged, or from another scenario.
+void readCheckpoint(Simulation& sim, const std::string& path);
+
+void writeSpecimen(const core::State& state, const std::string& path);  // write-then-rename
+core::State readSpecimen(const std::string& path);                      // InputError if bad
+
+}  // namespace qs::app

@@ -1,0 +1,50 @@
+#include "app/progress.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace qs::app {
+
+Progress::Progress(std::ostream& out, double end_time, double min_interval_s)
+    : out_(out), end_time_(end_time), min_interval_(min_interval_s),
+      t0_(std::chrono::steady_clock::now()), last_(t0_) {}
+
+std::string formatDuration(double s) {
+  char buf[64];
+  if (!std::isfinite(s) || s < 0) return "?";
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(std::fmod(s, 3600) / 60));
+  } else if (s >= 60) {
+    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(std::fmod(s, 60)));
+  } else {
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  }
+  return buf;
+}
+
+void Progress::update(double t, std::int64_t steps, const std::string& caption, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (steps0_ < 0) {
+    steps0_ = steps;
+    sim0_ = t;
+    t0_ = now;
+  }
+  if (!force && std::chrono::duration<double>(now - last_).count() < min_interval_) return;
+  last_ = now;
+  const double wall = std::chrono::duration<double>(now - t0_).count();
+  const double rate = wall > 0 ? (steps - steps0_) / wall : 0.0;
+  const double sim_rate = wall > 0 ? (t - sim0_) / wall : 0.0;
+  const double eta = sim_rate > 0 ? (end_time_ - t) / sim_rate : NAN;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "\r  t = %.4f / %.4f s   %.0f steps/s   ETA %s   %s\033[K", t, end_time_, rate,
+                formatDuration(eta).c_str(), caption.c_str());
+  out_ << buf << std::flush;
+  drawn_ = true;
+}
+
+void Progress::finish() {
+  if (drawn_) out_ << "\n" << std::flush;
+  drawn_ = false;
+}
+
+}  // namespace qs::app

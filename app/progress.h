@@ -1,0 +1,32 @@
+// The progress line of long runs on stderr: simulated time / end time, steps/s, ETA. Redrawn in
+// place (carriage return) at most a few times a second.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+namespace qs::app {
+
+class Progress {
+ public:
+  Progress(std::ostream& out, double end_time, double min_interval_s = 0.5);
+  // Reports the simulated time t (s) after `steps` steps of this run; `caption` names the phase.
+  void update(double t, std::int64_t steps, const std::string& caption, bool force = false);
+  void finish();
+
+ private:
+  std::ostream& out_;
+  double end_time_;
+  double min_interval_;
+  std::chrono::steady_clock::time_point t0_, last_;
+  std::int64_t steps0_ = -1;
+  double sim0_ = 0.0;
+  bool drawn_ = false;
+};
+
+// "1 h 02 min", "3 min 05 s", "12 s".
+std::string formatDuration(double seconds);
+
+}  // namespace qs::app

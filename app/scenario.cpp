@@ -1,0 +1,436 @@
+// Scenario files: the key table, the TOML reader, `--set` overrides and the resolved writer.
+// One table (kKeys) lists every key with its type, range and field; parsing, overriding and
+// writing all walk it, so a key cannot be documented but unread, or read but not written back.
+#include "app/scenario.h"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include "app/error.h"
+
+#ifndef QS_ASSETS_DIR
+#define QS_ASSETS_DIR "assets"
+#endif
+
+namespace qs::app {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+enum class Kind { kString, kDouble, kInt, kInt64, kBool, kInt3, kDouble3, kCell, kCells, kProcedure };
+
+struct Key {
+  const char* name;   // "section.key"
+  Kind kind;
+  double lo, hi;      // inclusive range for numbers (per component for arrays)
+  bool lo_open;       // true: value must be > lo
+  std::function<void*(Scenario&)> field;
+};
+
+#define QS_FIELD(f) [](Scenario& s) -> void* { return &s.f; }
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> k = {
+      {"scenario.name", Kind::kString, 0, 0, false, QS_FIELD(name)},
+      {"scenario.description", Kind::kString, 0, 0, false, QS_FIELD(description)},
+      {"scenario.procedure", Kind::kProcedure, 0, 0, false, QS_FIELD(procedure)},
+
+      {"specimen.lattice", Kind::kInt3, 1, 200, false, QS_FIELD(lattice)},
+      {"specimen.spacing", Kind::kDouble, 0, 1, true, QS_FIELD(spacing)},
+      {"specimen.radius_mean", Kind::kDouble, 0, 1, true, QS_FIELD(radius_mean)},
+      {"specimen.radius_sd", Kind::kDouble, 0, 1, false, QS_FIELD(radius_sd)},
+      {"specimen.radius_min", Kind::kDouble, 0, 1, false, QS_FIELD(radius_min)},
+      {"specimen.radius_max", Kind::kDouble, 0, 1, true, QS_FIELD(radius_max)},
+      {"specimen.grain_density", Kind::kDouble, 0, 1e5, true, QS_FIELD(grain_density)},
+      {"specimen.seed", Kind::kInt64, 0, 9.0e18, false, QS_FIELD(seed)},
+      {"specimen.cache_dir", Kind::kString, 0, 0, false, QS_FIELD(cache_dir)},
+
+      {"contact.youngs_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(youngs_modulus)},
+      {"contact.poisson_ratio", Kind::kDouble, 0, 0.49, false, QS_FIELD(poisson_ratio)},
+      {"contact.damping", Kind::kDouble, 0, 0.99, false, QS_FIELD(damping)},
+      {"contact.friction", Kind::kDouble, 0, 10, false, QS_FIELD(friction)},
+      {"contact.wall_friction", Kind::kDouble, 0, 10, false, QS_FIELD(wall_friction)},
+
+      {"time.dt", Kind::kDouble, 0, 1, true, QS_FIELD(dt)},
+      {"time.end_time", Kind::kDouble, 0, 1e6, true, QS_FIELD(end_time)},
+      {"time.output_interval", Kind::kDouble, 0, 1e6, true, QS_FIELD(output_interval)},
+      {"time.checkpoint_steps", Kind::kInt64, 1, 1e15, false, QS_FIELD(checkpoint_steps)},
+      {"time.vtk_interval", Kind::kDouble, 0, 1e6, true, QS_FIELD(vtk_interval)},
+      {"time.threads", Kind::kInt, 0, 1024, false, QS_FIELD(threads)},
+
+      {"water.cells", Kind::kInt3, 1, 200, false, QS_FIELD(cells)},
+      {"water.bulk_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(bulk_modulus)},
+      {"water.density", Kind::kDouble, 0, 1e5, true, QS_FIELD(water_density)},
+      {"water.permeability", Kind::kDouble3, 0, 1e3, false, QS_FIELD(permeability)},
+      {"water.kozeny_carman", Kind::kBool, 0, 0, false, QS_FIELD(kozeny_carman)},
+      {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
+
+      {"packing.friction", Kind::kDouble, 0, 10, false, QS_FIELD(packing_friction)},
+      {"packing.bulk_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(packing_bulk_modulus)},
+      {"packing.permeability", Kind::kDouble, 0, 1e3, false, QS_FIELD(packing_permeability)},
+      {"packing.ke_threshold", Kind::kDouble, 0, 1e6, false, QS_FIELD(packing_ke_threshold)},
+      {"packing.u_threshold", Kind::kDouble, 0, 1e9, false, QS_FIELD(packing_u_threshold)},
+      {"packing.min_time", Kind::kDouble, 0, 1e6, false, QS_FIELD(packing_min_time)},
+      {"packing.max_time", Kind::kDouble, 0, 1e6, true, QS_FIELD(packing_max_time)},
+
+      {"cyclic.confining_pressure", Kind::kDouble, 0, 1e9, false, QS_FIELD(confining_pressure)},
+      {"cyclic.vertical_stress", Kind::kDouble, 0, 1e9, false, QS_FIELD(vertical_stress)},
+      {"cyclic.amplitude", Kind::kDouble, 0, 1, false, QS_FIELD(amplitude)},
+      {"cyclic.period", Kind::kDouble, 0, 1e6, true, QS_FIELD(period)},
+      {"cyclic.cycles", Kind::kInt, 0, 1e6, false, QS_FIELD(cycles)},
+      {"cyclic.side_thickness", Kind::kDouble, 0, 1, false, QS_FIELD(side_thickness)},
+      {"cyclic.plate_thickness", Kind::kDouble, 0, 1, true, QS_FIELD(plate_thickness)},
+      {"cyclic.consolidation_time", Kind::kDouble, 0, 1e6, false, QS_FIELD(consolidation_time)},
+      {"cyclic.liquefied_r_u", Kind::kDouble, 0, 10, true, QS_FIELD(liquefied_r_u)},
+
+      {"boiling.injection_cell", Kind::kCell, 1, 200, false, QS_FIELD(injection)},
+      {"boiling.injection_rate", Kind::kDouble, 0, 1e3, false, QS_FIELD(injection_rate)},
+      {"boiling.injection_start", Kind::kDouble, 0, 1e6, false, QS_FIELD(injection_start)},
+      {"boiling.injection_end", Kind::kDouble, 0, 1e6, false, QS_FIELD(injection_end)},
+      {"boiling.kz_factor", Kind::kDouble, 0, 1e6, true, QS_FIELD(kz_factor)},
+      {"boiling.strip", Kind::kCells, 1, 200, false, QS_FIELD(strip)},
+
+      {"output.probes", Kind::kCells, 1, 200, false, QS_FIELD(probes)},
+  };
+  return k;
+}
+#undef QS_FIELD
+
+const Key* findKey(const std::string& name) {
+  for (const Key& k : keys()) {
+    if (name == k.name) return &k;
+  }
+  return nullptr;
+}
+
+const char* procedureName(Procedure p) {
+  switch (p) {
+    case Procedure::kPacking: return "packing";
+    case Procedure::kCyclicTorsion: return "cyclic-torsion";
+    case Procedure::kSandBoiling: return "sand-boiling";
+  }
+  return "packing";
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a TOML float
+  return s;
+}
+
+std::string nodeText(const toml::node& n) {
+  std::ostringstream o;
+  if (auto s = n.as_string()) {
+    o << '"' << s->get() << '"';
+  } else {
+    n.visit([&o](auto&& v) { o << v; });
+  }
+  return o.str();
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& key, const toml::node& n,
+                       const std::string& expected) {
+  throw InputError(source + ": key '" + key + "' = " + nodeText(n) + ": expected " + expected);
+}
+
+std::string rangeText(const Key& k) {
+  std::string lo = k.lo_open ? "> " + fmt(k.lo) : ">= " + fmt(k.lo);
+  return lo + " and <= " + fmt(k.hi);
+}
+
+double number(const toml::node& n, const Key& k, const std::string& src, bool integer) {
+  double v;
+  if (auto i = n.as_integer()) {
+    v = static_cast<double>(i->get());
+  } else if (auto f = n.as_floating_point(); f && !integer) {
+    v = f->get();
+  } else {
+    fail(src, k.name, n, integer ? "an integer" : "a number");
+  }
+  const bool ok = std::isfinite(v) && (k.lo_open ? v > k.lo : v >= k.lo) && v <= k.hi;
+  if (!ok) fail(src, k.name, n, std::string(integer ? "an integer " : "a number ") + rangeText(k));
+  return v;
+}
+
+Cell cellOf(const toml::node& n, const Key& k, const std::string& src) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3) fail(src, k.name, n, "a cell [j, k, l] of three integers (1-based)");
+  int c[3];
+  for (int i = 0; i < 3; ++i) c[i] = static_cast<int>(number(*a->get(i), k, src, true));
+  return Cell{c[0], c[1], c[2]};
+}
+
+void assign(Scenario& s, const Key& k, const toml::node& n, const std::string& src) {
+  void* f = k.field(s);
+  switch (k.kind) {
+    case Kind::kString: {
+      auto v = n.as_string();
+      if (!v) fail(src, k.name, n, "a string");
+      *static_cast<std::string*>(f) = v->get();
+      break;
+    }
+    case Kind::kProcedure: {
+      auto v = n.as_string();
+      const std::string p = v ? v->get() : "";
+      if (p == "packing") *static_cast<Procedure*>(f) = Procedure::kPacking;
+      else if (p == "cyclic-torsion") *static_cast<Procedure*>(f) = Procedure::kCyclicTorsion;
+      else if (p == "sand-boiling") *static_cast<Procedure*>(f) = Procedure::kSandBoiling;
+      else fail(src, k.name, n, "one of \"packing\", \"cyclic-torsion\", \"sand-boiling\"");
+      break;
+    }
+    case Kind::kBool: {
+      auto v = n.as_boolean();
+      if (!v) fail(src, k.name, n, "true or false");
+      *static_cast<bool*>(f) = v->get();
+      break;
+    }
+    case Kind::kDouble: *static_cast<double*>(f) = number(n, k, src, false); break;
+    case Kind::kInt: *static_cast<int*>(f) = static_cast<int>(number(n, k, src, true)); break;
+    case Kind::kInt64: {
+      auto v = n.as_integer();
+      if (!v || v->get() < static_cast<std::int64_t>(k.lo)) {
+        fail(src, k.name, n, "an integer " + rangeText(k));
+      }
+      if (k.field(s) == &s.seed) {
+        s.seed = static_cast<std::uint64_t>(v->get());
+      } else {
+        *static_cast<std::int64_t*>(f) = v->get();
+      }
+      break;
+    }
+    case Kind::kInt3:
+    case Kind::kDouble3: {
+      const toml::array* a = n.as_array();
+      const bool integer = k.kind == Kind::kInt3;
+      if (!a || a->size() != 3) {
+        fail(src, k.name, n, integer ? "three integers [x, y, z]" : "three numbers [x, y, z]");
+      }
+      for (int i = 0; i < 3; ++i) {
+        const double v = number(*a->get(i), k, src, integer);
+        if (integer) (*static_cast<std::array<int, 3>*>(f))[i] = static_cast<int>(v);
+        else (*static_cast<std::array<double, 3>*>(f))[i] = v;
+      }
+      break;
+    }
+    case Kind::kCell: *static_cast<Cell*>(f) = cellOf(n, k, src); break;
+    case Kind::kCells: {
+      const toml::array* a = n.as_array();
+      if (!a) fail(src, k.name, n, "a list of cells [[j, k, l], ...]");
+      std::vector<Cell> cells;
+      for (const toml::node& c : *a) cells.push_back(cellOf(c, k, src));
+      *static_cast<std::vector<Cell>*>(f) = cells;
+      break;
+    }
+  }
+}
+
+std::string valueText(Scenario& s, const Key& k) {
+  void* f = k.field(s);
+  auto cell = [](const Cell& c) {
+    return "[" + std::to_string(c.j) + ", " + std::to_string(c.k) + ", " + std::to_string(c.l) + "]";
+  };
+  switch (k.kind) {
+    case Kind::kString: {
+      std::ostringstream o;
+      o << toml::value<std::string>(*static_cast<std::string*>(f));
+      return o.str();
+    }
+    case Kind::kProcedure:
+      return std::string("\"") + procedureName(*static_cast<Procedure*>(f)) + "\"";
+    case Kind::kBool: return *static_cast<bool*>(f) ? "true" : "false";
+    case Kind::kDouble: return fmt(*static_cast<double*>(f));
+    case Kind::kInt: return std::to_string(*static_cast<int*>(f));
+    case Kind::kInt64:
+      if (f == &s.seed) return std::to_string(s.seed);
+      return std::to_string(*static_cast<std::int64_t*>(f));
+    case Kind::kInt3: {
+      const auto& a = *static_cast<std::array<int, 3>*>(f);
+      return "[" + std::to_string(a[0]) + ", " + std::to_string(a[1]) + ", " + std::to_string(a[2]) + "]";
+    }
+    case Kind::kDouble3: {
+      const auto& a = *static_cast<std::array<double, 3>*>(f);
+      return "[" + fmt(a[0]) + ", " + fmt(a[1]) + ", " + fmt(a[2]) + "]";
+    }
+    case Kind::kCell: return cell(*static_cast<Cell*>(f));
+    case Kind::kCells: {
+      std::string o = "[";
+      const auto& v = *static_cast<std::vector<Cell>*>(f);
+      for (std::size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + cell(v[i]);
+      return o + "]";
+    }
+  }
+  return "";
+}
+
+void applyTable(Scenario& s, const toml::table& root, const std::string& src) {
+  for (const auto& [section, node] : root) {
+    const toml::table* t = node.as_table();
+    if (!t) {
+      throw InputError(src + ": key '" + std::string(section.str()) + "' = " + nodeText(node) +
+                       ": expected a section [" + std::string(section.str()) + "]");
+    }
+    for (const auto& [key, value] : *t) {
+      const std::string name = std::string(section.str()) + "." + std::string(key.str());
+      const Key* k = findKey(name);
+      if (!k) {
+        throw InputError(src + ": unknown key '" + name + "' = " + nodeText(value) +
+                         ": expected one of the keys in docs/scenario.md");
+      }
+      assign(s, *k, value, src);
+    }
+  }
+}
+
+toml::table parseText(const std::string& text, const std::string& src) {
+  try {
+    return toml::parse(std::string_view(text), std::string_view(src));
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << src << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    throw InputError(o.str());
+  }
+}
+
+void applySet(Scenario& s, const std::string& set) {
+  const std::string src = "--set " + set;
+  const auto eq = set.find('=');
+  if (eq == std::string::npos) throw InputError(src + ": expected key=value");
+  const std::string key = set.substr(0, eq);
+  const std::string value = set.substr(eq + 1);
+  const auto dot = key.find('.');
+  if (dot == std::string::npos || !findKey(key)) {
+    throw InputError(src + ": unknown key '" + key + "' = " + value +
+                     ": expected one of the keys in docs/scenario.md");
+  }
+  const std::string head = "[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + " = ";
+  toml::table t;
+  try {
+    t = toml::parse(std::string_view(head + value + "\n"), std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    // A bare word is taken as a string (e.g. --set scenario.procedure=packing).
+    std::ostringstream q;
+    q << toml::value<std::string>(value);
+    t = parseText(head + q.str() + "\n", src);
+  }
+  applyTable(s, t, src);
+}
+
+void validate(const Scenario& s, const std::string& src) {
+  auto bad = [&](const std::string& key, const std::string& value, const std::string& what) {
+    throw InputError(src + ": key '" + key + "' = " + value + ": expected " + what);
+  };
+  if (s.radius_min >= s.radius_max) {
+    bad("specimen.radius_min", fmt(s.radius_min), "less than specimen.radius_max = " + fmt(s.radius_max));
+  }
+  if (s.radius_mean <= s.radius_min || s.radius_mean >= s.radius_max) {
+    bad("specimen.radius_mean", fmt(s.radius_mean), "between radius_min and radius_max");
+  }
+  if (s.spacing < 2.0 * s.radius_max) {
+    bad("specimen.spacing", fmt(s.spacing),
+        "at least 2 * specimen.radius_max = " + fmt(2.0 * s.radius_max) + " (placed elements must not overlap)");
+  }
+  auto checkCell = [&](const std::string& key, const Cell& c) {
+    if (c.j > s.cells[0] || c.k > s.cells[1] || c.l > s.cells[2]) {
+      bad(key, "[" + std::to_string(c.j) + ", " + std::to_string(c.k) + ", " + std::to_string(c.l) + "]",
+          "a cell inside water.cells = [" + std::to_string(s.cells[0]) + ", " +
+              std::to_string(s.cells[1]) + ", " + std::to_string(s.cells[2]) + "]");
+    }
+  };
+  for (const Cell& c : s.probes) checkCell("output.probes", c);
+  for (const Cell& c : s.strip) checkCell("boiling.strip", c);
+  checkCell("boiling.injection_cell", s.injection);
+  if (s.injection_end < s.injection_start) {
+    bad("boiling.injection_end", fmt(s.injection_end), "not before boiling.injection_start");
+  }
+  if (s.packing_min_time > s.packing_max_time) {
+    bad("packing.min_time", fmt(s.packing_min_time), "not after packing.max_time");
+  }
+}
+
+std::string assetsDir() {
+  if (const char* env = std::getenv("QS_ASSETS_DIR")) return env;
+  return QS_ASSETS_DIR;
+}
+
+}  // namespace
+
+std::vector<std::string> builtinScenarios() {
+  return {"packing", "cyclic-torsion", "sand-boiling", "demo"};
+}
+
+std::string builtinScenarioPath(const std::string& name) {
+  for (const std::string& b : builtinScenarios()) {
+    if (b == name) return assetsDir() + "/scenarios/" + name + ".toml";
+  }
+  return "";
+}
+
+std::string builtinDescription(const std::string& name) {
+  const std::string path = builtinScenarioPath(name);
+  if (path.empty()) return "";
+  try {
+    return readScenario(path, {}).description;
+  } catch (const InputError& e) {
+    return std::string("(unreadable: ") + e.what() + ")";
+  }
+}
+
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& sets) {
+  Scenario s;
+  applyTable(s, parseText(text, source), source);
+  for (const std::string& set : sets) applySet(s, set);
+  validate(s, source);
+  s.source = source;
+  return s;
+}
+
+Scenario readScenario(const std::string& name_or_path, const std::vector<std::string>& sets) {
+  std::string path = builtinScenarioPath(name_or_path);
+  if (path.empty()) path = name_or_path;
+  std::ifstream in(path);
+  if (!in) {
+    throw InputError(path + ": scenario file not found: expected a built-in name (packing, "
+                            "cyclic-torsion, sand-boiling, demo) or a readable .toml file");
+  }
+  std::stringstream buf;
+  buf << in.rdbuf();
+  Scenario s = parseScenario(buf.str(), path, sets);
+  if (s.name == Scenario{}.name) s.name = std::filesystem::path(path).stem().string();
+  return s;
+}
+
+std::string resolvedToml(const Scenario& s_in) {
+  Scenario s = s_in;
+  std::string out = "# Resolved scenario: every key with the value this run used (docs/scenario.md).\n";
+  std::string section;
+  for (const Key& k : keys()) {
+    const std::string name = k.name;
+    const auto dot = name.find('.');
+    const std::string sec = name.substr(0, dot);
+    if (sec != section) {
+      out += (section.empty() ? "" : "\n") + std::string("[") + sec + "]\n";
+      section = sec;
+    }
+    out += name.substr(dot + 1) + " = " + valueText(s, k) + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> scenarioKeys() {
+  std::vector<std::string> v;
+  for (const Key& k : keys()) v.push_back(k.name);
+  return v;
+}
+
+}  // namespace qs::app

@@ -1,0 +1,606 @@
+// The procedures over time: which phase runs, what the model holds in each phase, when a phase
+// ends, and the history rows. core/ does the physics of a step; this file decides, between steps,
+// what the boundaries do (seed: preparation of the specimen, numerical simulation, sand boiling).
+#include "app/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "app/checkpoint.h"
+#include "app/error.h"
+#include "core/contact_law.h"
+#include "core/measure.h"
+#include "core/particles.h"
+#include "core/procedure.h"
+#include "core/step.h"
+#include "core/stress.h"
+
+namespace qs::app {
+
+namespace {
+
+using core::Vec3;
+
+// Geometry of the packing region (fixed by the scenario).
+struct Box {
+  double lx, ly, lattice_top;
+};
+Box boxOf(const Scenario& s) {
+  return {2.0 * s.lattice[0] * s.spacing, 2.0 * s.lattice[1] * s.spacing,
+          2.0 * s.lattice[2] * s.spacing};
+}
+
+std::int64_t stepsOf(double t, double dt) { return static_cast<std::int64_t>(std::llround(t / dt)); }
+
+std::int64_t outputSteps(const Scenario& s) { return std::max<std::int64_t>(1, stepsOf(s.output_interval, s.dt)); }
+
+LiveParameters liveFromScenario(const Scenario& s) {
+  LiveParameters p;
+  p.amplitude = s.amplitude;
+  p.period = s.period;
+  p.confining_pressure = s.confining_pressure;
+  p.vertical_stress = s.vertical_stress;
+  p.permeability = Vec3(s.permeability[0], s.permeability[1], s.permeability[2]);
+  if (s.procedure == Procedure::kSandBoiling) p.permeability.z() *= s.kz_factor;
+  p.bulk_modulus = s.bulk_modulus;
+  p.friction = s.friction;
+  p.injection_on = true;
+  p.injection_cell[0] = s.injection.j;
+  p.injection_cell[1] = s.injection.k;
+  p.injection_cell[2] = s.injection.l;
+  return p;
+}
+
+bool sameLive(const LiveParameters& a, const LiveParameters& b) {
+  return a.amplitude == b.amplitude && a.period == b.period &&
+         a.confining_pressure == b.confining_pressure && a.vertical_stress == b.vertical_stress &&
+         a.permeability == b.permeability && a.bulk_modulus == b.bulk_modulus &&
+         a.friction == b.friction && a.injection_on == b.injection_on &&
+         std::equal(a.injection_cell, a.injection_cell + 3, b.injection_cell);
+}
+
+std::string describeEdit(const LiveParameters& a, const LiveParameters& b) {
+  std::ostringstream o;
+  auto num = [&](const char* name, double x, double y) {
+    if (x != y) o << name << " " << x << " -> " << y << "; ";
+  };
+  num("amplitude", a.amplitude, b.amplitude);
+  num("period", a.period, b.period);
+  num("P_c", a.confining_pressure, b.confining_pressure);
+  num("sigma_v", a.vertical_stress, b.vertical_stress);
+  num("K_x", a.permeability.x(), b.permeability.x());
+  num("K_y", a.permeability.y(), b.permeability.y());
+  num("K_z", a.permeability.z(), b.permeability.z());
+  num("E_w", a.bulk_modulus, b.bulk_modulus);
+  num("friction", a.friction, b.friction);
+  if (a.injection_on != b.injection_on) o << "injection " << (b.injection_on ? "on" : "off") << "; ";
+  if (!std::equal(a.injection_cell, a.injection_cell + 3, b.injection_cell)) {
+    o << "injection cell (" << b.injection_cell[0] << "," << b.injection_cell[1] << ","
+      << b.injection_cell[2] << "); ";
+  }
+  return o.str();
+}
+
+// The test grid: cells over [0,Lx] x [0,Ly] x [0, top + margin].
+core::CellGrid testGrid(const Scenario& s, double top) {
+  const Box b = boxOf(s);
+  core::CellGrid g;
+  g.origin = Vec3::Zero();
+  g.n = core::Vec3i(s.cells[0], s.cells[1], s.cells[2]);
+  g.width = Vec3(b.lx / s.cells[0], b.ly / s.cells[1], (top + 0.5 * s.radius_mean) / s.cells[2]);
+  g.periodic = {true, false, false};
+  return g;
+}
+
+// The packing grid: the same x and y cells, z cells of the x width up to the lattice top.
+core::CellGrid packingGrid(const Scenario& s) {
+  const Box b = boxOf(s);
+  core::CellGrid g;
+  g.origin = Vec3::Zero();
+  const double w = b.lx / s.cells[0];
+  const int nz = std::max(1, static_cast<int>(std::ceil(b.lattice_top / w)));
+  g.n = core::Vec3i(s.cells[0], s.cells[1], nz);
+  g.width = Vec3(w, b.ly / s.cells[1], w);
+  g.periodic = {true, false, false};
+  return g;
+}
+
+bool testPhase(Phase p) { return p != Phase::kPacking; }
+
+// Fraction (0..1) of the test loads applied: ramped over the first half of consolidation so
+// the specimen is not hit by a step load.
+double loadRamp(const Simulation& sim) {
+  if (sim.control.phase != Phase::kConsolidating) return 1.0;
+  const double t_ramp = 0.5 * sim.scenario.consolidation_time;
+  if (t_ramp <= 0.0) return 1.0;
+  return std::min(1.0, sim.state.time / t_ramp);
+}
+
+void setTimeDependentLoads(Simulation& sim) {
+  core::BoundaryModel& b = sim.model.boundary;
+  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) return;
+  const double ramp = loadRamp(sim);
+  b.confining_pressure = ramp * sim.live.confining_pressure;
+  const double g = sim.model.gravity.norm();
+  const double a = b.plate_area;
+  const double f = core::plateWeightFactor(sim.state, ramp * sim.live.vertical_stress, a, g,
+                                           sim.model.fluid.density);
+  b.weight_factor[static_cast<int>(core::ElementType::kLoadingPlate)] = f;
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+void checkDivergence(const Simulation& sim) {
+  const core::State& st = sim.state;
+  const core::Domain& d = sim.model.domain;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    if (!finite(st.x[i]) || !finite(st.v[i]) || !finite(st.w[i])) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "element %zu has a non-finite position or velocity at t = %.6g s (step %lld)",
+                    i, st.time, static_cast<long long>(st.step));
+      throw DivergedError(buf);
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (d.periodic[a]) continue;
+      if (st.x[i][a] < d.lo[a] || st.x[i][a] > d.hi[a]) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "element %zu escaped the region along %c (%.6g m outside [%.6g, %.6g]) at t = %.6g s (step %lld)",
+                      i, "xyz"[a], st.x[i][a], d.lo[a], d.hi[a], st.time, static_cast<long long>(st.step));
+        throw DivergedError(buf);
+      }
+    }
+  }
+  for (double u : st.fluid.pressure) {
+    if (!std::isfinite(u)) {
+      throw DivergedError("a cell's excess pore pressure is not finite at t = " + std::to_string(st.time) + " s");
+    }
+  }
+}
+
+// Cells that hold the specimen: solid fraction above 20 %.
+bool specimenCell(const core::FluidModel& fm, const core::FluidState& fs, int c) {
+  return core::cellPorosity(fm, fs, c) < 0.8;
+}
+
+void beginTest(Simulation& sim);
+
+void beginLoading(Simulation& sim) {
+  sim.control.phase = Phase::kLoading;
+  sim.control.phase_start_step = sim.state.step;
+  configureModel(sim);
+  const HistoryRow r = latestHistory(sim);
+  sim.control.sigma_v0 = r.sigma_v_eff;
+  sim.control.void_ratio0 = r.void_ratio;
+  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: undrained cyclic loading begins (sigma'_v0 = " +
+                    std::to_string(r.sigma_v_eff) + " Pa)");
+}
+
+void finishPacking(Simulation& sim) {
+  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: packing finished (" +
+                    std::to_string(sim.state.size()) + " elements, top at " +
+                    std::to_string(core::specimenTop(sim.state)) + " m)");
+  if (sim.scenario.procedure == Procedure::kPacking) {
+    sim.control.phase = Phase::kDone;
+    return;
+  }
+  sim.packed = sim.state;
+  sim.packed_pending = true;
+  sim.packing_history = sim.history;
+  beginTest(sim);
+}
+
+void beginTest(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  core::State& st = sim.state;
+  const Box b = boxOf(s);
+  Controller& c = sim.control;
+  c.specimen_top = core::specimenTop(st);
+  c.plate_level = c.specimen_top - s.plate_thickness;
+  // The test's clock starts at zero from the packed specimen.
+  st.time = 0.0;
+  st.step = 0;
+  st.fluid = core::FluidState{};
+  c.phase_start_step = 0;
+  if (s.procedure == Procedure::kCyclicTorsion) {
+    core::TypeRule rule;
+    rule.base_z = 0.0;
+    rule.base_tolerance = 0.05 * s.radius_mean;
+    rule.plate_level = c.plate_level;
+    rule.y_low = 0.0;
+    rule.y_high = b.ly;
+    rule.y_c = s.side_thickness;
+    core::assignElementTypes(st, rule);
+    c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
+    c.stress_lo = Vec3(0.0, 0.0, 0.0);
+    c.stress_hi = Vec3(b.lx, b.ly, c.plate_level);
+  } else {
+    std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
+    c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
+    c.stress_lo = Vec3::Zero();
+    c.stress_hi = Vec3(b.lx, b.ly, c.specimen_top);
+  }
+  sim.history.rows.clear();
+  sim.ws = core::Workspace{};
+  configureModel(sim);
+  if (s.procedure == Procedure::kSandBoiling) {
+    // The strip: elements whose centres lie in the strip's cells.
+    const core::CellGrid& g = sim.model.fluid.grid;
+    c.strip.clear();
+    c.strip_travel0.clear();
+    c.strip_x0.clear();
+    for (std::uint32_t i = 0; i < st.size(); ++i) {
+      const core::Vec3i ci = g.cellOf(st.x[i]);
+      for (const Cell& sc : s.strip) {
+        if (ci[0] == sc.j - 1 && ci[1] == sc.k - 1 && ci[2] == sc.l - 1) {
+          c.strip.push_back(i);
+          c.strip_travel0.push_back(st.travel[i]);
+          c.strip_x0.push_back(st.x[i]);
+          break;
+        }
+      }
+    }
+  }
+  setTimeDependentLoads(sim);
+  core::evaluateForces(sim.model, st, sim.ws);
+  sim.log.push_back(std::string("test begins from the packed specimen: ") + phaseCaption(sim));
+  if (c.phase == Phase::kLoading) beginLoading(sim);
+  sim.history.rows.push_back(latestHistory(sim));
+}
+
+void controlBeforeStep(Simulation& sim) {
+  Controller& c = sim.control;
+  core::BoundaryModel& b = sim.model.boundary;
+  setTimeDependentLoads(sim);
+  if (c.phase == Phase::kLoading && sim.scenario.procedure == Procedure::kCyclicTorsion) {
+    // Sinusoidal shear displacement A sin(phi): velocity at mid-step, phase accumulated so that
+    // a live change of period or amplitude continues smoothly.
+    const double dt = sim.model.dt;
+    const double omega = 2.0 * std::numbers::pi / sim.live.period;
+    const double phi_mid = c.shear_phase + 0.5 * omega * dt;
+    b.plate_velocity_x = sim.live.amplitude * omega * std::cos(phi_mid);
+    c.shear_phase += omega * dt;
+    c.shear_displacement += b.plate_velocity_x * dt;
+  } else {
+    b.plate_velocity_x = 0.0;
+  }
+}
+
+void controlAfterStep(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  Controller& c = sim.control;
+  const core::State& st = sim.state;
+  const bool output = st.step % outputSteps(s) == 0;
+  if (output) {
+    checkDivergence(sim);
+    HistoryRow row = latestHistory(sim);
+    sim.history.rows.push_back(row);
+    if (c.phase == Phase::kPacking) {
+      const double ke_per = st.size() ? row.kinetic_energy / st.size() : 0.0;
+      double u_max = 0.0;
+      for (double u : st.fluid.pressure) u_max = std::max(u_max, std::abs(u));
+      const bool settled = ke_per < s.packing_ke_threshold && u_max < s.packing_u_threshold &&
+                           st.time >= s.packing_min_time;
+      if (settled || st.time >= s.packing_max_time - 0.5 * s.dt) {
+        if (!settled) {
+          sim.log.push_back("packing reached packing.max_time before the thresholds (KE per element " +
+                            std::to_string(ke_per) + " J, max |u| " + std::to_string(u_max) + " Pa)");
+        }
+        finishPacking(sim);
+        return;
+      }
+    }
+    if (c.phase == Phase::kLoading && !c.liquefied && row.r_u >= s.liquefied_r_u) {
+      c.liquefied = true;
+      sim.log.push_back("t = " + std::to_string(st.time) + " s: liquefied (r_u = " + std::to_string(row.r_u) + ")");
+    }
+  }
+  if (!testPhase(c.phase)) return;
+  // Phase ends on step counts (exact, the same for every path through the run).
+  if (c.phase == Phase::kConsolidating) {
+    const double t_end = s.procedure == Procedure::kCyclicTorsion ? s.consolidation_time : s.injection_start;
+    if (st.step >= stepsOf(t_end, s.dt)) {
+      if (s.procedure == Procedure::kCyclicTorsion) {
+        beginLoading(sim);
+      } else {
+        c.phase = Phase::kInjecting;
+        c.phase_start_step = st.step;
+        configureModel(sim);
+        sim.log.push_back("t = " + std::to_string(st.time) + " s: injection begins");
+      }
+    }
+  }
+  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase == Phase::kLoading &&
+                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
+  if ((cycles_done || st.step >= stepsOf(s.end_time, s.dt)) && output) {
+    c.phase = Phase::kDone;
+    sim.log.push_back("t = " + std::to_string(st.time) + " s: done");
+  }
+}
+
+}  // namespace
+
+std::string specimenCacheFile(const Scenario& scenario) {
+  // Hash the resolved keys that shape the packed specimen.
+  const std::string all = resolvedToml(scenario);
+  std::string key;
+  std::istringstream in(all);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '[') {
+      section = line;
+      continue;
+    }
+    const bool keep = section == "[specimen]" || section == "[contact]" || section == "[packing]" ||
+                      line.rfind("dt =", 0) == 0 ||
+                      (section == "[water]" && (line.rfind("cells =", 0) == 0 || line.rfind("density =", 0) == 0));
+    const bool test_only = line.rfind("cache_dir =", 0) == 0 ||
+                           (section == "[contact]" && line.rfind("friction =", 0) == 0);
+    if (keep && !test_only) key += section + line + "\n";
+  }
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char ch : key) {
+    h ^= ch;
+    h *= 1099511628211ULL;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "packed-%016llx.qs", static_cast<unsigned long long>(h));
+  return scenario.cache_dir + "/" + buf;
+}
+
+void configureModel(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  const Box b = boxOf(s);
+  const Controller& c = sim.control;
+  core::Model& m = sim.model;
+  const core::Model old = m;
+  m = core::Model{};
+  m.n_threads = s.threads;
+  m.dt = s.dt;
+  m.gravity = Vec3(0.0, 0.0, -9.81);
+  m.skin = 0.2 * s.radius_mean;
+  // Region: periodic x; y and z bounded with room for the sides to move and elements to rise.
+  m.domain.lo = Vec3(0.0, -2.0 * s.spacing, 0.0 - s.spacing);
+  m.domain.hi = Vec3(b.lx, b.ly + 2.0 * s.spacing, b.lattice_top + 4.0 * s.spacing);
+  m.domain.periodic = {true, false, false};
+
+  core::ContactLaw& law = m.contact;
+  law.stiffness = core::StiffnessRule::kWave;
+  law.damping = core::DampingRule::kCriticalFraction;
+  law.youngs_modulus = s.youngs_modulus;
+  law.poisson_ratio = s.poisson_ratio;
+  law.grain_density = s.grain_density;
+  law.damping_normal = s.damping;
+  law.damping_tangential = s.damping;
+  law.friction = c.phase == Phase::kPacking ? s.packing_friction : sim.live.friction;
+  law.wall_friction = s.wall_friction;
+
+  // Walls: the base, and the two y walls (rigid while packing and in sand boiling, replaced by
+  // the prescribed-force sides in cyclic torsion).
+  core::Wall base, y_lo, y_hi;
+  base.point = Vec3::Zero();
+  base.normal = Vec3::UnitZ();
+  y_lo.point = Vec3::Zero();
+  y_lo.normal = Vec3::UnitY();
+  y_hi.point = Vec3(0.0, b.ly, 0.0);
+  y_hi.normal = -Vec3::UnitY();
+  const bool sides_prescribed = s.procedure == Procedure::kCyclicTorsion && testPhase(c.phase);
+  y_lo.active = y_hi.active = !sides_prescribed;
+  m.walls = {base, y_lo, y_hi};
+
+  // Water.
+  core::FluidModel& f = m.fluid;
+  f.enabled = true;
+  f.density = s.water_density;
+  f.kozeny_carman = s.kozeny_carman;
+  f.scheme = s.implicit ? core::FluidModel::Scheme::kImplicit : core::FluidModel::Scheme::kExplicit;
+  for (auto& face : f.faces) face = core::FaceBoundary{};
+  core::FaceBoundary drained;
+  drained.condition = core::FaceCondition::kDrained;
+  if (c.phase == Phase::kPacking) {
+    f.grid = packingGrid(s);
+    f.bulk_modulus = s.packing_bulk_modulus;
+    f.permeability = Vec3::Constant(s.packing_permeability);
+    f.faces[5] = drained;
+  } else {
+    f.grid = testGrid(s, c.specimen_top);
+    f.bulk_modulus = sim.live.bulk_modulus;
+    f.permeability = sim.live.permeability;
+    // Consolidation drains through the top; the undrained test closes every face; sand boiling
+    // drains through the top throughout.
+    if (s.procedure == Procedure::kSandBoiling || c.phase == Phase::kConsolidating) f.faces[5] = drained;
+    if (s.procedure == Procedure::kSandBoiling && c.phase == Phase::kInjecting && sim.live.injection_on) {
+      core::WaterSource src;
+      src.cell = core::Vec3i(sim.live.injection_cell[0] - 1, sim.live.injection_cell[1] - 1,
+                             sim.live.injection_cell[2] - 1);
+      src.rate = s.injection_rate;
+      src.t_start = s.injection_start;
+      src.t_end = s.injection_end;
+      f.sources = {src};
+    }
+  }
+
+  // Boundary conditions per element type.
+  core::BoundaryModel& bm = m.boundary;
+  if (sides_prescribed) {
+    bm.fixed[static_cast<int>(core::ElementType::kBasePlate)] = true;
+    bm.side_pressure = true;
+    bm.pass_pore_pressure = true;
+    bm.plate_uplift = true;
+    bm.plate_area = b.lx * b.ly;
+    bm.plate_projected_area = core::projectedArea(sim.state, core::ElementType::kLoadingPlate);
+    bm.plate_prescribed_x = c.phase == Phase::kLoading;
+    bm.confining_pressure = sim.live.confining_pressure;
+  }
+  // Keep the per-step control values (set again before every step anyway).
+  bm.plate_velocity_x = old.boundary.plate_velocity_x;
+
+  const double limit = core::stableTimeStep(m.contact, sim.state.radius, sim.state.mass);
+  if (s.dt > limit) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s: key 'time.dt' = %.6g: expected at most the stable limit %.6g s",
+                  s.source.c_str(), s.dt, limit);
+    throw InputError(buf);
+  }
+  // A change of the grid invalidates the pore-water scratch; any change the contact law's.
+  sim.ws.fluid = core::FluidWorkspace{};
+}
+
+Simulation makeSimulation(const Scenario& scenario) {
+  Simulation sim;
+  sim.scenario = scenario;
+  sim.live = liveFromScenario(scenario);
+  sim.applied = sim.live;
+  for (const Cell& p : scenario.probes) {
+    sim.history.probe_names.push_back(std::to_string(p.j) + "_" + std::to_string(p.k) + "_" + std::to_string(p.l));
+  }
+  const Box b = boxOf(scenario);
+  core::LatticeSpec lat;
+  lat.cells = scenario.lattice;
+  lat.spacing = scenario.spacing;
+  lat.lo = Vec3::Zero();
+  lat.radii.mean = scenario.radius_mean;
+  lat.radii.sd = scenario.radius_sd;
+  lat.radii.r_min = scenario.radius_min;
+  lat.radii.r_max = scenario.radius_max;
+  lat.grain_density = scenario.grain_density;
+  sim.state.rng.seed(scenario.seed);
+  try {
+    core::placeLattice(sim.state, lat, sim.state.rng);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scenario.source + ": [specimen]: " + e.what());
+  }
+  core::sortSpatially(sim.state, Vec3::Zero(), 2.0 * scenario.radius_mean);
+  core::prepareState(sim.state, 3);
+  (void)b;
+  sim.control.phase = Phase::kPacking;
+  configureModel(sim);
+  if (scenario.procedure != Procedure::kPacking) {
+    // The packed specimen, if an earlier run of the same packing keys cached it.
+    const std::string cache = specimenCacheFile(scenario);
+    if (std::filesystem::exists(cache)) {
+      sim.state = readSpecimen(cache);
+      sim.log.push_back("packed specimen from " + cache);
+      beginTest(sim);
+      return sim;
+    }
+  }
+  core::evaluateForces(sim.model, sim.state, sim.ws);
+  sim.history.rows.push_back(latestHistory(sim));
+  return sim;
+}
+
+void advanceSimulation(Simulation& sim, std::int64_t n) {
+  if (!sameLive(sim.live, sim.applied)) {
+    sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: " + describeEdit(sim.applied, sim.live));
+    sim.applied = sim.live;
+    configureModel(sim);
+  }
+  for (std::int64_t k = 0; k < n && sim.control.phase != Phase::kDone; ++k) {
+    controlBeforeStep(sim);
+    core::step(sim.model, sim.state, sim.ws);
+    controlAfterStep(sim);
+  }
+}
+
+bool simulationDone(const Simulation& sim) { return sim.control.phase == Phase::kDone; }
+
+HistoryRow latestHistory(const Simulation& sim) {
+  const core::State& st = sim.state;
+  const core::Model& m = sim.model;
+  const Controller& c = sim.control;
+  HistoryRow r;
+  r.time = st.time;
+  r.phase = static_cast<int>(c.phase);
+  r.shear_displacement = c.shear_displacement;
+  const Box b = boxOf(sim.scenario);
+  r.shear_stress_base = core::basePlateForce(m, st, sim.ws).x() / (b.lx * b.ly);
+  core::StressRegion region;
+  if (testPhase(c.phase)) {
+    region.lo = c.stress_lo;
+    region.hi = c.stress_hi;
+  } else {
+    region.lo = Vec3::Zero();
+    region.hi = Vec3(b.lx, b.ly, std::max(core::specimenTop(st), 1e-9));
+  }
+  const core::Mat3 sig = core::contactStress(m, st, sim.ws, region);
+  r.sigma_v_eff = core::verticalStress(sig);
+  r.p_eff = core::meanStress(sig);
+  r.q = sig(2, 2) - 0.5 * (sig(0, 0) + sig(1, 1));
+  const core::FluidModel& fm = m.fluid;
+  const core::FluidState& fs = st.fluid;
+  if (m.fluid.enabled && static_cast<int>(fs.pressure.size()) == fm.grid.count() &&
+      static_cast<int>(fs.pore_volume.size()) == fm.grid.count()) {
+    double u_sum = 0.0, pv = 0.0, solid = 0.0;
+    int n = 0;
+    const double vc = fm.grid.cellVolume();
+    for (int cell = 0; cell < fm.grid.count(); ++cell) {
+      if (!specimenCell(fm, fs, cell)) continue;
+      u_sum += fs.pressure[cell];
+      pv += fs.pore_volume[cell];
+      solid += vc - fs.pore_volume[cell];
+      ++n;
+    }
+    r.u_mean = n ? u_sum / n : 0.0;
+    r.void_ratio = solid > 0.0 ? pv / solid : 0.0;
+    r.water_volume = core::totalWaterVolume(fs);
+    for (const Cell& p : sim.scenario.probes) {
+      double u = 0.0, e = 0.0;
+      cellValues(sim, p.j, p.k, p.l, u, e);
+      r.probe_u.push_back(u);
+      r.probe_e.push_back(e);
+    }
+  } else {
+    r.probe_u.assign(sim.scenario.probes.size(), 0.0);
+    r.probe_e.assign(sim.scenario.probes.size(), 0.0);
+  }
+  r.r_u = c.sigma_v0 > 0.0 ? r.u_mean / c.sigma_v0 : 0.0;
+  r.kinetic_energy = core::kineticEnergy(st);
+  r.coordination = core::coordinationNumber(st, sim.ws);
+  if (!c.strip.empty()) {
+    double dz = 0.0;
+    for (std::size_t k = 0; k < c.strip.size(); ++k) dz += st.travel[c.strip[k]].z() - c.strip_travel0[k].z();
+    r.strip_dz_mean = dz / c.strip.size();
+  }
+  return r;
+}
+
+std::string phaseCaption(const Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  switch (sim.control.phase) {
+    case Phase::kPacking: return "packing: elements settle into water";
+    case Phase::kConsolidating:
+      return s.procedure == Procedure::kCyclicTorsion ? "consolidating under P_c and the vertical stress"
+                                                      : "resting before injection";
+    case Phase::kLoading:
+      return sim.control.liquefied ? "liquefied: effective stress lost, pore pressure carries the load"
+                                   : "loading: undrained cyclic shear, pore pressure rising";
+    case Phase::kInjecting: return "boiling: water injected, seepage lifts the grains";
+    case Phase::kDone: return "done";
+  }
+  return "";
+}
+
+Scenario loadScenario(const std::string& name_or_path, const std::vector<std::string>& sets) {
+  return readScenario(name_or_path, sets);
+}
+
+bool cellValues(const Simulation& sim, int j, int k, int l, double& u, double& e) {
+  const core::FluidModel& fm = sim.model.fluid;
+  const core::FluidState& fs = sim.state.fluid;
+  const core::Vec3i n = fm.grid.n;
+  if (j < 1 || k < 1 || l < 1 || j > n[0] || k > n[1] || l > n[2]) return false;
+  const int c = fm.grid.index(j - 1, k - 1, l - 1);
+  if (c >= static_cast<int>(fs.pressure.size()) || c >= static_cast<int>(fs.pore_volume.size())) return false;
+  u = fs.pressure[c];
+  e = core::cellVoidRatio(fm, fs, c);
+  return true;
+}
+
+}  // namespace qs::app

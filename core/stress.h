@@ -1,0 +1,45 @@
+// Stress in the skeleton from the contact forces (Love-Weber), and the shear force on the base
+// plate (seed Fig. 8(d)).
+//
+// Love-Weber: the mean stress in a volume V of an assembly in equilibrium is
+//     sigma_ab = (1/V) * sum_c f_a^c l_b^c,
+// the sum over contacts c with the contact force f^c and the branch vector l^c between the two
+// centres. With f = force on i from j and d = x_j - x_i (minimum image) a compressed pair has
+// f = -F n, d = L n, so sigma = -(1/V) sum f (x) d is positive in compression, the soil-mechanics
+// sign used throughout quicksand. A contact counts when its contact point lies in the region;
+// the region should span several grain diameters so that cutting the boundary contacts matters
+// little.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/model.h"
+#include "core/state.h"
+#include "core/workspace.h"
+
+namespace qs::core {
+
+using Mat3 = Eigen::Matrix3d;
+
+// Region [lo, hi] (m) whose contacts are averaged; its volume is V.
+struct StressRegion {
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+  double volume() const { return (hi - lo).prod(); }
+};
+
+// Love-Weber stress (Pa, compression positive) from the particle-particle contacts of the last
+// force evaluation (Workspace::pair, pair_touching) whose contact point lies in the region.
+Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
+                   const StressRegion& region);
+
+// Force (N) that the rest of the specimen exerts on the base plate (type 1 elements) through
+// particle-particle contacts, from the last force evaluation. Its x component divided by the
+// plate area is the base shear stress.
+Vec3 basePlateForce(const Model& model, const State& state, const Workspace& ws);
+
+// sigma_v = sigma_zz; p = trace/3.
+inline double verticalStress(const Mat3& s) { return s(2, 2); }
+inline double meanStress(const Mat3& s) { return s.trace() / 3.0; }
+
+}  // namespace qs::core
