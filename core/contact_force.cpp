@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/d3.h"
 #include "core/parallel.h"
 
 namespace qs::core {
@@ -50,32 +51,47 @@ struct Constants {
   }
 };
 
+// Shortest periodic image of a separation (see minimumImage in domain.h).
+[[gnu::always_inline]] inline D3 image(const PeriodicImage& box, D3 d) {
+  double* c[3] = {&d.x, &d.y, &d.z};
+  for (int a = 0; a < 3; ++a) {
+    if (!box.periodic[a]) continue;
+    if (*c[a] > box.half[a]) {
+      *c[a] -= box.len[a];
+    } else if (*c[a] < -box.half[a]) {
+      *c[a] += box.len[a];
+    }
+  }
+  return d;
+}
+
 // The contact law at one contact. n is the unit normal from the particle towards the other body,
 // vr the velocity of the other body relative to the particle at the contact point, delta > 0 the
 // overlap, xi the tangential spring (updated in place). Returns the force on the particle.
-[[gnu::always_inline]] inline Vec3 contactForce(const Vec3& n, const Vec3& vr, double delta, double k_n, double k_t,
-                         double c_n, double c_t, double mu, double dt, Vec3& xi) {
-  const double vn = vr.dot(n);
-  const Vec3 vt = vr - vn * n;
+[[gnu::always_inline]] inline D3 contactForce(const D3& n, const D3& vr, double delta, double k_n,
+                                              double k_t, double c_n, double c_t, double mu,
+                                              double dt, D3& xi) {
+  const double vn = dot(vr, n);
+  const D3 vt = vr - vn * n;
   // Normal: spring + dashpot, never pulling.
   double fn = k_n * delta - c_n * vn;
   if (fn < 0.0) fn = 0.0;
   // Tangential: rotate the stored spring onto the current contact plane keeping its length,
   // then add this step's tangential displacement.
-  const double xi2 = xi.squaredNorm();
+  const double xi2 = dot(xi, xi);
   if (xi2 > 0.0) {
-    xi -= xi.dot(n) * n;
-    const double now2 = xi.squaredNorm();
-    if (now2 > 0.0) xi *= std::sqrt(xi2 / now2);
+    xi -= dot(xi, n) * n;
+    const double now2 = dot(xi, xi);
+    if (now2 > 0.0) xi = std::sqrt(xi2 / now2) * xi;
   }
-  xi += vt * dt;
-  Vec3 ft = k_t * xi + c_t * vt;
+  xi += dt * vt;
+  D3 ft = k_t * xi + c_t * vt;
   // Coulomb slider: cap |ft| at mu*fn; the spring keeps only what the cap allows.
-  const double ft2 = ft.squaredNorm();
+  const double ft2 = dot(ft, ft);
   const double cap = mu * fn;
   if (ft2 > cap * cap) {
-    ft *= cap / std::sqrt(ft2);
-    xi = (ft - c_t * vt) / k_t;
+    ft = (cap / std::sqrt(ft2)) * ft;
+    xi = (1.0 / k_t) * (ft - c_t * vt);
   }
   return ft - fn * n;
 }
@@ -96,14 +112,23 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   const double* mass = state.mass.data();
   const PeriodicImage box(model.domain);
 
-  // Pass 1: every candidate pair, each writing only its own slots.
+  // Pass 1: every candidate pair (i, j > i) of row i. Row i sums what its pairs put on i
+  // (ascending j) into State::force/torque; what they put on j goes to the pair's own slot.
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i) {
+    D3 f_i = {0.0, 0.0, 0.0};
+    D3 t_i = {0.0, 0.0, 0.0};
+    const D3 xpos = load(x[i]);
+    const D3 vi = load(v[i]);
+    const D3 wi = load(w[i]);
+    const double ri = rad[i];
+    const double mi = mass[i];
     for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
       const std::uint32_t j = cl.partner[p];
-      const Vec3 d = box.image(x[j] - x[i]);
-      const double rsum = rad[i] + rad[j];
-      const double dist2 = d.squaredNorm();
+      const D3 d = image(box, load(x[j]) - xpos);
+      const double rj = rad[j];
+      const double rsum = ri + rj;
+      const double dist2 = dot(d, d);
       if (dist2 >= rsum * rsum) {
         // Not touching: the spring history ends (it is already zero if it was not touching).
         if (ws.pair_touching[p]) {
@@ -114,62 +139,64 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       }
       const double dist = std::sqrt(dist2);
       const double inv_dist = 1.0 / dist;
-      const Vec3 nrm = d * inv_dist;
+      const D3 nrm = inv_dist * d;
       // Contact point on the line of centres where the two spheres' surfaces intersect:
       // a_i + a_j = dist, which makes the pair's moments conserve angular momentum exactly.
-      const double a_i = 0.5 * (dist + (rad[i] - rad[j]) * rsum * inv_dist);
+      const double a_i = 0.5 * (dist + (ri - rj) * rsum * inv_dist);
       const double a_j = dist - a_i;
-      const Vec3 vr = (v[j] - w[j].cross(a_j * nrm)) - (v[i] + w[i].cross(a_i * nrm));
-      const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      const D3 vr = (load(v[j]) - cross(load(w[j]), a_j * nrm)) - (vi + cross(wi, a_i * nrm));
+      const double m_eff = mi * mass[j] / (mi + mass[j]);
       double k_n, k_t, c_n, c_t;
-      law.eval(2.0 * rad[i] * rad[j] / rsum, m_eff, k_n, k_t, c_n, c_t);
-      const Vec3 f = contactForce(nrm, vr, rsum - dist, k_n, k_t, c_n, c_t, mu, dt, cl.spring[p]);
-      const Vec3 t = nrm.cross(f);
+      law.eval(2.0 * ri * rj / rsum, m_eff, k_n, k_t, c_n, c_t);
+      D3 spring = load(cl.spring[p]);
+      const D3 f = contactForce(nrm, vr, rsum - dist, k_n, k_t, c_n, c_t, mu, dt, spring);
+      store(cl.spring[p], spring);
+      const D3 t = cross(nrm, f);
+      f_i += f;
+      t_i += a_i * t;
       PairResult& out = ws.pair[p];
-      out.force = f;
-      out.torque_i = a_i * t;
-      out.torque_j = a_j * t;
+      store(out.force, f);
+      store(out.torque_j, a_j * t);
       ws.pair_touching[p] = 1;
     }
+    store(state.force[i], f_i);
+    store(state.torque[i], t_i);
   }
 
-  // Pass 2: per particle, gather in ascending partner order (j < i through the reverse index,
-  // then j > i), then the walls. Fixed order: same bits for any thread count.
+  // Pass 2: per particle, add the pairs (j < i, ascending j, through the reverse index), then
+  // the walls. Every sum runs in a fixed order: the same bits for any thread count.
   const std::size_t n_walls = model.walls.size();
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero();
-    Vec3 t = Vec3::Zero();
+    D3 f = load(state.force[i]);
+    D3 t = load(state.torque[i]);
     for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
       const std::uint32_t p = ws.rev_pair[q];
       if (!ws.pair_touching[p]) continue;
-      f -= ws.pair[p].force;
-      t += ws.pair[p].torque_j;
-    }
-    for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
-      if (!ws.pair_touching[p]) continue;
-      f += ws.pair[p].force;
-      t += ws.pair[p].torque_i;
+      f -= load(ws.pair[p].force);
+      t += load(ws.pair[p].torque_j);
     }
     for (std::size_t k = 0; k < n_walls; ++k) {
       const Wall& wall = model.walls[k];
       Vec3& xi = state.wall_spring[k * n + i];
       const double s = (x[i] - wall.pointAt(state.time)).dot(wall.normal);
       if (!wall.active || s >= rad[i]) {
-        xi.setZero();
+        if (xi[0] != 0.0 || xi[1] != 0.0 || xi[2] != 0.0) xi.setZero();
         continue;
       }
-      const Vec3 nrm = -wall.normal;
+      const D3 nrm = -load(wall.normal);
       const double a = s;  // lever arm: centre to the wall plane
-      const Vec3 vr = wall.velocity - (v[i] + w[i].cross(a * nrm));
+      const D3 vr = load(wall.velocity) - (load(v[i]) + cross(load(w[i]), a * nrm));
       double k_n, k_t, c_n, c_t;
       law.eval(2.0 * rad[i], mass[i], k_n, k_t, c_n, c_t);
-      const Vec3 fw = contactForce(nrm, vr, rad[i] - s, k_n, k_t, c_n, c_t, mu_wall, dt, xi);
+      D3 spring = load(xi);
+      const D3 fw = contactForce(nrm, vr, rad[i] - s, k_n, k_t, c_n, c_t, mu_wall, dt, spring);
+      store(xi, spring);
       f += fw;
-      t += a * nrm.cross(fw);
+      t += a * cross(nrm, fw);
     }
-    state.force[i] = f;
-    state.torque[i] = t;
+    store(state.force[i], f);
+    store(state.torque[i], t);
   }
 }
 

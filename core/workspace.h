@@ -22,10 +22,9 @@ struct CellList {
   std::vector<std::uint32_t> fill;      // counting-sort scratch
 };
 
-// What one touching pair (i, j), i < j, contributes.
+// What one touching pair (i, j), i < j, puts on j (row i sums what it puts on i directly).
 struct PairResult {
   Vec3 force;     // force on i from j (j receives -force), N
-  Vec3 torque_i;  // torque on i, N m
   Vec3 torque_j;  // torque on j, N m
 };
 
