@@ -1,15 +1,159 @@
-// Pore-water model parameters and state (seed eqs. 1-3). Placeholder until the pore-water
-// issue fills it in: with `enabled = false` the step skips the three pore-water stages.
+// Pore-water model (seed eqs. 1-3): the cell grid, the water's parameters and hydraulic
+// boundaries (FluidModel, fixed for a run), and the water's state per cell (FluidState, plain
+// data saved with State). The stages that advance it are in pore_water.h; docs/pore_water.md
+// explains the formulation.
+//
+// Cells (j, k, l) are boxes of widths x_a, y_a, z_a on a regular grid; index = j + n_x (k + n_y l).
+// On a periodic axis the grid must span the periodic domain exactly, and water leaving the + face
+// of the last cell enters the - face of the first. On a bounded axis the first and last cells
+// reach out to infinity for the pore-volume count, so a sphere poking out of the grid (into a
+// wall, or above the top) still has all of its volume counted.
 #pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/domain.h"
+#include "core/pore_workspace.h"
+#include "core/vec.h"
 
 namespace qs::core {
 
-struct FluidModel {
-  bool enabled = false;
+struct Model;
+struct State;
+struct Workspace;
+
+struct CellGrid {
+  Vec3 origin = Vec3::Zero();                 // lower corner of cell (0,0,0), m
+  Vec3 width = Vec3::Constant(1.0e-2);        // x_a, y_a, z_a, m
+  Vec3i n = Vec3i::Ones();                    // cells per axis
+  std::array<bool, 3> periodic = {false, false, false};  // per axis; must match the domain's
+
+  int count() const { return n.x() * n.y() * n.z(); }
+  int index(int j, int k, int l) const { return j + n.x() * (k + n.y() * l); }
+  int index(const Vec3i& c) const { return index(c.x(), c.y(), c.z()); }
+  // The (j, k, l) of a cell index.
+  Vec3i cell(int index) const {
+    return Vec3i(index % n.x(), (index / n.x()) % n.y(), index / (n.x() * n.y()));
+  }
+  // The cell holding x, clamped into the grid on every axis.
+  Vec3i cellOf(const Vec3& x) const {
+    Vec3i c;
+    for (int a = 0; a < 3; ++a) {
+      const int i = static_cast<int>(std::floor((x[a] - origin[a]) / width[a]));
+      c[a] = std::clamp(i, 0, n[a] - 1);
+    }
+    return c;
+  }
+  Vec3 centre(int j, int k, int l) const {
+    return origin + Vec3(j + 0.5, k + 0.5, l + 0.5).cwiseProduct(width);
+  }
+  double cellVolume() const { return width.prod(); }
+  // Area of a face normal to axis a, m^2.
+  double faceArea(int a) const { return cellVolume() / width[a]; }
 };
 
-struct FluidState {};
+// A grid of cells about `width` wide over the domain: on x and y the domain's length divided
+// into whole cells (exactly, as a periodic axis needs); on z from the domain's floor up to at
+// least z_top. Periodicity copied from the domain.
+CellGrid coveringGrid(const Domain& domain, double width, double z_top);
 
-struct FluidWorkspace {};
+// Hydraulic condition of one face of the region (ignored on periodic axes).
+enum class FaceCondition {
+  kClosed,           // no flow (undrained)
+  kDrained,          // fixed excess pressure pressures[0] (0 Pa if empty) at the face
+  kPressureHistory,  // excess pressure at the face piecewise linear in time through
+                     // (times[i], pressures[i]), held at the end values outside them
+};
+
+struct FaceBoundary {
+  FaceCondition condition = FaceCondition::kClosed;
+  std::vector<double> times;      // s, ascending (kPressureHistory)
+  std::vector<double> pressures;  // excess pore pressure, Pa
+};
+
+// Excess pressure the face imposes at time t (s), Pa; 0 for a closed face.
+double facePressure(const FaceBoundary& face, double t);
+
+// Water injected into one cell at a constant volume rate over [t_start, t_end].
+struct WaterSource {
+  Vec3i cell = Vec3i::Zero();  // (j, k, l)
+  double rate = 0.0;           // m^3/s (negative: withdrawal)
+  double t_start = 0.0;        // s
+  double t_end = 0.0;          // s
+};
+
+struct FluidModel {
+  bool enabled = false;       // false: dry DEM, the pore-water stages are skipped
+  CellGrid grid;
+  double bulk_modulus = 2.2e9;  // E_w, Pa
+  double density = 1000.0;      // rho_w, kg/m^3 (gamma_w = rho_w |g|)
+  Vec3 permeability = Vec3::Constant(1.0e-4);  // K_x, K_y, K_z (Darcy's coefficient), m/s
+
+  // Kozeny-Carman: K = K_given * f(n)/f(n_ref), f(n) = n^3/(1-n)^2, n clamped into
+  // [0.05, kozeny_porosity_max] so that water-only cells stay finite.
+  bool kozeny_carman = false;
+  double kozeny_reference_porosity = 0.4;  // n_ref at which K = K_given, -
+  double kozeny_porosity_max = 0.9;        // -
+
+  enum class Scheme {
+    kImplicit,  // backward Euler, conjugate gradients (stable at any step)
+    kExplicit,  // the seed's forward update, sub-cycled to its stable limit automatically
+  };
+  Scheme scheme = Scheme::kImplicit;
+  double solver_tolerance = 1.0e-6;  // implicit: max_c |residual_c| E_w / PV_c, Pa
+  int solver_max_iterations = 5000;  // implicit: conjugate-gradient iterations per step
+  double explicit_safety = 0.9;      // explicit: fraction of the stable sub-step used
+
+  std::array<FaceBoundary, 6> faces;  // -x, +x, -y, +y, -z, +z
+  std::vector<WaterSource> sources;
+  bool centre_rule = false;  // true: a whole sphere counts in its centre's cell (the pre-seed rule)
+
+  // The drag share of the fluid force scales with 1/(1 - n); in nearly empty cells (water above
+  // the bed) n is capped here so that a lone grain does not carry a whole cell's gradient, -.
+  double force_porosity_max = 0.9;
+};
+
+// Per cell, plain data (checkpointed with State). Cell vectors have grid.count() entries.
+struct FluidState {
+  std::vector<double> pressure;     // excess pore pressure u, Pa
+  std::vector<double> pore_volume;  // PV: cell volume minus the solid volume in it, m^3
+  std::vector<double> water_volume; // W: water content as its volume at zero excess pressure, m^3
+  // Flow across the +x, +y, +z face of each cell during the last step, m^3/s, positive along +a
+  // (on a bounded axis the last layer's entry is the outflow through the region's face).
+  std::array<std::vector<double>, 3> face_flow;
+  // Inflow across the -x, -y, -z face of the region into each first-layer cell during the last
+  // step, m^3/s, positive along +a; zero elsewhere and on periodic axes.
+  std::array<std::vector<double>, 3> low_face_flow;
+  double boundary_inflow = 0.0;  // water in through drained faces since initFluid, m^3
+  double source_inflow = 0.0;    // water in from sources since initFluid, m^3
+  double initial_water = 0.0;    // total water content at initFluid, m^3
+  double time = 0.0;             // simulated time the water was last advanced to, s
+};
+
+// Porosity n = PV / V_cell and void ratio e = PV / (V_cell - PV) of a cell, -.
+double cellPorosity(const FluidModel& fluid, const FluidState& state, int cell);
+double cellVoidRatio(const FluidModel& fluid, const FluidState& state, int cell);
+
+// Total water content over the region, m^3.
+double totalWaterVolume(const FluidState& state);
+
+// Water balance: stored - initial - boundary inflow - source inflow, m^3. Zero up to round-off.
+double waterBalanceError(const FluidState& state);
+
+// Checks the grid against the domain and particle sizes (throws std::invalid_argument), sizes the
+// arrays, computes the pore volumes for the current positions and fills every cell with water at
+// u = 0 (W = PV). Sets the fluid time to state.time.
+void initFluid(const Model& model, State& state, Workspace& ws);
+
+// Sets the water content of a cell so that its excess pressure is u (Pa) at its current pore
+// volume; counts the change as neither boundary nor source inflow (call before a run, then reset
+// the balance with resetWaterBalance).
+void setCellPressure(const FluidModel& fluid, FluidState& state, int cell, double u);
+
+// Makes the current water content the initial one and zeroes the cumulative inflows.
+void resetWaterBalance(FluidState& state);
 
 }  // namespace qs::core

@@ -1,4 +1,6 @@
-// Pore-water stages of the step (seed eqs. 1-3). Placeholder until the pore-water issue.
+// Pore-water stages of the step (seed eqs. 1-3), in the order step() calls them, each at the
+// positions after the drift (time state.time). See pore_model.h for the data and
+// docs/pore_water.md for the formulation.
 #pragma once
 
 #include "core/model.h"
@@ -7,8 +9,32 @@
 
 namespace qs::core {
 
+// Seed point 1. Exact solid volume of every sphere in every cell it overlaps (sphere_box.h; or
+// the whole sphere in its centre's cell with FluidModel::centre_rule), summed per cell in
+// particle order: writes FluidState::pore_volume and the per-particle pieces in the workspace.
+// A sphere whose centre has not moved since its pieces were computed is not recomputed.
+// A state whose fluid arrays are not sized for the grid is initialised first (initFluid).
 void computePoreVolumes(const Model& model, State& state, Workspace& ws);
+
+// Seed points 2 and 4, eqs. 1 and 3. Advances the water from FluidState::time to state.time:
+// Darcy flow between face neighbours and through the drained faces, sources, then the excess
+// pressure from the water content and the current pore volume (pore_pressure.cpp derives it).
+// Writes pressure, water_volume, face_flow, low_face_flow, the cumulative inflows and time.
 void updatePorePressure(const Model& model, State& state, Workspace& ws);
+
+// Seed point 3, eq. 2. Adds to State::force the water's force on every element: the excess
+// pressure gradient carried by the skeleton, -grad u V_i/(1 - n) (gradient-force plus drag), and
+// buoyancy -rho_w V_i g (pore_force.cpp explains the split).
 void addFluidForces(const Model& model, State& state, Workspace& ws);
+
+// Builds the workspace for the grid (faces, conductances, matrix pattern, per-particle pieces);
+// a no-op when it is already built for this grid and particle count.
+void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws);
+
+// Darcy conductance factor of each cell (1, or the Kozeny-Carman ratio at its porosity), -.
+double permeabilityFactor(const FluidModel& fluid, double porosity);
+
+// Unit weight of water gamma_w = rho_w |g|, N/m^3.
+double waterUnitWeight(const Model& model);
 
 }  // namespace qs::core
