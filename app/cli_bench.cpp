@@ -3,6 +3,9 @@
 
 #include "app/bench.h"
 #include "app/command.h"
+#ifdef QS_WITH_RENDER
+#include "app/render_bench.h"
+#endif
 
 namespace qs::app {
 
@@ -10,15 +13,42 @@ void addBenchCommand(CLI::App& cli, Action& action) {
   auto opt = std::make_shared<BedBenchOptions>();
   CLI::App* cmd = cli.add_subcommand(
       "bench", "measure the step's throughput on a settled bed (LAMMPS data file)");
-  cmd->add_option("--bed", opt->bed, "LAMMPS/LIGGGHTS data file of the bed")
-      ->required()
+  cmd->add_option("--bed", opt->bed, "LAMMPS/LIGGGHTS data file of the bed (required unless --render)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--threads", opt->threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--steps", opt->steps, "timed steps")->check(CLI::PositiveNumber);
   cmd->add_option("--warmup", opt->warmup, "untimed steps before timing")
       ->check(CLI::NonNegativeNumber);
-  cmd->callback([opt, &action] { action = [opt] { return runBedBench(*opt, std::cout); }; });
+  // --fluid on: add the pore-water stages (cells two mean diameters wide, real water).
+  cmd->add_option("--fluid", opt->fluid, "pore water on|off (default off)");
+#ifdef QS_WITH_RENDER
+  // --render: frames/s of the headless renderer instead (app/render_bench.h).
+  auto render = std::make_shared<RenderBenchOptions>();
+  auto render_on = std::make_shared<bool>(false);
+  auto size = std::make_shared<std::string>("1280x720");
+  cmd->add_flag("--render", *render_on, "measure the headless renderer's frames/s instead");
+  cmd->add_option("--size", *size, "render size WxH (with --render)");
+  cmd->add_option("--particles", render->particles,
+                  "sphere counts (with --render; default 10000 100000)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([opt, render, render_on, size, &action] {
+    if (*render_on) {
+      if (!parseSize(*size, render->width, render->height)) {
+        throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720, got " + *size);
+      }
+      action = [render] { return runRenderBench(*render, std::cout); };
+      return;
+    }
+    if (opt->bed.empty()) throw CLI::RequiredError("--bed");
+    action = [opt] { return runBedBench(*opt, std::cout); };
+  });
+#else
+  cmd->callback([opt, &action] {
+    if (opt->bed.empty()) throw CLI::RequiredError("--bed");
+    action = [opt] { return runBedBench(*opt, std::cout); };
+  });
+#endif
 }
 
 }  // namespace qs::app

@@ -1,0 +1,146 @@
+#include "app/frame_recorder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/osmesa_context.h"
+#include "app/png_writer.h"
+#include "core/step.h"
+#include "render/renderer.h"
+
+namespace qs::app {
+
+struct FrameRecorder::RendererHolder {
+  render::Renderer renderer;
+  explicit RendererHolder(render::GlContext& c) : renderer(c) {}
+};
+
+std::int64_t FrameRecorder::stepsPerFrame(double dt, double fps) {
+  if (!(dt > 0.0) || !(fps > 0.0)) throw std::runtime_error("frames: dt and fps must be > 0");
+  return std::max<std::int64_t>(1, std::llround(1.0 / (fps * dt)));
+}
+
+FrameRecorder::FrameRecorder(const FrameOptions& options, const core::Model& model,
+                             const core::State& start)
+    : options_(options), start_step_(start.step) {
+  if (options_.width <= 0 || options_.height <= 0) {
+    throw std::runtime_error("frames: the size must be positive");
+  }
+  steps_per_frame_ = stepsPerFrame(model.dt, options_.fps);
+  if (!options_.dir.empty()) std::filesystem::create_directories(options_.dir);
+  context_ = std::make_unique<OsMesaContext>(options_.width, options_.height);
+  renderer_ = std::make_unique<RendererHolder>(*context_);
+  const float aspect = static_cast<float>(options_.width) / options_.height;
+  scene_.camera = defaultCamera(model, start, options_.scene.view, aspect);
+  range_fixed_ = !options_.scene.auto_range;
+}
+
+FrameRecorder::~FrameRecorder() = default;
+
+std::int64_t FrameRecorder::nextFrameStep() const {
+  return start_step_ + static_cast<std::int64_t>(frames_) * steps_per_frame_;
+}
+
+std::int64_t FrameRecorder::stepsToNextFrame(const core::State& state) const {
+  return std::max<std::int64_t>(0, nextFrameStep() - state.step);
+}
+
+std::string FrameRecorder::framePath(int k) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", k);
+  return (std::filesystem::path(options_.dir) / name).string();
+}
+
+void FrameRecorder::renderImage(const core::Model& model, const core::State& state,
+                                const Field* field, render::Image& image) {
+  const render::Camera camera = scene_.camera;
+  buildScene(model, state, options_.scene, field, scene_);
+  scene_.camera = camera;
+  context_->makeCurrent();
+  renderer_->renderer.render(scene_);
+  context_->endFrame();
+  context_->readRgb(image);
+}
+
+bool FrameRecorder::capture(const core::Model& model, const core::State& state,
+                            const Field* field) {
+  if (state.step < nextFrameStep()) return false;
+  if (options_.fixed_range && !range_fixed_) {
+    // Fix the range at the first frame whose values spread.
+    std::vector<float> s = particleScalar(state, options_.scene, field, nullptr, nullptr);
+    if (field && options_.scene.cell_view != render::CellView::kHidden) {
+      for (double v : field->per_cell) s.push_back(static_cast<float>(v));
+    }
+    float a = 0.0f, b = 0.0f;
+    bool any = false;
+    for (float v : s) {
+      if (!std::isfinite(v)) continue;
+      a = any ? std::min(a, v) : v;
+      b = any ? std::max(b, v) : v;
+      any = true;
+    }
+    if (any && b > a) {
+      render::autoRange(s, options_.scene.map, options_.scene.lo, options_.scene.hi);
+      options_.scene.auto_range = false;
+      range_fixed_ = true;
+    }
+  }
+  renderImage(model, state, field, image_);
+  writePng(framePath(frames_), image_);
+  ++frames_;
+  return true;
+}
+
+void recordFrames(const core::Model& model, core::State& state, core::Workspace& ws,
+                  FrameRecorder& recorder, int n_frames,
+                  const std::function<const Field*()>& field) {
+  for (int k = 0; k < n_frames; ++k) {
+    const std::int64_t n = recorder.stepsToNextFrame(state);
+    if (n > 0) core::advance(model, state, ws, n);
+    recorder.capture(model, state, field ? field() : nullptr);
+  }
+}
+
+bool ffmpegAvailable() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+
+namespace {
+// Single-quoted for /bin/sh.
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+bool makeMovie(const std::string& frames_dir, const std::string& movie_path, double video_fps,
+               std::string* message) {
+  if (!ffmpegAvailable()) {
+    if (message) *message = "ffmpeg is not on the PATH; frames are in " + frames_dir;
+    return false;
+  }
+  const std::string tmp = movie_path + ".tmp.mp4";
+  std::ostringstream cmd;
+  cmd << "ffmpeg -y -loglevel error -framerate " << video_fps << " -i "
+      << shellQuote((std::filesystem::path(frames_dir) / "frame_%05d.png").string())
+      << " -c:v libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
+      << shellQuote(tmp);
+  if (std::system(cmd.str().c_str()) != 0) {
+    std::remove(tmp.c_str());
+    if (message) *message = "ffmpeg failed: " + cmd.str();
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, movie_path, ec);
+  if (ec) {
+    if (message) *message = "could not rename " + tmp + ": " + ec.message();
+    return false;
+  }
+  if (message) *message = "wrote " + movie_path;
+  return true;
+}
+
+}  // namespace qs::app

@@ -1,0 +1,104 @@
+// Headless frames: renders the scene of the simulation state into an OSMesa buffer and writes
+// DIR/frame_00000.png, frame_00001.png, ... at `fps` frames per simulated second.
+//
+// Frame k is the state after start_step + k * stepsPerFrame() steps, whichever path made it:
+// steps per frame = max(1, round(1 / (fps * dt))), fixed when the recorder is made. A runner
+// advances by stepsToNextFrame() and calls capture(); recordFrames() does exactly that.
+//
+// The colour range is fixed across the series by default (no flicker in a movie): a fixed
+// [lo, hi] from the options, or else the automatic range of the first frame whose values are not
+// all equal (a displacement starts at zero everywhere), kept for every later frame.
+//
+// Typical use (the `run` subcommand):
+//   FrameOptions fo; fo.dir = out + "/frames"; fo.fps = 50; fo.scene.color_by = ...;
+//   FrameRecorder rec(fo, model, state);
+//   while (!done) { advance(rec.stepsToNextFrame(state)); rec.capture(model, state, &field); }
+//   if (movie) makeMovie(fo.dir, out + "/movie.mp4", 25.0, &msg);
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "app/scene_builder.h"
+#include "core/model.h"
+#include "core/state.h"
+#include "core/workspace.h"
+#include "render/image.h"
+#include "render/scene.h"
+
+namespace qs::app {
+
+class OsMesaContext;
+
+struct FrameOptions {
+  std::string dir;           // folder for the frames (created if missing)
+  int width = 1280;          // pixels
+  int height = 720;          // pixels
+  double fps = 25.0;         // frames per simulated second
+  SceneOptions scene;        // quantity, colour map, range, view, cells, vectors
+  bool fixed_range = true;   // keep one colour range for the whole series
+};
+
+class FrameRecorder {
+ public:
+  // Makes the OSMesa context and the renderer; `start` fixes step 0 of the series and the
+  // camera (framed on the specimen at the start). Throws std::runtime_error if there is no GL.
+  FrameRecorder(const FrameOptions& options, const core::Model& model, const core::State& start);
+  ~FrameRecorder();
+  FrameRecorder(const FrameRecorder&) = delete;
+  FrameRecorder& operator=(const FrameRecorder&) = delete;
+
+  static std::int64_t stepsPerFrame(double dt, double fps);
+  std::int64_t stepsPerFrame() const { return steps_per_frame_; }
+  // Absolute State::step at which the next frame is due.
+  std::int64_t nextFrameStep() const;
+  // Steps to advance from `state` to the next frame (0: due now).
+  std::int64_t stepsToNextFrame(const core::State& state) const;
+
+  // Writes the next frame if the state has reached its step; returns whether it wrote one.
+  // `field` carries pore-water quantities (may be null).
+  bool capture(const core::Model& model, const core::State& state, const Field* field = nullptr);
+  // Renders the state into `image` without writing or counting a frame (screenshots, tests).
+  void renderImage(const core::Model& model, const core::State& state, const Field* field,
+                   render::Image& image);
+
+  int framesWritten() const { return frames_; }
+  std::string framePath(int k) const;
+  const render::Image& lastImage() const { return image_; }
+  // The camera used for every frame (framed at the start); may be replaced.
+  render::Camera& camera() { return scene_.camera; }
+  // The range in use once fixed (after the first frame with a spread).
+  const SceneOptions& sceneOptions() const { return options_.scene; }
+
+ private:
+  FrameOptions options_;
+  std::int64_t start_step_ = 0;
+  std::int64_t steps_per_frame_ = 1;
+  int frames_ = 0;
+  bool range_fixed_ = false;
+  std::unique_ptr<OsMesaContext> context_;
+  struct RendererHolder;
+  std::unique_ptr<RendererHolder> renderer_;
+  render::Scene scene_;
+  render::Image image_;
+};
+
+// Runs `n_frames` frames from the state: frame 0 is the state as given, then stepsPerFrame()
+// steps of core::advance before each next one. `field`, if given, is called before each frame
+// for the pore-water quantities (may return null).
+void recordFrames(const core::Model& model, core::State& state, core::Workspace& ws,
+                  FrameRecorder& recorder, int n_frames,
+                  const std::function<const Field*()>& field = {});
+
+// True when an `ffmpeg` executable is on the PATH.
+bool ffmpegAvailable();
+
+// Encodes frames_dir/frame_%05d.png into `movie_path` (H.264, yuv420p, even size) at
+// `video_fps` frames per second of video. Returns false with a reason in `message` when ffmpeg
+// is missing or fails.
+bool makeMovie(const std::string& frames_dir, const std::string& movie_path, double video_fps,
+               std::string* message = nullptr);
+
+}  // namespace qs::app
