@@ -63,6 +63,7 @@ std::uint64_t stateHash(const State& state) {
   f.vec(state.w);
   f.vec(state.force);
   f.vec(state.torque);
+  f.vec(state.travel);
   f.vec(state.wall_spring);
   // Springs of touching pairs only, keyed by pair, so the hash does not depend on which
   // superset of candidate pairs the list holds.

@@ -17,7 +17,7 @@ std::size_t touchingPairs(const Workspace& ws);       // pairs in contact at the
 double coordinationNumber(const State& state, const Workspace& ws);  // 2*pairs/particles
 
 // FNV-1a over the bytes of every field of the state that evolves (positions, velocities,
-// spins, forces, springs, time). Equal hashes mean equal bits.
+// spins, forces, unwrapped travel, springs, time). Equal hashes mean equal bits.
 std::uint64_t stateHash(const State& state);
 
 }  // namespace qs::core

@@ -21,7 +21,7 @@
 namespace qs::core {
 namespace {
 
-constexpr std::uint64_t kGoldenPourHash = 0x47f3f9b854527a67ULL;
+constexpr std::uint64_t kGoldenPourHash = 0x536b03dd9fed6ba2ULL;
 constexpr std::uint64_t kSeed = 2026;
 constexpr std::int64_t kSteps = 1000;
 
@@ -95,8 +95,8 @@ TEST(Determinism, CopiedStateContinuesBitForBit) {
 }
 
 TEST(Determinism, HashSeesEveryEvolvingField) {
-  test::Scene s = test::pour(4, 4, 2, kSeed, 1);
-  advance(s.model, s.state, s.ws, 50);
+  test::Scene s = test::pour(8, 4, 4, kSeed, 1);
+  advance(s.model, s.state, s.ws, 500);
   const std::uint64_t h = stateHash(s.state);
   auto changed = [&](auto&& mutate) {
     State c = s.state;
@@ -110,6 +110,16 @@ TEST(Determinism, HashSeesEveryEvolvingField) {
   EXPECT_TRUE(changed([](State& c) { c.torque[2].x() += 1e-15; }));
   EXPECT_TRUE(changed([](State& c) { c.time += 1e-9; }));
   EXPECT_TRUE(changed([](State& c) { c.wall_spring[0].x() += 1e-12; }));
+  EXPECT_TRUE(changed([](State& c) { c.travel[7].x() += 1e-12; }));
+  EXPECT_TRUE(changed([](State& c) {
+    for (std::size_t p = 0; p < c.contacts.size(); ++p) {
+      if (c.contacts.spring[p].squaredNorm() > 0.0) {
+        c.contacts.spring[p].x() *= 1.0 + 1e-9;
+        return;
+      }
+    }
+    ADD_FAILURE() << "no pair with a spring to perturb";
+  }));
 }
 
 }  // namespace
