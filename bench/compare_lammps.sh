@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Side-by-side throughput of quicksand's DEM step and LAMMPS's gran/hooke/history on the same
+# settled bed (../shared/peers/README.md), alternating runs so machine noise hits both alike.
+# usage: bench/compare_lammps.sh [BED] [STEPS] [ROUNDS]
+# Needs LAMMPS (apt-get install -y --no-install-recommends lammps openmpi-bin) and build/quicksand.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+peers=$(cd "$root/../shared/peers" && pwd)
+bed=${1:-$peers/bed10k_mu0.5.data}
+steps=${2:-5000}
+rounds=${3:-3}
+warm=1000
+qs="$root/build/quicksand"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+atoms=$(awk '/atoms/ {print $1; exit}' "$bed")
+
+lammps_rate() {  # $1 = ranks
+  local log="$tmp/lmp.log"
+  if [ "$1" = 1 ]; then
+    (cd "$tmp" && lmp -in "$peers/lammps_bench.in" -var in "$bed" -var nwarm $warm -var nsteps "$steps" >"$log" 2>&1)
+  else
+    (cd "$tmp" && mpirun --allow-run-as-root -np "$1" lmp -in "$peers/lammps_bench.in" -var in "$bed" \
+      -var nwarm $warm -var nsteps "$steps" >"$log" 2>&1)
+  fi
+  awk -v n="$atoms" -v s="$steps" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * s / $4}' "$log"
+}
+
+qs_rate() {  # $1 = threads
+  "$qs" bench --bed "$bed" --threads "$1" --steps "$steps" --warmup $warm | awk '/particle-steps/ {print $2}'
+}
+
+echo "bed: $bed  ($atoms spheres, $steps timed steps after $warm warm-up, $rounds rounds)"
+printf "%-6s %-8s %14s %14s %8s\n" round threads quicksand LAMMPS ratio
+for r in $(seq 1 "$rounds"); do
+  for t in 1 2; do
+    q=$(qs_rate $t)
+    l=$(lammps_rate $t)
+    printf "%-6s %-8s %14s %14s %8.2f\n" "$r" "$t" "$q" "$l" "$(awk -v a="$q" -v b="$l" 'BEGIN {print a / b}')"
+  done
+done
