@@ -1,20 +1,217 @@
+// `quicksand run SCENARIO [--out DIR] [--set key=value]... [--until SECONDS] [--threads N]
+// [--vtk] [--resume]`: the headless runner. It drives the same advanceSimulation as the window
+// and writes DIR/scenario.toml (resolved), DIR/history.csv, DIR/checkpoint.qs every
+// time.checkpoint_steps steps (write-then-rename), DIR/packing.csv when the packing ran first,
+// DIR/strip.csv for sand boiling and, with --vtk, the ParaView series.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "app/atomic_file.h"
+#include "app/checkpoint.h"
 #include "app/command.h"
 #include "app/error.h"
+#include "app/history.h"
+#include "app/progress.h"
+#include "app/simulation.h"
+#if QS_HAVE_VTK
+#include "app/vtk_writer.h"
+#endif
+#include "core/stage.h"
 
 namespace qs::app {
 
-// Not built yet: says so honestly.
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> sets;
+  double until = -1.0;
+  int threads = -1;
+  bool vtk = false;
+  bool resume = false;
+};
+
+std::string historyText(const History& h) {
+  std::string s = historyHeader(h) + "\n";
+  for (const HistoryRow& r : h.rows) s += historyLine(r) + "\n";
+  return s;
+}
+
+// Appends the rows not yet in history.csv; rewrites the file when the history was restarted.
+class HistoryFile {
+ public:
+  HistoryFile(std::string path, const History& h) : path_(std::move(path)) { rewrite(h); }
+  void update(const History& h) {
+    if (h.rows.size() < written_) {
+      rewrite(h);
+      return;
+    }
+    if (h.rows.size() == written_) return;
+    std::ofstream out(path_, std::ios::app);
+    for (std::size_t i = written_; i < h.rows.size(); ++i) out << historyLine(h.rows[i]) << "\n";
+    written_ = h.rows.size();
+  }
+
+ private:
+  void rewrite(const History& h) {
+    writeFileAtomically(path_, historyText(h));
+    written_ = h.rows.size();
+  }
+  std::string path_;
+  std::size_t written_ = 0;
+};
+
+// Sand boiling: the displacement of every strip element at each output row.
+void appendStrip(const Simulation& sim, const std::string& path, bool header) {
+  const Controller& c = sim.control;
+  if (c.strip.empty()) return;
+  std::ofstream out(path, header ? std::ios::trunc : std::ios::app);
+  if (header) out << "time,element,x0,y0,z0,dx,dy,dz\n";
+  char buf[256];
+  for (std::size_t k = 0; k < c.strip.size(); ++k) {
+    const core::Vec3 d = sim.state.travel[c.strip[k]] - c.strip_travel0[k];
+    const core::Vec3& x0 = c.strip_x0[k];
+    std::snprintf(buf, sizeof buf, "%.10g,%u,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", sim.state.time, c.strip[k],
+                  x0.x(), x0.y(), x0.z(), d.x(), d.y(), d.z());
+    out << buf;
+  }
+}
+
+int runScenario(const RunOptions& opt) {
+  std::vector<std::string> sets = opt.sets;
+  if (opt.threads >= 0) sets.push_back("time.threads=" + std::to_string(opt.threads));
+  Scenario scenario = loadScenario(opt.scenario, sets);
+  if (opt.until > 0.0) scenario.end_time = opt.until;
+  const std::string dir = opt.out.empty() ? "out/" + scenario.name : opt.out;
+  std::filesystem::create_directories(dir);
+  const std::string ckpt = dir + "/checkpoint.qs";
+  if (opt.resume && !std::filesystem::exists(ckpt)) {
+    throw InputError(ckpt + ": no checkpoint to resume from (expected the DIR of an earlier run)");
+  }
+
+  Simulation sim = makeSimulation(scenario);
+  writeFileAtomically(dir + "/scenario.toml", resolvedToml(sim.scenario));
+  if (opt.resume) readCheckpoint(sim, ckpt);
+  std::cerr << "quicksand run " << scenario.name << ": " << sim.state.size() << " elements, dt "
+            << scenario.dt << " s, end " << scenario.end_time << " s, output in " << dir << "/"
+            << (opt.resume ? " (resumed at t = " + std::to_string(sim.state.time) + " s)" : "") << "\n";
+  for (const std::string& line : sim.log) std::cerr << "  " << line << "\n";
+  std::size_t logged = sim.log.size();
+
+  HistoryFile history(dir + "/history.csv", sim.history);
+  const std::string strip_csv = dir + "/strip.csv";
+  bool strip_header = !opt.resume || !std::filesystem::exists(strip_csv);
+#if QS_HAVE_VTK
+  std::unique_ptr<VtkSeries> vtk;
+  if (opt.vtk) vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
+#else
+  if (opt.vtk) throw InputError("--vtk: this build has no VTK (QS_WITH_VTK=OFF)");
+#endif
+  const auto steps_of = [&](double t) {
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(t / scenario.dt)));
+  };
+  const std::int64_t ckpt_steps = scenario.checkpoint_steps;
+  const std::int64_t vtk_steps = steps_of(scenario.vtk_interval);
+  const std::int64_t out_steps = steps_of(scenario.output_interval);
+  const bool vtk_phase_ok = [&] { return true; }();
+  (void)vtk_phase_ok;
+
+  Progress progress(std::cerr, scenario.end_time);
+  std::int64_t steps_run = 0;
+  auto vtkDue = [&]() {
+    return sim.control.phase != Phase::kPacking || scenario.procedure == Procedure::kPacking;
+  };
+#if QS_HAVE_VTK
+  if (vtk && vtk->frames() == 0 && vtkDue()) vtk->write(sim);
+#endif
+  if (!opt.resume && !sim.control.strip.empty()) {
+    appendStrip(sim, strip_csv, true);
+    strip_header = false;
+  }
+  try {
+    while (!simulationDone(sim)) {
+      // Advance to the next checkpoint, VTK frame or output row, whichever comes first.
+      const std::int64_t s = sim.state.step;
+      std::int64_t n = ckpt_steps - s % ckpt_steps;
+      n = std::min(n, out_steps - s % out_steps);
+      if (vtk_steps > 0) n = std::min(n, vtk_steps - s % vtk_steps);
+      const Phase before = sim.control.phase;
+      advanceSimulation(sim, n);
+      steps_run += n;
+      const bool restarted = before == Phase::kPacking && sim.control.phase != Phase::kPacking;
+      if (sim.packed_pending) {
+        // The packing just finished: keep the specimen for later runs and its history.
+        writeSpecimen(sim.packed, specimenCacheFile(sim.scenario));
+        writeFileAtomically(dir + "/packing.csv", historyText(sim.packing_history));
+        sim.packed_pending = false;
+        sim.packed = core::State{};
+      }
+      history.update(sim.history);
+      if (sim.state.step % out_steps == 0 && !sim.control.strip.empty() && !restarted) {
+        appendStrip(sim, strip_csv, strip_header);
+        strip_header = false;
+      } else if (restarted && !sim.control.strip.empty()) {
+        appendStrip(sim, strip_csv, true);
+        strip_header = false;
+      }
+#if QS_HAVE_VTK
+      if (vtk && vtkDue() && (sim.state.step % vtk_steps == 0 || restarted)) vtk->write(sim);
+#endif
+      if (sim.state.step % ckpt_steps == 0 || simulationDone(sim)) {
+        checkDivergence(sim);
+        writeCheckpoint(sim, ckpt);
+      }
+      for (; logged < sim.log.size(); ++logged) {
+        progress.finish();
+        std::cerr << "  " << sim.log[logged] << "\n";
+      }
+      progress.update(sim.state.time, steps_run, phaseCaption(sim));
+    }
+  } catch (const DivergedError& e) {
+    progress.finish();
+    history.update(sim.history);
+    throw DivergedError(std::string(e.what()) + "; the last good checkpoint is kept in " + ckpt);
+  }
+  progress.update(sim.state.time, steps_run, phaseCaption(sim), true);
+  progress.finish();
+  double total = 0.0;
+  for (double t : sim.ws.stage_seconds) total += t;
+  std::string stages = "  stage times:";
+  for (std::size_t k = 0; k < core::kStageCount; ++k) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, " %s %.1f s", std::string(core::kStageNames[k]).c_str(), sim.ws.stage_seconds[k]);
+    stages += buf;
+  }
+  std::cerr << stages << " (total " << total << " s since the last phase change)\n";
+  if (!sim.history.rows.empty()) {
+    const HistoryRow& r = sim.history.rows.back();
+    std::fprintf(stderr, "  finished at t = %.6g s: r_u = %.3f, sigma'_v = %.4g Pa, u_mean = %.4g Pa, e = %.4f\n",
+                 r.time, r.r_u, r.sigma_v_eff, r.u_mean, r.void_ratio);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
 void addRunCommand(CLI::App& cli, Action& action) {
-  CLI::App* cmd = cli.add_subcommand("run", "run a scenario (not built yet)");
-  cmd->allow_extras();
-  cmd->callback([&action] {
-    action = [] {
-      std::cerr << "quicksand run: not built yet in this version\n";
-      return kExitFailure;
-    };
-  });
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* cmd = cli.add_subcommand("run", "run a scenario headless (built-in name or .toml path)");
+  cmd->add_option("scenario", opt->scenario, "built-in name (see `quicksand scenarios`) or path")->required();
+  cmd->add_option("--out", opt->out, "output folder (default out/<scenario name>)");
+  cmd->add_option("--set", opt->sets, "override a key: --set water.bulk_modulus=2.2e9 (repeatable)");
+  cmd->add_option("--until", opt->until, "end the test at this simulated time, s (the packing, when it runs first, "
+                                         "always completes)");
+  cmd->add_option("--threads", opt->threads, "worker threads (0 = all cores)");
+  cmd->add_flag("--vtk", opt->vtk, "write a ParaView series (particles .vtp, cells .vti, .pvd)");
+  cmd->add_flag("--resume", opt->resume, "continue from DIR/checkpoint.qs");
+  cmd->callback([opt, &action] { action = [opt] { return runScenario(*opt); }; });
 }
 
 }  // namespace qs::app

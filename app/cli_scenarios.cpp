@@ -1,18 +1,20 @@
-#include <iostream>
+// `quicksand scenarios`: the built-in scenarios with their one-line descriptions.
+#include <cstdio>
 
 #include "app/command.h"
 #include "app/error.h"
+#include "app/scenario.h"
 
 namespace qs::app {
 
-// Not built yet: says so honestly.
 void addScenariosCommand(CLI::App& cli, Action& action) {
-  CLI::App* cmd = cli.add_subcommand("scenarios", "list the built-in scenarios (not built yet)");
-  cmd->allow_extras();
+  CLI::App* cmd = cli.add_subcommand("scenarios", "list the built-in scenarios");
   cmd->callback([&action] {
     action = [] {
-      std::cerr << "quicksand scenarios: not built yet in this version\n";
-      return kExitFailure;
+      for (const std::string& name : builtinScenarios()) {
+        std::printf("%-16s %s\n", name.c_str(), builtinDescription(name).c_str());
+      }
+      return kExitOk;
     };
   });
 }

@@ -42,12 +42,12 @@ struct Scenario {
   double wall_friction = 0.0;         // Coulomb coefficient against walls, -
 
   // [time]
-  double dt = 1.0e-5;                 // s
+  double dt = 8.0e-6;                 // s
   double end_time = 1.0;              // simulated end time of the scenario, s (after packing)
   double output_interval = 1.0e-3;    // history rows, s
   std::int64_t checkpoint_steps = 5000;  // steps between checkpoints
   double vtk_interval = 1.0e-2;       // with --vtk, s
-  int threads = 0;                    // 0 = all cores
+  int threads = 1;                    // worker threads; 0 = all cores (1: the machine is shared)
 
   // [water]: the test's water.
   std::array<int, 3> cells = {6, 6, 6};  // pore-water cells over the specimen per axis
@@ -60,11 +60,11 @@ struct Scenario {
   // [packing]
   double packing_friction = 0.5;      // large coefficient for a loose packing, -
   double packing_bulk_modulus = 2.0e7; // softer water while settling, Pa
-  double packing_permeability = 1.0e-2; // larger K while settling, m/s
-  double packing_ke_threshold = 1.0e-9; // kinetic energy per element that counts as settled, J
+  double packing_permeability = 1.0;  // larger K while settling, m/s
+  double packing_ke_threshold = 1.0e-11; // kinetic energy per element that counts as settled, J
   double packing_u_threshold = 5.0;   // |excess pressure| that counts as dissipated, Pa
-  double packing_min_time = 0.05;     // s
-  double packing_max_time = 1.0;      // s
+  double packing_min_time = 0.15;     // s
+  double packing_max_time = 0.5;      // s
 
   // [cyclic]
   double confining_pressure = 20.0e3; // P_c, Pa

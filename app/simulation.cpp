@@ -104,7 +104,9 @@ core::CellGrid packingGrid(const Scenario& s) {
   core::CellGrid g;
   g.origin = Vec3::Zero();
   const double w = b.lx / s.cells[0];
-  const int nz = std::max(1, static_cast<int>(std::ceil(b.lattice_top / w)));
+  // One cell of clear water above the highest placed element, so that the drained top face is
+  // not right at the grains (a steep gradient there would lift the top layer).
+  const int nz = std::max(1, static_cast<int>(std::ceil(b.lattice_top / w))) + 1;
   g.n = core::Vec3i(s.cells[0], s.cells[1], nz);
   g.width = Vec3(w, b.ly / s.cells[1], w);
   g.periodic = {true, false, false};
@@ -136,7 +138,7 @@ void setTimeDependentLoads(Simulation& sim) {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
-void checkDivergence(const Simulation& sim) {
+void divergenceCheck(const Simulation& sim) {
   const core::State& st = sim.state;
   const core::Domain& d = sim.model.domain;
   for (std::size_t i = 0; i < st.size(); ++i) {
@@ -278,7 +280,7 @@ void controlAfterStep(Simulation& sim) {
   const core::State& st = sim.state;
   const bool output = st.step % outputSteps(s) == 0;
   if (output) {
-    checkDivergence(sim);
+    divergenceCheck(sim);
     HistoryRow row = latestHistory(sim);
     sim.history.rows.push_back(row);
     if (c.phase == Phase::kPacking) {
@@ -367,7 +369,7 @@ void configureModel(Simulation& sim) {
   m.skin = 0.2 * s.radius_mean;
   // Region: periodic x; y and z bounded with room for the sides to move and elements to rise.
   m.domain.lo = Vec3(0.0, -2.0 * s.spacing, 0.0 - s.spacing);
-  m.domain.hi = Vec3(b.lx, b.ly + 2.0 * s.spacing, b.lattice_top + 4.0 * s.spacing);
+  m.domain.hi = Vec3(b.lx, b.ly + 2.0 * s.spacing, packingGrid(s).n.z() * (b.lx / s.cells[0]) + 4.0 * s.spacing);
   m.domain.periodic = {true, false, false};
 
   core::ContactLaw& law = m.contact;
@@ -508,6 +510,8 @@ void advanceSimulation(Simulation& sim, std::int64_t n) {
     controlAfterStep(sim);
   }
 }
+
+void checkDivergence(const Simulation& sim) { divergenceCheck(sim); }
 
 bool simulationDone(const Simulation& sim) { return sim.control.phase == Phase::kDone; }
 

@@ -106,6 +106,11 @@ Simulation makeSimulation(const Scenario& scenario);
 // Stops early when the scenario is done.
 void advanceSimulation(Simulation& sim, std::int64_t n);
 
+// Throws DivergedError saying what diverged when an element's position or velocity is not
+// finite, an element has left the region on a bounded axis, or a cell pressure is not finite.
+// advanceSimulation calls it at every output row; the runner calls it before each checkpoint.
+void checkDivergence(const Simulation& sim);
+
 // True when the scenario has reached its end (end time or the packing's end condition).
 bool simulationDone(const Simulation& sim);
 
