@@ -35,6 +35,7 @@ target_compile_definitions(quicksand_core PUBLIC EIGEN_DONT_PARALLELIZE)
 include(cmake/app.cmake)
 if(QS_WITH_RENDER)
   include(cmake/render.cmake)
+  include(cmake/gui.cmake)
 endif()
 
 if(QS_BUILD_TESTS)

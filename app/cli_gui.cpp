@@ -1,20 +1,50 @@
+// `quicksand gui [SCENARIO]`: the live window (gui_window.h).
+#include <memory>
+#include <string>
+#include <vector>
+
 #include <iostream>
 
 #include "app/command.h"
 #include "app/error.h"
+#include "app/gui_window.h"
 
 namespace qs::app {
 
-// Not built yet: says so honestly.
 void addGuiCommand(CLI::App& cli, Action& action) {
-  CLI::App* cmd = cli.add_subcommand("gui", "open the live window (not built yet)");
-  cmd->allow_extras();
+  auto opt = std::make_shared<GuiOptions>();
+  CLI::App* cmd = cli.add_subcommand(
+      "gui", "open the live window: step a scenario, colour, inspect and plot it (F1: keys)");
+  cmd->add_option("scenario", opt->scenario, "built-in name or scenario file (default: demo)");
+  cmd->add_option("--set", opt->sets, "override a scenario key, key=value (repeatable)");
+  cmd->add_option("--threads", opt->threads,
+                  "physics threads (default: all cores but one, so drawing keeps a core)");
+  cmd->add_option("--size", [opt](const CLI::results_t& r) {
+       return std::sscanf(r[0].c_str(), "%dx%d", &opt->width, &opt->height) == 2 &&
+              opt->width > 0 && opt->height > 0;
+     }, "window size WxH (default 1600x900 or the screen)")->type_name("WxH");
+  cmd->add_option("--steps-per-frame", opt->steps_per_frame, "initial speed, steps per frame")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--classroom", opt->classroom,
+                "classroom preset: large fonts, thick lines, a caption of what is happening");
+  cmd->add_option("--record-dir", opt->record_dir,
+                  "folder for recorded frames (Ctrl+R), default out/gui/frames");
+  cmd->add_option("--quit-after-frames", opt->quit_after_frames,
+                  "close after N frames (for tests)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--screenshot", opt->screenshot,
+                  "write a PNG of the whole window on exit (with --quit-after-frames: the last "
+                  "frame)");
+#if QS_WITH_GUI
+  cmd->callback([&action, opt] { action = [opt] { return runGui(*opt); }; });
+#else
   cmd->callback([&action] {
     action = [] {
-      std::cerr << "quicksand gui: not built yet in this version\n";
+      std::cerr << "quicksand gui: this build has no window (configured with QS_WITH_RENDER=OFF)\n";
       return kExitFailure;
     };
   });
+#endif
 }
 
 }  // namespace qs::app

@@ -1,0 +1,109 @@
+// The window's control logic as plain data and free functions, testable without a window or GL:
+// what the keys and buttons do (play/pause, single step, speed, reset, switch scenario), the
+// queue of parameter edits that the physics thread applies between steps (and logs), and picking
+// an element or a cell from a screen point through the camera.
+//
+// Threading: the render thread writes Controls through these functions and the physics thread
+// takes from it (takeChunk, takeEdits) — the owner (SimThread) holds its mutex around both.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/vec.h"
+
+namespace qs::app {
+
+// One live parameter change: `key` names the parameter as the scenario file does
+// (e.g. "loading.amplitude"), `value` is in the scenario file's SI unit.
+struct ParamEdit {
+  std::string key;
+  double value = 0.0;
+};
+
+// The ladder of speeds the +/- keys walk, steps per rendered frame.
+inline constexpr int kSpeedLadder[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000};
+
+struct Controls {
+  bool playing = true;            // advance every frame
+  int steps_per_frame = 50;       // steps per published frame while playing
+  int single_steps = 0;           // steps requested by single-step while paused
+  bool reset = false;             // rebuild the scenario from its start
+  bool restart_packed = false;    // rebuild from the packed specimen
+  std::string switch_to;          // scenario to load instead (empty: none)
+  std::vector<ParamEdit> pending; // edits waiting for the next step boundary
+  std::vector<std::string> log;   // applied (or refused) edits, oldest first
+};
+
+void togglePlay(Controls& c);
+// Pauses and asks for one step.
+void requestSingleStep(Controls& c);
+// Walks the speed ladder up / down one rung (clamped at its ends).
+void speedUp(Controls& c);
+void speedDown(Controls& c);
+void requestReset(Controls& c);
+void requestRestartPacked(Controls& c);
+void requestScenario(Controls& c, const std::string& name);
+// Queues an edit; an edit of a key already pending replaces it (the latest slider value wins).
+void queueEdit(Controls& c, ParamEdit edit);
+
+// What the physics thread does at the next step boundary.
+struct Chunk {
+  bool reset = false;
+  bool restart_packed = false;
+  std::string switch_to;
+  std::int64_t steps = 0;         // steps to advance after the rebuild and the edits
+};
+// Takes the pending rebuild request and the steps to run now: steps_per_frame while playing,
+// else the requested single steps (consumed). Leaves the edits queued (takeEdits).
+Chunk takeChunk(Controls& c);
+// Moves the pending edits out of `c`, in the order they were queued.
+std::vector<ParamEdit> takeEdits(Controls& c);
+
+// Applies edits through `apply` (true: applied; false: refused, e.g. an unknown key) and appends
+// one line per edit to `log`, stamped with the simulated time `time` (s).
+using ApplyEdit = std::function<bool(const ParamEdit&)>;
+void applyEdits(const std::vector<ParamEdit>& edits, double time, const ApplyEdit& apply,
+                std::vector<std::string>& log);
+
+// ---- picking ----------------------------------------------------------------------------------
+
+struct Ray {
+  core::Vec3 origin;
+  core::Vec3 dir;  // unit
+};
+
+// The ray through pixel (px, py) of a viewport of width x height pixels (origin top left, y
+// down, as window systems report the mouse), from the inverse of projection * view.
+Ray screenRay(const Eigen::Matrix4d& inverse_view_projection, double px, double py, int width,
+              int height);
+
+// Nearest sphere the ray enters: index and distance along the ray; none if it misses them all.
+struct SphereHit {
+  std::size_t index = 0;
+  double t = 0.0;  // m along the ray
+};
+std::optional<SphereHit> pickSphere(const Ray& ray, const std::vector<core::Vec3>& centre,
+                                    const std::vector<double>& radius);
+
+// A regular grid of box cells: lower corner, cell widths, counts per axis.
+struct CellGrid {
+  core::Vec3 lo = core::Vec3::Zero();
+  core::Vec3 size = core::Vec3::Ones();
+  core::Vec3i n = core::Vec3i::Zero();
+};
+// The cell holding point p (clamped onto the grid); none if p lies outside it by more than
+// a cell's width of round-off.
+std::optional<core::Vec3i> cellOf(const CellGrid& grid, const core::Vec3& p);
+// The first cell the ray enters (where it crosses into the grid's box); none if it misses.
+std::optional<core::Vec3i> pickCell(const Ray& ray, const CellGrid& grid);
+// The cell where the ray crosses the plane x[axis] = position (a slice); none if it misses.
+std::optional<core::Vec3i> pickSliceCell(const Ray& ray, const CellGrid& grid, int axis,
+                                         double position);
+
+}  // namespace qs::app

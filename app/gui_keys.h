@@ -1,0 +1,16 @@
+// The window's keys (the table in gui_help.cpp): each turns into a Controls request, a view
+// change or a window action. Keys typed into a text field are left to that field.
+#pragma once
+
+#include "app/gui_state.h"
+#include "app/sim_thread.h"
+
+namespace qs::app {
+
+void handleKeys(GuiState& g, SimThread& sim);
+
+// The next colour-by quantity after c (wrapping), and the next cell view.
+ViewQuantity nextViewQuantity(ViewQuantity c);
+render::CellView nextCellView(render::CellView v);
+
+}  // namespace qs::app

@@ -1,0 +1,379 @@
+#include "app/gui_panels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/gui_plot.h"
+#include "app/scenario.h"
+#include "core/domain.h"
+
+namespace qs::app {
+
+const char* viewQuantityName(ViewQuantity c) {
+  switch (c) {
+    case ViewQuantity::kPressure: return "excess pore pressure";
+    case ViewQuantity::kRu: return "r_u (pore pressure ratio)";
+    case ViewQuantity::kVoidRatio: return "void ratio";
+    case ViewQuantity::kSpeed: return "speed";
+    case ViewQuantity::kDisplacement: return "displacement";
+    case ViewQuantity::kType: return "element type";
+    case ViewQuantity::kSingle: return "single colour";
+  }
+  return "?";
+}
+
+render::ColorMap defaultMap(ViewQuantity c) {
+  return c == ViewQuantity::kPressure || c == ViewQuantity::kRu ? render::ColorMap::kCoolWarm
+                                                                : render::ColorMap::kViridis;
+}
+
+// The panels draw no background of their own: the window is cleared to the panel colour first
+// (a clear costs llvmpipe a fraction of blending the same pixels).
+static constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+GuiLayout computeLayout(float status_height, bool classroom) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float w = vp->WorkSize.x;
+  const float h = vp->WorkSize.y - status_height;
+  const float fs = ImGui::GetFontSize();
+  GuiLayout l;
+  const float left_w = std::clamp(classroom ? 0.24f * w : 0.22f * w, 18.0f * fs, 32.0f * fs);
+  const float right_w = std::clamp(0.32f * w, 22.0f * fs, 48.0f * fs);
+  l.left_pos = vp->WorkPos;
+  l.left_size = ImVec2(left_w, h);
+  l.right_pos = ImVec2(vp->WorkPos.x + w - right_w, vp->WorkPos.y);
+  l.right_size = ImVec2(right_w, h);
+  l.view_pos = ImVec2(vp->WorkPos.x + left_w, vp->WorkPos.y);
+  l.view_size = ImVec2(std::max(16.0f, w - left_w - right_w), std::max(16.0f, h));
+  return l;
+}
+
+int touchingContacts(const core::State& state, const core::Domain& domain, std::size_t i) {
+  const core::ContactList& c = state.contacts;
+  if (c.offset.size() != state.size() + 1) return 0;
+  int n = 0;
+  auto touching = [&](std::size_t a, std::size_t b) {
+    const core::Vec3 d = core::minimumImage(domain, state.x[b] - state.x[a]);
+    return d.norm() < state.radius[a] + state.radius[b];
+  };
+  for (std::uint32_t p = c.offset[i]; p < c.offset[i + 1]; ++p) n += touching(i, c.partner[p]);
+  // Pairs (j, i) with j < i sit in row j.
+  for (std::size_t j = 0; j < i; ++j) {
+    const auto b = c.partner.begin() + c.offset[j];
+    const auto e = c.partner.begin() + c.offset[j + 1];
+    if (std::binary_search(b, e, static_cast<std::uint32_t>(i))) n += touching(j, i);
+  }
+  return n;
+}
+
+// ---- left panel ---------------------------------------------------------------------------------
+
+// A slider over a value shown in a display unit (value_si * scale); queues an edit of `key` when
+// the user lets go of it (so a drag is one logged edit, not hundreds).
+static void paramSlider(GuiState& g, SimThread& sim, const char* label, const char* key,
+                        double& value_si, double scale, float lo, float hi, const char* fmt,
+                        bool log_scale = false) {
+  float v = static_cast<float>(value_si * scale);
+  ImGui::SliderFloat(label, &v, lo, hi, fmt,
+                     log_scale ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+  if (ImGui::IsItemActive()) g.editing = true;
+  value_si = v / scale;
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    const ParamEdit e{key, value_si};
+    sim.withControls([&](Controls& c) { queueEdit(c, e); });
+  }
+}
+
+static void simulationSection(GuiState& g, SimThread& sim, const Controls& c) {
+  const Snapshot& s = g.snap;
+  ImGui::Text("Scenario");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::BeginCombo("##scenario", s.scenario_name.c_str())) {
+    for (const std::string& name : builtinScenarios()) {
+      if (ImGui::Selectable(name.c_str(), name == s.scenario_name)) {
+        sim.withControls([&](Controls& cc) { requestScenario(cc, name); });
+        g.message = "loading " + name + " ...";
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", builtinDescription(name).c_str());
+    }
+    ImGui::EndCombo();
+  }
+  const float bw = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  if (ImGui::Button(c.playing ? "Pause" : "Play", ImVec2(bw, 0))) {
+    sim.withControls(togglePlay);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Step", ImVec2(bw, 0))) sim.withControls(requestSingleStep);
+  ImGui::SameLine();
+  if (ImGui::Button("Reset", ImVec2(bw, 0))) sim.withControls(requestReset);
+  if (ImGui::Button(" - ", ImVec2(bw, 0))) sim.withControls(speedDown);
+  ImGui::SameLine();
+  ImGui::Button((std::to_string(c.steps_per_frame) + "/frame").c_str(), ImVec2(bw, 0));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("steps per frame (+/- keys)");
+  ImGui::SameLine();
+  if (ImGui::Button(" + ", ImVec2(bw, 0))) sim.withControls(speedUp);
+  if (ImGui::Button("Restart from packed specimen", ImVec2(-1.0f, 0))) {
+    sim.withControls(requestRestartPacked);
+  }
+  if (ImGui::Button("Screenshot", ImVec2(1.5f * bw, 0))) g.screenshot_requested = true;
+  ImGui::SameLine();
+  if (ImGui::Button(g.recording ? "Stop recording" : "Record frames", ImVec2(-1.0f, 0))) {
+    g.recording = !g.recording;
+  }
+  if (g.recording) {
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s/frame_%05d.png",
+                       g.record_dir.c_str(), g.record_index);
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", s.sim.scenario.description.c_str());
+  ImGui::PopStyleColor();
+}
+
+static void parameterSection(GuiState& g, SimThread& sim) {
+  const Scenario& sc = g.snap.sim.scenario;
+  LiveParameters& p = g.edit;
+  ImGui::PushItemWidth(-10.0f * ImGui::GetFontSize());
+  if (sc.procedure != Procedure::kSandBoiling) {
+    paramSlider(g, sim, "amplitude (mm)", "cyclic.amplitude", p.amplitude, 1e3, 0.0f,
+                static_cast<float>(std::max(1.0, 5.0 * sc.amplitude * 1e3)), "%.3f");
+    paramSlider(g, sim, "period (s)", "cyclic.period", p.period, 1.0,
+                static_cast<float>(0.2 * sc.period), static_cast<float>(5.0 * sc.period), "%.4f");
+    paramSlider(g, sim, "cell pressure P_c (kPa)", "cyclic.confining_pressure",
+                p.confining_pressure, 1e-3, 0.0f,
+                static_cast<float>(std::max(10.0, 4.0 * sc.confining_pressure * 1e-3)), "%.1f");
+    paramSlider(g, sim, "vertical stress (kPa)", "cyclic.vertical_stress", p.vertical_stress,
+                1e-3, 0.0f, static_cast<float>(std::max(10.0, 4.0 * sc.vertical_stress * 1e-3)),
+                "%.1f");
+  }
+  paramSlider(g, sim, "K_x (m/s)", "water.permeability_x", p.permeability[0], 1.0, 1e-7f, 1.0f,
+              "%.2e", true);
+  paramSlider(g, sim, "K_y (m/s)", "water.permeability_y", p.permeability[1], 1.0, 1e-7f, 1.0f,
+              "%.2e", true);
+  paramSlider(g, sim, "K_z (m/s)", "water.permeability_z", p.permeability[2], 1.0, 1e-7f, 1.0f,
+              "%.2e", true);
+  paramSlider(g, sim, "water E_w (MPa)", "water.bulk_modulus", p.bulk_modulus, 1e-6, 0.1f,
+              3000.0f, "%.3g", true);
+  paramSlider(g, sim, "friction (-)", "contact.friction", p.friction, 1.0, 0.0f, 1.5f, "%.3f");
+  if (sc.procedure == Procedure::kSandBoiling) {
+    bool on = p.injection_on;
+    if (ImGui::Checkbox("water injection", &on)) {
+      p.injection_on = on;
+      const ParamEdit e{"boiling.injection_on", on ? 1.0 : 0.0};
+      sim.withControls([&](Controls& c) { queueEdit(c, e); });
+    }
+    int cell[3] = {p.injection_cell[0], p.injection_cell[1], p.injection_cell[2]};
+    ImGui::InputInt3("injection cell (j,k,l)", cell);
+    if (ImGui::IsItemActive()) g.editing = true;
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+      const char* keys[3] = {"boiling.injection_j", "boiling.injection_k", "boiling.injection_l"};
+      for (int a = 0; a < 3; ++a) {
+        const ParamEdit e{keys[a], static_cast<double>(cell[a])};
+        sim.withControls([&](Controls& c) { queueEdit(c, e); });
+      }
+    }
+    for (int a = 0; a < 3; ++a) p.injection_cell[a] = cell[a];
+  }
+  ImGui::PopItemWidth();
+}
+
+static void viewSection(GuiState& g) {
+  ViewSettings& v = g.view;
+  bool changed = false;
+  ImGui::PushItemWidth(-7.0f * ImGui::GetFontSize());
+  int cb = static_cast<int>(v.color_by);
+  if (ImGui::BeginCombo("colour by", viewQuantityName(v.color_by))) {
+    for (int i = 0; i < kViewQuantityCount; ++i) {
+      if (ImGui::Selectable(viewQuantityName(static_cast<ViewQuantity>(i)), i == cb)) {
+        v.color_by = static_cast<ViewQuantity>(i);
+        v.map = defaultMap(v.color_by);
+        v.auto_range = true;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::BeginCombo("colour map", render::colorMapName(v.map))) {
+    for (int i = 0; i < render::kColorMapCount; ++i) {
+      const auto m = static_cast<render::ColorMap>(i);
+      if (ImGui::Selectable(render::colorMapName(m), m == v.map)) {
+        v.map = m;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  changed |= ImGui::Checkbox("automatic range", &v.auto_range);
+  if (!v.auto_range) {
+    changed |= ImGui::InputFloat("from", &v.range_lo, 0.0f, 0.0f, "%.4g");
+    changed |= ImGui::InputFloat("to", &v.range_hi, 0.0f, 0.0f, "%.4g");
+  }
+  int cells = static_cast<int>(v.cells);
+  ImGui::Text("cells");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("hidden", &cells, static_cast<int>(render::CellView::kHidden));
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("boxes", &cells, static_cast<int>(render::CellView::kBoxes));
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("slice", &cells, static_cast<int>(render::CellView::kSlice));
+  v.cells = static_cast<render::CellView>(cells);
+  if (v.cells == render::CellView::kSlice) {
+    const char* axes[3] = {"x", "y", "z"};
+    changed |= ImGui::Combo("slice normal", &v.slice_axis, axes, 3);
+    changed |= ImGui::SliderFloat("slice position", &v.slice_fraction, 0.0f, 1.0f, "%.2f");
+  }
+  changed |= ImGui::Checkbox("displacement vectors (strip)", &v.vectors);
+  ImGui::PopItemWidth();
+  const char* presets[4] = {"iso", "x", "y", "z"};
+  ImGui::Text("view");
+  for (int i = 0; i < 4; ++i) {
+    ImGui::SameLine();
+    if (ImGui::Button(presets[i])) {
+      v.preset = static_cast<render::ViewPreset>(i);
+      v.camera_framed = false;
+      changed = true;
+    }
+  }
+  if (ImGui::Checkbox("classroom preset (F2)", &g.classroom)) changed = true;
+  if (changed) g.view_dirty = true;
+}
+
+static void logSection(const GuiState& g) {
+  ImGui::BeginChild("##log", ImVec2(0, 0), true);
+  for (const std::string& line : g.snap.sim.log) ImGui::TextWrapped("%s", line.c_str());
+  for (const std::string& line : g.snap.edit_log) {
+    ImGui::TextColored(ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s", line.c_str());
+  }
+  if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 1.0f) ImGui::SetScrollHereY(1.0f);
+  ImGui::EndChild();
+}
+
+void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout) {
+  const Controls c = sim.peekControls();
+  ImGui::SetNextWindowPos(layout.left_pos);
+  ImGui::SetNextWindowSize(layout.left_size);
+  ImGui::Begin("quicksand", nullptr, kPanelFlags);
+  g.editing = false;
+  if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
+    simulationSection(g, sim, c);
+  }
+  if (ImGui::CollapsingHeader("Live parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+    parameterSection(g, sim);
+  }
+  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) viewSection(g);
+  if (ImGui::CollapsingHeader("Log", ImGuiTreeNodeFlags_DefaultOpen)) logSection(g);
+  ImGui::End();
+}
+
+// ---- right panel: plots -------------------------------------------------------------------------
+
+static const ImU32 kSeriesColors[] = {IM_COL32(90, 180, 255, 255), IM_COL32(255, 150, 60, 255),
+                                      IM_COL32(120, 220, 110, 255), IM_COL32(240, 90, 200, 255),
+                                      IM_COL32(255, 230, 80, 255)};
+static ImU32 seriesColor(std::size_t i) {
+  return kSeriesColors[i % (sizeof kSeriesColors / sizeof kSeriesColors[0])];
+}
+
+void drawPlotPanel(const GuiState& g, const GuiLayout& layout) {
+  ImGui::SetNextWindowPos(layout.right_pos);
+  ImGui::SetNextWindowSize(layout.right_size);
+  ImGui::Begin("Plots", nullptr, kPanelFlags);
+  const GuiHistory& h = g.history;
+  const float lw = g.classroom ? 4.0f : 2.0f;
+  const int n_plots = g.classroom ? 3 : 5;
+  const float avail = ImGui::GetContentRegionAvail().y;
+  const float ph = avail / n_plots - ImGui::GetStyle().ItemSpacing.y;
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, ph);
+  const ImU32 white = IM_COL32(235, 235, 235, 255);
+
+  std::vector<PlotSeries> u_series, e_series;
+  u_series.push_back({"mean", white, &h.time, &h.u_mean});
+  e_series.push_back({"specimen", white, &h.time, &h.void_ratio});
+  for (std::size_t i = 0; i < h.probe_names.size(); ++i) {
+    u_series.push_back({"cell " + h.probe_names[i], seriesColor(i), &h.time, &h.probe_u[i]});
+    e_series.push_back({"cell " + h.probe_names[i], seriesColor(i), &h.time, &h.probe_e[i]});
+  }
+
+  if (!g.classroom) {
+    PlotSpec d{"(a) input displacement", "time (s)", "shear displacement (mm)"};
+    d.y_scale = 1e3;
+    d.zero_line = true;
+    d.line_width = lw;
+    drawPlot(d, {{"loading plate", seriesColor(0), &h.time, &h.shear_displacement}}, size);
+  }
+  PlotSpec u{"(b) excess pore pressure", "time (s)", "u (kPa)"};
+  u.y_scale = 1e-3;
+  u.zero_line = true;
+  u.line_width = lw;
+  drawPlot(u, u_series, size);
+  if (!g.classroom) {
+    PlotSpec e{"(c) void ratio", "time (s)", "e (-)"};
+    e.line_width = lw;
+    drawPlot(e, e_series, size);
+  }
+  PlotSpec t{"(d) shear stress at the base", "time (s)", "tau (kPa)"};
+  t.y_scale = 1e-3;
+  t.zero_line = true;
+  t.line_width = lw;
+  drawPlot(t, {{"base plate", seriesColor(1), &h.time, &h.shear_stress_base}}, size);
+  PlotSpec sp{"effective stress path", "mean effective stress p' (kPa)", "tau (kPa)"};
+  sp.x_scale = 1e-3;
+  sp.y_scale = 1e-3;
+  sp.zero_line = true;
+  sp.x_from_zero = true;
+  sp.mark_last = true;
+  sp.line_width = lw;
+  drawPlot(sp, {{"tau vs p'", seriesColor(2), &h.p_eff, &h.shear_stress_base}}, size);
+  ImGui::End();
+}
+
+// ---- inspector ----------------------------------------------------------------------------------
+
+void drawInspector(const GuiState& g, const GuiLayout& layout) {
+  const Selection& sel = g.selection;
+  if (!sel.element && !sel.cell) return;
+  const Snapshot& s = g.snap;
+  const float fs = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(layout.view_pos.x + 0.5f * fs,
+                                 layout.view_pos.y + layout.view_size.y - 0.5f * fs),
+                          ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("Inspect", nullptr,
+               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
+  if (sel.element && *sel.element < s.sim.state.size()) {
+    const std::size_t i = *sel.element;
+    const core::State& st = s.sim.state;
+    static const char* kTypes[5] = {"interior", "base plate (1)", "loading plate (2)",
+                                    "side, low y (3)", "side, high y (4)"};
+    const int type = static_cast<int>(st.type[i]);
+    ImGui::Text("element %zu: %s", i, type >= 0 && type < 5 ? kTypes[type] : "?");
+    ImGui::Text("radius %.3f mm   contacts %d", st.radius[i] * 1e3,
+                touchingContacts(st, s.sim.model.domain, i));
+    ImGui::Text("x = (%.2f, %.2f, %.2f) mm", st.x[i].x() * 1e3, st.x[i].y() * 1e3,
+                st.x[i].z() * 1e3);
+    ImGui::Text("v = (%.3g, %.3g, %.3g) m/s", st.v[i].x(), st.v[i].y(), st.v[i].z());
+    ImGui::Text("|F| = %.3g N", st.force[i].norm());
+  }
+  if (sel.cell) {
+    const Cell& c = *sel.cell;
+    const ProbeSample* p = nullptr;
+    for (const ProbeSample& q : s.probes) {
+      if (q.cell.j == c.j && q.cell.k == c.k && q.cell.l == c.l) p = &q;
+    }
+    ImGui::Text("cell (%d,%d,%d)  (plotted as a probe)", c.j, c.k, c.l);
+    if (p && p->valid) {
+      ImGui::Text("excess pore pressure u = %.3f kPa", p->u * 1e-3);
+      ImGui::Text("void ratio e = %.4f", p->e);
+    } else {
+      ImGui::TextDisabled("no values yet");
+    }
+  }
+  ImGui::TextDisabled("Esc clears");
+  ImGui::End();
+}
+
+}  // namespace qs::app

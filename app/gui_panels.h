@@ -1,0 +1,32 @@
+// The window's panels: the control panel on the left (simulation controls, live parameters,
+// view settings, log), the plots on the right (seed Fig. 8 time histories and the effective
+// stress path), and the inspector of the picked element or cell. Each draws from GuiState and
+// sends what the user asks for to the physics thread through SimThread::withControls.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "app/gui_state.h"
+#include "app/sim_thread.h"
+
+namespace qs::app {
+
+// Layout of one frame, in screen pixels: the panels and the 3-D view between them.
+struct GuiLayout {
+  ImVec2 left_pos, left_size;
+  ImVec2 right_pos, right_size;
+  ImVec2 view_pos, view_size;
+};
+GuiLayout computeLayout(float status_height, bool classroom);
+
+void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout);
+void drawPlotPanel(const GuiState& g, const GuiLayout& layout);
+void drawInspector(const GuiState& g, const GuiLayout& layout);
+
+// Touching contacts of element i in the snapshot's state (pairs closer than r_i + r_j).
+int touchingContacts(const core::State& state, const core::Domain& domain, std::size_t i);
+
+}  // namespace qs::app

@@ -1,0 +1,190 @@
+#include "app/gui_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace qs::app {
+
+double niceStep(double span, int target) {
+  if (!(span > 0.0) || target < 1) return 1.0;
+  const double raw = span / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  const double nice = f < 1.5 ? 1.0 : (f < 3.5 ? 2.0 : (f < 7.5 ? 5.0 : 10.0));
+  return nice * mag;
+}
+
+namespace {
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return !(lo <= hi); }
+};
+
+// Pads a range by 5 % (a flat one to a unit-ish width around its value).
+void pad(Range& r) {
+  if (r.empty()) {
+    r.lo = 0.0;
+    r.hi = 1.0;
+    return;
+  }
+  const double span = r.hi - r.lo;
+  const double m = span > 0.0 ? 0.05 * span : (r.lo != 0.0 ? std::abs(r.lo) * 0.1 : 1.0);
+  r.lo -= m;
+  r.hi += m;
+}
+
+void formatTick(char* buf, std::size_t n, double v, double step) {
+  if (std::abs(v) < step * 1e-6) v = 0.0;
+  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 6);
+  if (std::abs(v) >= 1e5 || (std::abs(v) > 0.0 && std::abs(v) < 1e-4)) {
+    std::snprintf(buf, n, "%.1e", v);
+  } else {
+    std::snprintf(buf, n, "%.*f", decimals, v);
+  }
+}
+
+}  // namespace
+
+void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec2 size) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(size);
+  const float fs = ImGui::GetFontSize();
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  const ImU32 faint = IM_COL32(128, 128, 128, 70);
+  const ImU32 frame = IM_COL32(160, 160, 160, 200);
+
+  // Data range in display units.
+  Range xr, yr;
+  for (const PlotSeries& s : series) {
+    if (!s.x || !s.y) continue;
+    const std::size_t n = std::min(s.x->size(), s.y->size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite((*s.y)[i])) continue;
+      xr.add((*s.x)[i] * spec.x_scale);
+      yr.add((*s.y)[i] * spec.y_scale);
+    }
+  }
+  if (spec.x_from_zero && !xr.empty()) xr.lo = std::min(xr.lo, 0.0);
+  if (spec.y_from_zero && !yr.empty()) {
+    yr.lo = std::min(yr.lo, 0.0);
+    yr.hi = std::max(yr.hi, 0.0);
+  }
+  const bool no_data = xr.empty();
+  pad(yr);
+  if (no_data) {
+    xr.lo = 0.0;
+    xr.hi = 1.0;
+  } else if (xr.hi - xr.lo <= 0.0) {
+    pad(xr);
+  }
+
+  // Layout: title line, then the frame with tick labels left of and below it, the x title under.
+  char buf[64];
+  formatTick(buf, sizeof buf, -888.888, niceStep(yr.hi - yr.lo, 4));
+  const float left = ImGui::CalcTextSize(buf).x + 0.6f * fs;
+  const ImVec2 a(p0.x + left, p0.y + 1.35f * fs);                        // frame top left
+  const ImVec2 b(p0.x + size.x - 0.4f * fs, p0.y + size.y - 2.5f * fs);  // frame bottom right
+  if (b.x - a.x < 20.0f || b.y - a.y < 20.0f) return;
+  dl->AddText(ImVec2(p0.x, p0.y), text, spec.title.c_str());
+  // The y title goes at the top of the frame's left edge, right of the main title.
+  const float title_w = ImGui::CalcTextSize(spec.title.c_str()).x;
+  const ImVec2 ylab_sz = ImGui::CalcTextSize(spec.y_label.c_str());
+  dl->AddText(ImVec2(std::max(p0.x + title_w + fs, b.x - ylab_sz.x), p0.y),
+              IM_COL32(200, 200, 200, 255), spec.y_label.c_str());
+
+  auto X = [&](double v) { return static_cast<float>(a.x + (v - xr.lo) / (xr.hi - xr.lo) * (b.x - a.x)); };
+  auto Y = [&](double v) { return static_cast<float>(b.y - (v - yr.lo) / (yr.hi - yr.lo) * (b.y - a.y)); };
+
+  // No filled background: blending a plot-sized rectangle is a real cost on llvmpipe, and the
+  // panel colour under the grid reads as well.
+  // Ticks and grid.
+  const int ny = std::max(2, static_cast<int>((b.y - a.y) / (2.2f * fs)));
+  const double ys = niceStep(yr.hi - yr.lo, ny);
+  for (double v = std::ceil(yr.lo / ys) * ys; v <= yr.hi + 1e-9 * ys; v += ys) {
+    const float y = Y(v);
+    dl->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), faint);
+    formatTick(buf, sizeof buf, v, ys);
+    const ImVec2 ts = ImGui::CalcTextSize(buf);
+    dl->AddText(ImVec2(a.x - ts.x - 0.3f * fs, y - 0.5f * ts.y), text, buf);
+  }
+  const int nx = std::max(2, static_cast<int>((b.x - a.x) / (5.0f * fs)));
+  const double xs = niceStep(xr.hi - xr.lo, nx);
+  for (double v = std::ceil(xr.lo / xs) * xs; v <= xr.hi + 1e-9 * xs; v += xs) {
+    const float x = X(v);
+    dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), faint);
+    formatTick(buf, sizeof buf, v, xs);
+    const ImVec2 ts = ImGui::CalcTextSize(buf);
+    dl->AddText(ImVec2(x - 0.5f * ts.x, b.y + 0.15f * fs), text, buf);
+  }
+  if (spec.zero_line && yr.lo < 0.0 && yr.hi > 0.0) {
+    dl->AddLine(ImVec2(a.x, Y(0.0)), ImVec2(b.x, Y(0.0)), IM_COL32(200, 200, 200, 120), 1.5f);
+  }
+  const ImVec2 xlab_sz = ImGui::CalcTextSize(spec.x_label.c_str());
+  dl->AddText(ImVec2(0.5f * (a.x + b.x) - 0.5f * xlab_sz.x, b.y + 1.2f * fs),
+              IM_COL32(200, 200, 200, 255), spec.x_label.c_str());
+
+  // Lines, clipped to the frame; at most ~2 points per pixel column.
+  dl->PushClipRect(a, b, true);
+  for (const PlotSeries& s : series) {
+    if (!s.x || !s.y) continue;
+    const std::size_t n = std::min(s.x->size(), s.y->size());
+    const std::size_t stride = std::max<std::size_t>(1, n / std::max(1.0f, 2.0f * (b.x - a.x)));
+    std::vector<ImVec2> pts;
+    auto flush = [&] {
+      if (pts.size() >= 2) {
+        dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), s.color, 0, spec.line_width);
+      }
+      pts.clear();
+    };
+    for (std::size_t i = 0; i < n; i += stride) {
+      const std::size_t k = (i + stride >= n) ? n - 1 : i;  // always end on the latest point
+      const double xv = (*s.x)[k], yv = (*s.y)[k];
+      if (!std::isfinite(yv) || !std::isfinite(xv)) {
+        flush();
+        continue;
+      }
+      pts.emplace_back(X(xv * spec.x_scale), Y(yv * spec.y_scale));
+      if (k == n - 1) break;
+    }
+    flush();
+    if (spec.mark_last && n > 0 && std::isfinite((*s.y)[n - 1])) {
+      dl->AddCircleFilled(ImVec2(X((*s.x)[n - 1] * spec.x_scale), Y((*s.y)[n - 1] * spec.y_scale)),
+                          0.35f * fs, s.color);
+    }
+  }
+  dl->PopClipRect();
+  dl->AddRect(a, b, frame);
+
+  // Legend, top right inside the frame, only with more than one series or a named one.
+  float lw = 0.0f;
+  for (const PlotSeries& s : series) lw = std::max(lw, ImGui::CalcTextSize(s.label.c_str()).x);
+  if (!series.empty() && lw > 0.0f) {
+    const float row = 1.1f * fs;
+    const ImVec2 la(b.x - lw - 2.6f * fs, a.y + 0.3f * fs);
+    const ImVec2 lb(b.x - 0.3f * fs, la.y + row * series.size() + 0.3f * fs);
+    dl->AddRectFilled(la, lb, IM_COL32(32, 34, 40, 230));
+    for (std::size_t i = 0; i < series.size(); ++i) {
+      const float y = la.y + 0.15f * fs + row * i;
+      dl->AddLine(ImVec2(la.x + 0.3f * fs, y + 0.5f * fs), ImVec2(la.x + 1.6f * fs, y + 0.5f * fs),
+                  series[i].color, std::max(3.0f, spec.line_width));
+      dl->AddText(ImVec2(la.x + 2.0f * fs, y), text, series[i].label.c_str());
+    }
+  }
+  if (no_data) {
+    const char* msg = "no data yet";
+    const ImVec2 ts = ImGui::CalcTextSize(msg);
+    dl->AddText(ImVec2(0.5f * (a.x + b.x - ts.x), 0.5f * (a.y + b.y - ts.y)), faint | IM_COL32(0, 0, 0, 255), msg);
+  }
+}
+
+}  // namespace qs::app

@@ -1,0 +1,79 @@
+// What the window's render thread keeps between frames: the newest snapshot and its history,
+// the view settings (camera, colouring, cells, vectors), the selection, the edit buffer of the
+// live parameters, and the screenshot / recording counters. Plain data; the gui_* files read and
+// write it, the physics thread never sees it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui_history.h"
+#include "app/sim_thread.h"
+#include "render/camera.h"
+#include "render/colormap.h"
+#include "render/scene.h"
+
+namespace qs::app {
+
+// The quantities spheres and cells can be coloured by (the renderer's list, issue 5).
+enum class ViewQuantity : int {
+  kPressure = 0,   // excess pore pressure of the element's cell, Pa
+  kRu,             // r_u of the element's cell, -
+  kVoidRatio,      // void ratio of the element's cell, -
+  kSpeed,          // |v|, m/s
+  kDisplacement,   // |travel since the reference|, m
+  kType,           // element type (categorical)
+  kSingle,         // one colour
+};
+inline constexpr int kViewQuantityCount = 7;
+const char* viewQuantityName(ViewQuantity c);
+// The colour map that suits a quantity: diverging for signed pore pressures, else viridis.
+render::ColorMap defaultMap(ViewQuantity c);
+
+struct ViewSettings {
+  render::Camera camera;
+  bool camera_framed = false;       // set once the first snapshot framed the specimen
+  render::ViewPreset preset = render::ViewPreset::kIso;
+  ViewQuantity color_by = ViewQuantity::kPressure;
+  render::ColorMap map = render::ColorMap::kCoolWarm;
+  bool auto_range = true;
+  float range_lo = -1000.0f, range_hi = 1000.0f;  // fixed range in the quantity's unit
+  render::CellView cells = render::CellView::kHidden;
+  int slice_axis = 1;
+  float slice_fraction = 0.5f;      // slice position as a fraction of the grid along the axis
+  bool vectors = false;             // displacement vectors of the strip (seed Fig. 11)
+};
+
+struct Selection {
+  std::optional<std::size_t> element;  // picked element index
+  std::optional<Cell> cell;            // picked cell (1-based), also the live probe
+};
+
+struct GuiState {
+  Snapshot snap;                    // newest snapshot taken from the physics thread
+  bool have_snap = false;
+  GuiHistory history;
+  ViewSettings view;
+  Selection selection;
+  std::vector<core::Vec3> travel_ref;   // displacement reference (vectors, colour)
+  std::uint64_t travel_generation = ~std::uint64_t{0};
+  int travel_phase = -1;
+  LiveParameters edit;              // what the parameter widgets show and edit
+  bool editing = false;             // a parameter widget is active (do not refresh `edit`)
+  bool show_help = false;
+  bool classroom = false;
+  bool view_dirty = true;           // the 3-D view must be redrawn
+  int screenshot_index = 0;         // next screenshot_NNNNNN.png
+  bool screenshot_requested = false;
+  bool recording = false;
+  std::string record_dir = "out/gui_frames";
+  int record_index = 0;             // next frame_NNNNN.png
+  std::uint64_t recorded_serial = 0;
+  std::string message;              // last user-facing note (screenshot written, ...)
+  double fps = 0.0;                 // frames/s, smoothed
+  bool quit = false;
+};
+
+}  // namespace qs::app

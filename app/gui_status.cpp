@@ -1,0 +1,108 @@
+#include "app/gui_status.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+namespace qs::app {
+
+static std::string withThousands(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  std::string s = buf, out;
+  const int n = static_cast<int>(s.size());
+  for (int i = 0; i < n; ++i) {
+    out += s[i];
+    const int left = n - 1 - i;
+    if (left > 0 && left % 3 == 0 && s[i] != '-') out += ',';
+  }
+  return out;
+}
+
+std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
+  const Snapshot& s = g.snap;
+  const std::size_t n = s.sim.state.size();
+  const double contacts = 0.5 * s.row.coordination * static_cast<double>(n);
+  const auto& fm = s.sim.scenario.cells;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "t = %.4f s   |   %s steps/s   |   real time x %.3g   |   %s particles   |   "
+                "%s contacts   |   %d cells   |   r_u = %.2f   |   %.0f frames/s   |   %s, %d "
+                "steps/frame",
+                s.sim.state.time, withThousands(s.steps_per_second).c_str(), s.realtime_factor,
+                withThousands(static_cast<double>(n)).c_str(), withThousands(contacts).c_str(),
+                fm[0] * fm[1] * fm[2], s.row.r_u, g.fps, playing ? "playing" : "paused",
+                steps_per_frame);
+  return buf;
+}
+
+std::string captionLine(const Snapshot& s) {
+  if (!s.error.empty()) return "Stopped: " + s.error;
+  const Controller& c = s.sim.control;
+  const bool cyclic = s.sim.scenario.procedure == Procedure::kCyclicTorsion;
+  char buf[256];
+  switch (c.phase) {
+    case Phase::kPacking:
+      return "Packing: the grains settle through the water under gravity";
+    case Phase::kConsolidating:
+      return cyclic ? "Consolidating: confining pressure and vertical stress applied, drained"
+                    : "Resting: the packed sand under its own weight, before the injection";
+    case Phase::kLoading:
+      if (c.liquefied) {
+        std::snprintf(buf, sizeof buf,
+                      "LIQUEFIED: the pore water carries the load, the grains float apart "
+                      "(r_u = %.2f)",
+                      s.row.r_u);
+      } else {
+        std::snprintf(buf, sizeof buf,
+                      "Undrained cyclic shear: the grains try to compact, the pore pressure "
+                      "rises (r_u = %.2f)",
+                      s.row.r_u);
+      }
+      return buf;
+    case Phase::kInjecting:
+      return "Sand boiling: water injected below pushes up through the sand and lifts it";
+    case Phase::kDone:
+      std::snprintf(buf, sizeof buf, "Done: the scenario has reached its end (r_u = %.2f)",
+                    s.row.r_u);
+      return buf;
+  }
+  return s.caption;
+}
+
+float drawStatusBar(const GuiState& g, bool playing, int steps_per_frame) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float h = ImGui::GetFrameHeight() + 2.0f * ImGui::GetStyle().WindowPadding.y;
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y + vp->WorkSize.y - h));
+  ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x, h));
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(statusLine(g, playing, steps_per_frame).c_str());
+  if (!g.message.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.55f, 0.85f, 1.0f, 1.0f), "   %s", g.message.c_str());
+  }
+  ImGui::End();
+  return h;
+}
+
+void drawCaption(const GuiState& g, float x0, float x1, float y) {
+  const std::string text = captionLine(g.snap);
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImFont* font = ImGui::GetFont();
+  const float size = ImGui::GetFontSize() * (g.classroom ? 1.35f : 1.1f);
+  const ImVec2 ts = font->CalcTextSizeA(size, x1 - x0, 0.0f, text.c_str());
+  const float x = std::max(x0 + 8.0f, 0.5f * (x0 + x1 - ts.x));
+  const ImU32 col = g.snap.sim.control.liquefied || !g.snap.error.empty()
+                        ? IM_COL32(255, 120, 90, 255)
+                        : IM_COL32(255, 255, 255, 255);
+  dl->AddRectFilled(ImVec2(x - 10.0f, y - 4.0f), ImVec2(x + ts.x + 10.0f, y + ts.y + 4.0f),
+                    IM_COL32(0, 0, 0, 170), 6.0f);
+  dl->AddText(font, size, ImVec2(x, y), col, text.c_str(), nullptr, x1 - x0);
+}
+
+}  // namespace qs::app

@@ -1,0 +1,20 @@
+// The status line (simulated time, steps/s, real-time factor, particles, contacts, cells, r_u,
+// frames/s) and the one-line caption that says what is happening, for the classroom.
+#pragma once
+
+#include <string>
+
+#include "app/gui_state.h"
+
+namespace qs::app {
+
+std::string statusLine(const GuiState& g, bool playing, int steps_per_frame);
+// E.g. "Liquefied: the pore water carries the load, effective stress is nearly zero (r_u = 0.95)".
+std::string captionLine(const Snapshot& s);
+
+// Draws the status line as a bar along the bottom of the main viewport; returns its height.
+float drawStatusBar(const GuiState& g, bool playing, int steps_per_frame);
+// Draws the caption centred at the top of the rectangle [x0, x1] at height y, large.
+void drawCaption(const GuiState& g, float x0, float x1, float y);
+
+}  // namespace qs::app

@@ -1,0 +1,212 @@
+#include "app/gui_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/controls.h"
+#include "app/scene_builder.h"
+
+namespace qs::app {
+
+// The pore-water quantities of the snapshot's cells as a Field for the scene builder: excess
+// pore pressure (Pa), r_u (u over the vertical effective stress when the test began, -) or void
+// ratio (-), per cell of the pore-water grid (spheres take their centre's cell).
+static Field cellField(const Simulation& sim, ViewQuantity q) {
+  Field f;
+  const core::CellGrid& grid = sim.model.fluid.grid;
+  if (!sim.model.fluid.enabled || grid.count() <= 0) return f;
+  f.origin = grid.origin;
+  f.width = grid.width;
+  f.n = grid.n;
+  f.per_cell.resize(grid.count());
+  const double sigma0 = sim.control.sigma_v0;
+  for (int l = 0; l < grid.n.z(); ++l) {
+    for (int k = 0; k < grid.n.y(); ++k) {
+      for (int j = 0; j < grid.n.x(); ++j) {
+        double u = 0.0, e = 0.0;
+        cellValues(sim, j + 1, k + 1, l + 1, u, e);
+        double v = u;
+        if (q == ViewQuantity::kRu) v = sigma0 > 0.0 ? u / sigma0 : 0.0;
+        if (q == ViewQuantity::kVoidRatio) v = e;
+        f.per_cell[grid.index(j, k, l)] = v;
+      }
+    }
+  }
+  switch (q) {
+    case ViewQuantity::kRu: f.name = "r_u"; f.unit = "-"; break;
+    case ViewQuantity::kVoidRatio: f.name = "void ratio"; f.unit = "-"; break;
+    default: f.name = "excess pore pressure"; f.unit = "Pa"; break;
+  }
+  return f;
+}
+
+// The strip whose displacement vectors are drawn: the scenario's strip cells (sand boiling), else
+// the middle layer of cells across y (the seed's (j,3,l) strip of Fig. 11).
+static void stripBox(const Simulation& sim, core::Vec3& lo, core::Vec3& hi) {
+  const core::CellGrid& grid = sim.model.fluid.grid;
+  lo = core::Vec3::Constant(1e300);
+  hi = core::Vec3::Constant(-1e300);
+  for (const Cell& c : sim.scenario.strip) {
+    const core::Vec3 a = grid.origin + core::Vec3(c.j - 1, c.k - 1, c.l - 1).cwiseProduct(grid.width);
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(a + grid.width);
+  }
+  if (sim.scenario.strip.empty() || !(lo.x() <= hi.x())) {
+    lo = sim.model.domain.lo;
+    hi = sim.model.domain.hi;
+    const double mid = 0.5 * (lo.y() + hi.y());
+    const double half = 0.5 * std::max(grid.width.y(), 4.0 * sim.scenario.radius_mean);
+    lo.y() = mid - half;
+    hi.y() = mid + half;
+  }
+}
+
+render::Scene buildViewScene(GuiState& g, int width, int height) {
+  const Simulation& sim = g.snap.sim;
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
+  if (!g.view.camera_framed) {
+    g.view.camera = defaultCamera(sim.model, sim.state, g.view.preset, aspect);
+    g.view.camera_framed = true;
+  }
+  // The displacement reference: the first state of this build of the simulation and phase.
+  const int phase = static_cast<int>(sim.control.phase);
+  if (g.travel_generation != g.snap.generation || g.travel_phase != phase ||
+      g.travel_ref.size() != sim.state.size()) {
+    g.travel_ref = sim.state.travel;
+    g.travel_generation = g.snap.generation;
+    g.travel_phase = phase;
+  }
+  SceneOptions o;
+  const ViewSettings& v = g.view;
+  o.map = v.map;
+  o.auto_range = v.auto_range;
+  o.lo = v.range_lo;
+  o.hi = v.range_hi;
+  o.view = v.preset;
+  o.travel_ref = g.travel_ref;
+  Field field;
+  const bool fluid = v.color_by == ViewQuantity::kPressure || v.color_by == ViewQuantity::kRu ||
+                     v.color_by == ViewQuantity::kVoidRatio;
+  field = cellField(sim, fluid ? v.color_by : ViewQuantity::kPressure);
+  switch (v.color_by) {
+    case ViewQuantity::kPressure:
+    case ViewQuantity::kRu:
+    case ViewQuantity::kVoidRatio: o.color_by = ColorBy::kField; break;
+    case ViewQuantity::kSpeed: o.color_by = ColorBy::kSpeed; break;
+    case ViewQuantity::kDisplacement: o.color_by = ColorBy::kDisplacement; break;
+    case ViewQuantity::kType: o.color_by = ColorBy::kType; break;
+    case ViewQuantity::kSingle: o.color_by = ColorBy::kSingle; break;
+  }
+  o.cell_view = v.cells;
+  o.slice_axis = v.slice_axis;
+  {
+    const core::CellGrid& grid = sim.model.fluid.grid;
+    const int a = v.slice_axis;
+    o.slice_position = grid.origin[a] + v.slice_fraction * grid.width[a] * grid.n[a];
+  }
+  o.cell_outline = v.cells != render::CellView::kHidden;
+  o.vectors = v.vectors;
+  if (o.vectors) {
+    stripBox(sim, o.strip_lo, o.strip_hi);
+    o.project_axis = 1;  // onto the x-z plane, as seed Fig. 11 shows them
+    o.vector_scale = 1.0;
+  }
+  render::Scene scene;
+  scene.overlay.text_scale = g.classroom ? 3 : 0;
+  buildScene(sim.model, sim.state, o, &field, scene);
+  scene.camera = g.view.camera;
+  scene.overlay.title.clear();  // the window's caption says what is happening
+  scene.overlay.time = sim.state.time;
+  return scene;
+}
+
+Eigen::Matrix4d inverseViewProjection(const render::Camera& camera, float aspect) {
+  // Near and far do not change which points a pixel's ray passes through; any pair will do.
+  const float near = 0.01f * camera.distance, far = 100.0f * camera.distance;
+  const Eigen::Matrix4f vp = render::perspectiveMatrix(camera.fov_y, aspect, near, far) *
+                             render::viewMatrix(camera);
+  return vp.cast<double>().inverse();
+}
+
+Selection pickInScene(const render::Scene& scene, double px, double py, int width, int height) {
+  Selection sel;
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
+  const Ray ray = screenRay(inverseViewProjection(scene.camera, aspect), px, py, width, height);
+  CellGrid grid;
+  grid.lo = scene.cells.origin.cast<double>();
+  grid.size = scene.cells.width.cast<double>();
+  grid.n = scene.cells.n;
+  std::vector<core::Vec3> centre(scene.spheres.size());
+  std::vector<double> radius(scene.spheres.size());
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+    centre[i] = scene.spheres.centre[i].cast<double>();
+    radius[i] = scene.spheres.radius[i];
+  }
+  std::optional<core::Vec3i> cell;
+  if (const auto hit = pickSphere(ray, centre, radius)) {
+    sel.element = hit->index;
+    cell = cellOf(grid, centre[hit->index]);
+  } else if (scene.cells.view == render::CellView::kSlice) {
+    cell = pickSliceCell(ray, grid, scene.cells.slice_axis, scene.cells.slice_position);
+  } else {
+    cell = pickCell(ray, grid);
+  }
+  if (cell && grid.n.minCoeff() > 0) sel.cell = Cell{cell->x() + 1, cell->y() + 1, cell->z() + 1};
+  return sel;
+}
+
+void handleViewMouse(GuiState& g, SimThread& sim, ImVec2 pos, ImVec2 size,
+                     const render::Scene& scene) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool hovered = ImGui::IsItemHovered();
+  render::Camera& cam = g.view.camera;
+  if (hovered && io.MouseWheel != 0.0f) {
+    render::zoom(cam, std::pow(0.88f, io.MouseWheel));
+    g.view_dirty = true;
+  }
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3.0f)) {
+    render::orbit(cam, -0.008f * io.MouseDelta.x, 0.008f * io.MouseDelta.y);
+    g.view_dirty = true;
+  }
+  if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 3.0f)) {
+    render::pan(cam, -io.MouseDelta.x / size.y, io.MouseDelta.y / size.y);
+    g.view_dirty = true;
+  }
+  // A click (a release without a drag) picks.
+  if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    const ImVec2 drag = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.0f);
+    if (std::abs(drag.x) + std::abs(drag.y) < 3.0f) {
+      const double sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+      const int w = static_cast<int>(size.x * sx), h = static_cast<int>(size.y * sy);
+      const Selection sel = pickInScene(scene, (io.MousePos.x - pos.x) * sx,
+                                        (io.MousePos.y - pos.y) * sy, w, h);
+      g.selection = sel;
+      // The scene may draw a subset (the strip): map the sphere to its element by position.
+      const core::State& st = g.snap.sim.state;
+      if (sel.element && scene.spheres.size() != st.size() && *sel.element < scene.spheres.size()) {
+        const core::Vec3 c = scene.spheres.centre[*sel.element].cast<double>();
+        std::size_t best = 0;
+        double best_d = 1e300;
+        for (std::size_t i = 0; i < st.size(); ++i) {
+          const double d = (st.x[i] - c).squaredNorm();
+          if (d < best_d) {
+            best_d = d;
+            best = i;
+          }
+        }
+        g.selection.element = best;
+      }
+      std::vector<Cell> probes = g.snap.sim.scenario.probes;
+      if (sel.cell) {
+        const Cell c = *sel.cell;
+        const bool known = std::any_of(probes.begin(), probes.end(), [&](const Cell& p) {
+          return p.j == c.j && p.k == c.k && p.l == c.l;
+        });
+        if (!known) probes.push_back(c);
+      }
+      sim.setProbes(probes);
+    }
+  }
+}
+
+}  // namespace qs::app

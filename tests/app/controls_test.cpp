@@ -1,0 +1,206 @@
+// The window's control logic without a window (app/controls.h, app/sim_thread.h's edit mapping):
+// play/pause, single step, speed, reset, edits queued and applied between steps with a log, and
+// picking from a screen point through the camera.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "app/controls.h"
+#include "app/sim_thread.h"
+#include "render/camera.h"
+
+namespace qs::app {
+namespace {
+
+TEST(Controls, PlayPauseAndSingleStep) {
+  Controls c;
+  c.steps_per_frame = 20;
+  ASSERT_TRUE(c.playing);
+  EXPECT_EQ(takeChunk(c).steps, 20);  // playing: a frame's worth per chunk
+  EXPECT_EQ(takeChunk(c).steps, 20);
+  togglePlay(c);
+  EXPECT_FALSE(c.playing);
+  EXPECT_EQ(takeChunk(c).steps, 0);  // paused: nothing
+  requestSingleStep(c);
+  requestSingleStep(c);
+  EXPECT_FALSE(c.playing);
+  EXPECT_EQ(takeChunk(c).steps, 2);  // the requested single steps, once
+  EXPECT_EQ(takeChunk(c).steps, 0);
+  togglePlay(c);
+  EXPECT_TRUE(c.playing);
+  requestSingleStep(c);  // single step while playing pauses first
+  EXPECT_FALSE(c.playing);
+  EXPECT_EQ(takeChunk(c).steps, 1);
+}
+
+TEST(Controls, SpeedWalksTheLadderAndClamps) {
+  Controls c;
+  c.steps_per_frame = 1;
+  speedDown(c);
+  EXPECT_EQ(c.steps_per_frame, 1);
+  speedUp(c);
+  EXPECT_EQ(c.steps_per_frame, 2);
+  speedUp(c);
+  EXPECT_EQ(c.steps_per_frame, 5);
+  speedDown(c);
+  EXPECT_EQ(c.steps_per_frame, 2);
+  for (int i = 0; i < 40; ++i) speedUp(c);
+  EXPECT_EQ(c.steps_per_frame, kSpeedLadder[std::size(kSpeedLadder) - 1]);
+  c.steps_per_frame = 30;  // off the ladder (from --steps-per-frame)
+  speedUp(c);
+  EXPECT_EQ(c.steps_per_frame, 50);
+  c.steps_per_frame = 30;
+  speedDown(c);
+  EXPECT_EQ(c.steps_per_frame, 20);
+}
+
+TEST(Controls, ResetAndSwitchAreTakenOnce) {
+  Controls c;
+  requestReset(c);
+  requestRestartPacked(c);
+  requestScenario(c, "sand-boiling");
+  Chunk k = takeChunk(c);
+  EXPECT_TRUE(k.reset);
+  EXPECT_TRUE(k.restart_packed);
+  EXPECT_EQ(k.switch_to, "sand-boiling");
+  k = takeChunk(c);
+  EXPECT_FALSE(k.reset);
+  EXPECT_FALSE(k.restart_packed);
+  EXPECT_TRUE(k.switch_to.empty());
+}
+
+TEST(Controls, EditsQueueUntilTakenLatestValueWins) {
+  Controls c;
+  queueEdit(c, {"cyclic.amplitude", 1e-3});
+  queueEdit(c, {"water.bulk_modulus", 1e8});
+  queueEdit(c, {"cyclic.amplitude", 2e-3});  // the slider moved again before the step boundary
+  ASSERT_EQ(c.pending.size(), 2u);
+  // A chunk does not consume edits; the physics thread takes them at the step boundary.
+  takeChunk(c);
+  ASSERT_EQ(c.pending.size(), 2u);
+  const std::vector<ParamEdit> edits = takeEdits(c);
+  EXPECT_TRUE(c.pending.empty());
+  ASSERT_EQ(edits.size(), 2u);
+  EXPECT_EQ(edits[0].key, "cyclic.amplitude");
+  EXPECT_DOUBLE_EQ(edits[0].value, 2e-3);
+  EXPECT_EQ(edits[1].key, "water.bulk_modulus");
+}
+
+TEST(Controls, EditsAppliedToLiveParametersAndLogged) {
+  LiveParameters live;
+  const LiveParameters before = live;
+  std::vector<std::string> log;
+  const std::vector<ParamEdit> edits = {{"cyclic.amplitude", 4e-4},
+                                        {"cyclic.period", 0.1},
+                                        {"cyclic.confining_pressure", 30e3},
+                                        {"cyclic.vertical_stress", 25e3},
+                                        {"water.permeability_z", 1e-3},
+                                        {"water.bulk_modulus", 1e8},
+                                        {"contact.friction", 0.3},
+                                        {"boiling.injection_on", 0.0},
+                                        {"boiling.injection_l", 3.0},
+                                        {"no.such_key", 1.0},
+                                        {"cyclic.period", -1.0}};
+  applyEdits(edits, 0.125, [&](const ParamEdit& e) { return applyLiveEdit(live, e); }, log);
+  EXPECT_DOUBLE_EQ(live.amplitude, 4e-4);
+  EXPECT_DOUBLE_EQ(live.period, 0.1);  // the refused negative period left it
+  EXPECT_DOUBLE_EQ(live.confining_pressure, 30e3);
+  EXPECT_DOUBLE_EQ(live.vertical_stress, 25e3);
+  EXPECT_DOUBLE_EQ(live.permeability[2], 1e-3);
+  EXPECT_DOUBLE_EQ(live.permeability[0], before.permeability[0]);
+  EXPECT_DOUBLE_EQ(live.bulk_modulus, 1e8);
+  EXPECT_DOUBLE_EQ(live.friction, 0.3);
+  EXPECT_FALSE(live.injection_on);
+  EXPECT_EQ(live.injection_cell[2], 3);
+  ASSERT_EQ(log.size(), edits.size());
+  EXPECT_NE(log[0].find("t = 0.1250 s"), std::string::npos);
+  EXPECT_NE(log[0].find("cyclic.amplitude"), std::string::npos);
+  EXPECT_EQ(log[0].find("refused"), std::string::npos);
+  EXPECT_NE(log[9].find("refused"), std::string::npos);
+  EXPECT_NE(log[10].find("refused"), std::string::npos);
+}
+
+// A camera from render/camera.h looking at a known point: the ray through the view's centre
+// passes through the target, and one through a corner does not.
+TEST(Picking, CentreRayHitsTheSphereAtTheTarget) {
+  render::Camera cam = render::frameBox(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(0.02f, 0.02f, 0.02f),
+                                        render::ViewPreset::kIso, 1.5f);
+  const int w = 900, h = 600;
+  const Eigen::Matrix4f vp = render::perspectiveMatrix(cam.fov_y, 1.5f, 0.001f, 10.0f) *
+                             render::viewMatrix(cam);
+  const Eigen::Matrix4d inv = vp.cast<double>().inverse();
+  const core::Vec3 target = cam.target.cast<double>();
+  const std::vector<core::Vec3> centre = {target + core::Vec3(0.05, 0.05, 0.05), target};
+  const std::vector<double> radius = {0.001, 0.001};
+  const Ray ray = screenRay(inv, 0.5 * w, 0.5 * h, w, h);
+  // The ray passes through the target (distance from the target to the line ~ 0).
+  const core::Vec3 oc = target - ray.origin;
+  EXPECT_LT((oc - oc.dot(ray.dir) * ray.dir).norm(), 1e-6);
+  const auto hit = pickSphere(ray, centre, radius);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->index, 1u);
+  EXPECT_NEAR(hit->t, oc.norm() - 0.001, 1e-6);
+  EXPECT_FALSE(pickSphere(screenRay(inv, 5.0, 5.0, w, h), centre, radius).has_value());
+}
+
+TEST(Picking, NearestOfTwoSpheresOnTheRay) {
+  const Ray ray{core::Vec3(0, 0, 10), core::Vec3(0, 0, -1)};
+  const std::vector<core::Vec3> centre = {core::Vec3(0, 0, 0), core::Vec3(0, 0, 5),
+                                          core::Vec3(3, 0, 8)};
+  const std::vector<double> radius = {1.0, 1.0, 1.0};
+  const auto hit = pickSphere(ray, centre, radius);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->index, 1u);
+  EXPECT_DOUBLE_EQ(hit->t, 4.0);
+}
+
+TEST(Picking, ScreenPointToCell) {
+  CellGrid grid;
+  grid.lo = core::Vec3(0, 0, 0);
+  grid.size = core::Vec3(1, 1, 1);
+  grid.n = core::Vec3i(4, 3, 2);
+  // Looking down -z onto the top face at (2.5, 1.5): enters cell (2, 1, top layer 1).
+  const Ray down{core::Vec3(2.5, 1.5, 10), core::Vec3(0, 0, -1)};
+  auto c = pickCell(down, grid);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(*c, core::Vec3i(2, 1, 1));
+  // The slice z = 0.5 under the same point is the bottom layer.
+  c = pickSliceCell(down, grid, 2, 0.5);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(*c, core::Vec3i(2, 1, 0));
+  // Missing the grid.
+  EXPECT_FALSE(pickCell(Ray{core::Vec3(9, 9, 10), core::Vec3(0, 0, -1)}, grid).has_value());
+  // Along +x from outside: the first cell entered is x = 0.
+  c = pickCell(Ray{core::Vec3(-5, 0.2, 1.7), core::Vec3(1, 0, 0)}, grid);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(*c, core::Vec3i(0, 0, 1));
+  EXPECT_EQ(*cellOf(grid, core::Vec3(3.999, 2.999, 1.999)), core::Vec3i(3, 2, 1));
+  EXPECT_FALSE(cellOf(grid, core::Vec3(5, 0, 0)).has_value());
+}
+
+// Through a real camera: the pixel where a cell centre projects picks that cell on a slice.
+TEST(Picking, ProjectedCellCentrePicksItsCell) {
+  CellGrid grid;
+  grid.lo = core::Vec3(0, 0, 0);
+  grid.size = core::Vec3(0.004, 0.004, 0.004);
+  grid.n = core::Vec3i(6, 6, 6);
+  const render::Camera cam = render::frameBox(Eigen::Vector3f(0, 0, 0),
+                                              Eigen::Vector3f(0.024f, 0.024f, 0.024f),
+                                              render::ViewPreset::kY, 1.0f);
+  const Eigen::Matrix4f vp = render::perspectiveMatrix(cam.fov_y, 1.0f, 0.001f, 10.0f) *
+                             render::viewMatrix(cam);
+  const int w = 800, h = 800;
+  const core::Vec3 centre(0.004 * 4.5, 0.004 * 2.5, 0.004 * 1.5);  // cell (4, 2, 1)
+  const Eigen::Vector4f clip = vp * Eigen::Vector4f(centre.x(), centre.y(), centre.z(), 1.0f);
+  const double px = (clip.x() / clip.w() + 1.0) * 0.5 * w;
+  const double py = (1.0 - clip.y() / clip.w()) * 0.5 * h;
+  const Ray ray = screenRay(vp.cast<double>().inverse(), px, py, w, h);
+  const auto c = pickSliceCell(ray, grid, 1, centre.y());
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(*c, core::Vec3i(4, 2, 1));
+}
+
+}  // namespace
+}  // namespace qs::app
