@@ -18,4 +18,6 @@ qs_test_binary(core_tests core qs::core qs::app)
 qs_test_binary(app_tests app qs::app)
 if(QS_WITH_RENDER)
   qs_test_binary(render_tests render qs::render qs::app)
+  qs_test_binary(gui_tests gui qs::app)  # runs build/quicksand gui under xvfb-run
+  add_dependencies(gui_tests quicksand)
 endif()

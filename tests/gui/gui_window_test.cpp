@@ -1,0 +1,121 @@
+// The window under Xvfb: `quicksand gui demo --quit-after-frames 120 --screenshot FILE` opens a
+// real GLFW window on a virtual X server, steps the simulation (the simulated time it prints on
+// exit has advanced), and writes a screenshot that is not blank and shows the panels: the
+// control panel and the plot panel carry text and widgets on the panel colour, the 3-D view
+// between them shows the scene, the status line carries text.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include <stb_image.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Stats {
+  double mean[3] = {0, 0, 0};
+  double stddev = 0.0;   // over all channels
+  double off_bg = 0.0;   // fraction of pixels far from the colour `bg`
+};
+
+// Statistics of the rectangle [x0, x1) x [y0, y1) given as fractions of the image.
+Stats regionStats(const unsigned char* px, int w, int h, double fx0, double fy0, double fx1,
+                  double fy1, const int bg[3]) {
+  const int x0 = static_cast<int>(fx0 * w), x1 = static_cast<int>(fx1 * w);
+  const int y0 = static_cast<int>(fy0 * h), y1 = static_cast<int>(fy1 * h);
+  Stats s;
+  double sum = 0.0, sum2 = 0.0;
+  long n = 0, off = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = px + 3 * (static_cast<long>(y) * w + x);
+      int dist = 0;
+      for (int c = 0; c < 3; ++c) {
+        s.mean[c] += p[c];
+        sum += p[c];
+        sum2 += double(p[c]) * p[c];
+        dist += std::abs(p[c] - bg[c]);
+      }
+      off += dist > 60;
+      ++n;
+    }
+  }
+  for (double& m : s.mean) m /= n;
+  const double mu = sum / (3.0 * n);
+  s.stddev = std::sqrt(std::max(0.0, sum2 / (3.0 * n) - mu * mu));
+  s.off_bg = static_cast<double>(off) / n;
+  return s;
+}
+
+std::string runCapture(const std::string& cmd, int& status) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) {
+    status = -1;
+    return out;
+  }
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  status = pclose(p);
+  return out;
+}
+
+TEST(GuiWindow, OpensStepsAndScreenshotsUnderXvfb) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)";
+  }
+  const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
+  fs::create_directories(dir);
+  const fs::path shot = dir / "gui_window.png";
+  fs::remove(shot);
+  // Run in its own folder: the packed-specimen cache and any output land there.
+  const std::string cmd = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
+                          std::string(QS_BINARY_DIR) +
+                          "/quicksand' gui demo --quit-after-frames 120 --screenshot '" +
+                          shot.string() + "' 2>&1";
+  int status = 0;
+  const std::string out = runCapture(cmd, status);
+  ASSERT_EQ(status, 0) << cmd << "\n" << out;
+
+  // The simulated time advanced.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex("(\\d+) frames in .*simulated time ([0-9.eE+-]+) s after (\\d+) steps")))
+      << out;
+  EXPECT_EQ(std::stol(m[1]), 120);
+  EXPECT_GT(std::stod(m[2]), 0.0) << out;
+  EXPECT_GT(std::stol(m[3]), 0) << out;
+
+  // The screenshot: the whole window, not blank, with its panels.
+  int w = 0, h = 0, channels = 0;
+  unsigned char* px = stbi_load(shot.string().c_str(), &w, &h, &channels, 3);
+  ASSERT_NE(px, nullptr) << "no screenshot at " << shot;
+  EXPECT_EQ(w, 1600);
+  EXPECT_EQ(h, 900);
+  const int panel_bg[3] = {41, 43, 51};  // ImGuiCol_WindowBg of app/gui_window.cpp
+  const Stats all = regionStats(px, w, h, 0.0, 0.0, 1.0, 1.0, panel_bg);
+  EXPECT_GT(all.stddev, 10.0) << "blank screenshot";
+  // Control panel (left): mostly the panel colour, with text and widgets on it.
+  const Stats left = regionStats(px, w, h, 0.0, 0.05, 0.18, 0.9, panel_bg);
+  EXPECT_NEAR(left.mean[2], 70.0, 45.0);
+  EXPECT_GT(left.off_bg, 0.03) << "control panel has no widgets";
+  EXPECT_GT(left.stddev, 8.0);
+  // Plot panel (right): frames, grid, curves and labels.
+  const Stats right = regionStats(px, w, h, 0.72, 0.05, 1.0, 0.9, panel_bg);
+  EXPECT_GT(right.off_bg, 0.01) << "plot panel is empty";
+  EXPECT_GT(right.stddev, 5.0);
+  // 3-D view (middle): the scene, unlike the panels.
+  const Stats view = regionStats(px, w, h, 0.35, 0.2, 0.6, 0.8, panel_bg);
+  EXPECT_GT(view.off_bg, 0.2) << "the 3-D view shows nothing";
+  // Status line (bottom strip): text.
+  const Stats status_line = regionStats(px, w, h, 0.0, 0.965, 0.6, 1.0, panel_bg);
+  EXPECT_GT(status_line.off_bg, 0.02) << "no status line";
+  stbi_image_free(px);
+}
+
+}  // namespace
