@@ -158,7 +158,9 @@ int runGui(const GuiOptions& opt) {
   const double cpu_start = threadCpuSeconds();
   auto t_fps = t_start;
   long frames = 0, fps_frames = 0;
-  const double min_frame_seconds = 1.0 / 60.0;
+  // At most 40 frames/s: above the 30 the window promises, and the rest of a small machine is
+  // left to the physics thread.
+  const double min_frame_seconds = 1.0 / 40.0;
   FrameTimes times;
   while (!ctx.shouldClose() && !g.quit) {
     const auto t_frame = Clock::now();
@@ -207,8 +209,9 @@ int runGui(const GuiOptions& opt) {
     ImGui::End();
     ImGui::PopStyleVar();
     drawInspector(g, layout);
-    drawCaption(g, layout.view_pos.x, layout.view_pos.x + layout.view_size.x,
-                layout.view_pos.y + 0.6f * ImGui::GetFontSize());
+    // The caption over the view's top, left of the renderer's colour bar.
+    drawCaption(g, layout.view_pos.x, layout.view_pos.x + 0.78f * layout.view_size.x,
+                layout.view_pos.y + 2.0f * ImGui::GetFontSize());
     drawHelp(g.show_help);
     ImGui::PopFont();
     ImGui::Render();
@@ -270,7 +273,6 @@ int runGui(const GuiOptions& opt) {
       fps_frames = 0;
       t_fps = Clock::now();
     }
-    // At most 60 frames/s: the rest of the machine goes to the physics.
     const double spent = std::chrono::duration<double>(Clock::now() - t_frame).count();
     if (spent < min_frame_seconds) {
       std::this_thread::sleep_for(std::chrono::duration<double>(min_frame_seconds - spent));

@@ -3,8 +3,10 @@
 // picking from a screen point through the camera.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/controls.h"
@@ -200,6 +202,58 @@ TEST(Picking, ProjectedCellCentrePicksItsCell) {
   const auto c = pickSliceCell(ray, grid, 1, centre.y());
   ASSERT_TRUE(c.has_value());
   EXPECT_EQ(*c, core::Vec3i(4, 2, 1));
+}
+
+}  // namespace
+}  // namespace qs::app
+
+namespace qs::app {
+namespace {
+
+// Waits (up to 60 s) for a snapshot that satisfies `pred`, taking every published one.
+template <class Pred>
+bool waitFor(SimThread& sim, Snapshot& s, Pred pred) {
+  for (int i = 0; i < 60000; ++i) {
+    if (sim.takeSnapshot(s) && pred(s)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+// The physics thread with the real demo Simulation: an edit made while paused is applied at the
+// next step boundary without stepping, the model takes it on the next step, a single step is one
+// step, and reset returns to step 0 as a new generation.
+TEST(SimThread, EditsApplyBetweenStepsSingleStepAndReset) {
+  SimThread sim("demo", {}, 1);
+  Snapshot s;
+  ASSERT_TRUE(waitFor(sim, s, [](const Snapshot& x) { return x.serial >= 1; }));
+  EXPECT_EQ(s.sim.state.step, 0);
+  const std::uint64_t gen0 = s.generation;
+  sim.withControls([](Controls& c) {
+    c.playing = false;
+    queueEdit(c, {"cyclic.amplitude", 4.0e-4});
+  });
+  ASSERT_TRUE(waitFor(sim, s, [](const Snapshot& x) { return !x.edit_log.empty(); }));
+  EXPECT_DOUBLE_EQ(s.sim.live.amplitude, 4.0e-4);
+  EXPECT_EQ(s.sim.state.step, 0);  // applied at the boundary, no step taken
+  EXPECT_NE(s.edit_log.back().find("cyclic.amplitude"), std::string::npos);
+
+  sim.withControls(requestSingleStep);
+  sim.requestFrame();
+  ASSERT_TRUE(waitFor(sim, s, [](const Snapshot& x) { return x.sim.state.step >= 1; }));
+  EXPECT_EQ(s.sim.state.step, 1);
+  EXPECT_DOUBLE_EQ(s.sim.applied.amplitude, 4.0e-4);  // the model holds it after the step
+
+  // Paused: granting frames runs nothing.
+  for (int i = 0; i < 5; ++i) sim.requestFrame();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  Snapshot later;
+  if (sim.takeSnapshot(later)) s = later;
+  EXPECT_EQ(s.sim.state.step, 1);
+
+  sim.withControls(requestReset);
+  ASSERT_TRUE(waitFor(sim, s, [&](const Snapshot& x) { return x.generation != gen0; }));
+  EXPECT_EQ(s.sim.state.step, 0);
 }
 
 }  // namespace
