@@ -1,18 +1,31 @@
 // Forces of the water on the elements (seed point 3, eq. 2), and buoyancy.
 //
 // Split. The water pressure is hydrostatic plus the excess u. The hydrostatic part integrates
-// over a grain's surface to buoyancy, -rho_w V_i g (Archimedes). The excess part acts twice on the
-// skeleton: as the gradient force on the grains' own volume, -grad u V_i (eq. 2: i gamma_w V),
-// and as the drag of the water flowing through the pores, which in steady Darcy flow balances the
-// gradient acting on the pore water, -grad u n V_cell per cell. Together the skeleton of a cell
-// carries -grad u V_cell = i gamma_w V_cell: the seepage force per unit total volume. Shared out
-// in proportion to solid volume, element i gets
-//     F_i = sum over the cells c it overlaps of -grad u_c v_ic / (1 - n_c),
-// with v_ic its volume in c (the pieces of the pore-volume stage) and n_c the cell's porosity,
-// so that the sum over the elements is exactly sum_c -grad u_c V_cell. The cell gradient is the
-// mean of the gradients across its two faces per axis (the ones the Darcy flow uses): to the
-// neighbour's centre, to a drained face's pressure half a cell away, and zero at a closed face
-// (no flow through it). In water-only cells 1 - n is floored at 1 - force_porosity_max.
+// over a grain's surface to buoyancy, -rho_w V_i g (Archimedes). The excess part acts on the
+// skeleton in two ways, which together make the seepage force -grad u per unit TOTAL volume
+// (i gamma_w, so that boiling starts at i_c = (G_s - 1)/(1 + e)):
+//
+// 1. Pressure difference (eq. 2's i gamma_w V, the grains' own volume): u is constant in a cell,
+//    so it pushes on a grain only where a cell face cuts it: across a face between cells c and d
+//    the grain feels -(u_d - u_c) a_i along the face normal, a_i its cross-section in the face
+//    (the pieces of the pore-volume stage). This is exactly -dE/dx_i of the water's stored energy
+//    (dE = -sum_c u_c dPV_c and dPV_c/dx_i = -/+ a_i), so the undrained coupling conserves energy
+//    and drainage only dissipates it. (Spreading -grad u V_i over every grain of a cell instead
+//    pushes grains whose motion does no work on the water; it pumped energy into a settling
+//    column until it blew up.) Summed over a face, the cut areas are the face's solid area,
+//    (1 - n) A on average: the gradient force (1 - n) i gamma_w per unit volume.
+// 2. Drag: in steady Darcy flow the pore water is in equilibrium, so what the pressure field
+//    puts on the cell's water, -grad u V_cell minus what part 1 already gave the grains, is
+//    passed to the skeleton by viscous drag (about -grad u n V_cell). Each cut-face force counts
+//    half to each of its two cells; the rest is shared among the cell's grains by their volume
+//    in it. Each cell's skeleton thus carries exactly -grad u_c V_cell, and the whole skeleton
+//    i gamma_w V_total in steady seepage. In water-only cells (above the bed) the sharing volume
+//    is floored at (1 - force_porosity_max) V_cell so a lone grain does not take a whole cell's
+//    drag. The cell gradient is the mean of the gradients across its two faces per axis
+//    (those the Darcy flow uses): to the neighbour's centre, to a drained face's pressure half a
+//    cell away, and zero at a closed face.
+//
+// With the centre rule (no cut areas) the pressure difference is spread instead: -grad u_c V_i.
 #include <algorithm>
 #include <numbers>
 
@@ -21,6 +34,27 @@
 
 namespace qs::core {
 
+namespace {
+
+// The pressure-difference force of part 1 on one sphere, N.
+inline Vec3 cutFaceForce(const SpherePieces& sp, const std::vector<double>& u) {
+  Vec3 f = Vec3::Zero();
+  for (int a = 0; a < 3; ++a) {
+    if (!((sp.mask >> a) & 1)) continue;
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    const int lo = std::min(b, c), hi = std::max(b, c);
+    for (int k = 0; k < 4; ++k) {
+      const int m_lo = ((k & 1) << lo) | (((k >> 1) & 1) << hi);
+      if (m_lo & ~sp.mask) continue;
+      const int m_hi = m_lo | (1 << a);
+      f[a] -= sp.area[a][k] * (u[sp.cell[m_hi]] - u[sp.cell[m_lo]]);
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
 void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const FluidModel& fm = model.fluid;
   const CellGrid& g = fm.grid;
@@ -28,11 +62,42 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   FluidWorkspace& fw = ws.fluid;
   prepareFluidWorkspace(model, state, ws);
   const int n_cells = g.count();
+  const std::size_t n = state.size();
   std::array<double, 6> u_face{};
   for (int f = 0; f < 6; ++f) u_face[f] = facePressure(fm.faces[f], state.time);
   const double vc = g.cellVolume();
-  const double solid_min = 1.0 - fm.force_porosity_max;
+  const bool centre_rule = fm.centre_rule;
 
+  // Part 1 per sphere, in parallel into its own slot.
+#pragma omp parallel for schedule(static) num_threads(threadCount(model))
+  for (std::size_t i = 0; i < n; ++i) {
+    fw.cut_force[i] = centre_rule ? Vec3::Zero() : cutFaceForce(fw.pieces[i], fs.pressure);
+  }
+  // What part 1 gave each cell's grains: half of every cut-face force to each of its cells
+  // (serial, in particle order).
+  std::fill(fw.cell_cut_force.begin(), fw.cell_cut_force.end(), Vec3::Zero());
+  if (!centre_rule) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const SpherePieces& sp = fw.pieces[i];
+      for (int a = 0; a < 3; ++a) {
+        if (!((sp.mask >> a) & 1)) continue;
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        const int lo = std::min(b, c), hi = std::max(b, c);
+        for (int k = 0; k < 4; ++k) {
+          const int m_lo = ((k & 1) << lo) | (((k >> 1) & 1) << hi);
+          if (m_lo & ~sp.mask) continue;
+          const int m_hi = m_lo | (1 << a);
+          const double f = -0.5 * sp.area[a][k] *
+                           (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
+          fw.cell_cut_force[sp.cell[m_lo]][a] += f;
+          fw.cell_cut_force[sp.cell[m_hi]][a] += f;
+        }
+      }
+    }
+  }
+
+  // Per cell: the face-mean gradient and the drag per unit solid volume.
+  const double solid_min = (1.0 - fm.force_porosity_max) * vc;
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (int c = 0; c < n_cells; ++c) {
     const Vec3i p = g.cell(c);
@@ -58,20 +123,25 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
       }
       grad[a] = 0.5 * (up + down);
     }
-    const double solid = std::max(1.0 - fs.pore_volume[c] / vc, solid_min);
-    fw.force_factor[c] = -grad / solid;
+    fw.gradient[c] = grad;
+    const double solid = std::max(vc - fs.pore_volume[c], solid_min);
+    const Vec3 part1 = centre_rule ? Vec3(-grad * (vc - fs.pore_volume[c])) : fw.cell_cut_force[c];
+    fw.force_factor[c] = (-grad * vc - part1) / solid;
   }
 
-  const std::size_t n = state.size();
+  // Per sphere: part 1, its share of its cells' drag, buoyancy.
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     const SpherePieces& sp = fw.pieces[i];
-    Vec3 f = Vec3::Zero();
-    for (int k = 0; k < sp.count; ++k) f += sp.volume[k] * fw.force_factor[sp.cell[k]];
     const double r = state.radius[i];
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    Vec3 f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : fw.cut_force[i];
+    for (int m = 0; m < 8; ++m) {
+      if (m & ~sp.mask) continue;
+      f += sp.volume[m] * fw.force_factor[sp.cell[m]];
+    }
     state.force[i] += f - (rho_w * v) * gravity;
   }
 }

@@ -47,16 +47,20 @@ inline double sourceVolume(const WaterSource& s, double t0, double t1) {
 
 inline double derivedPressure(double e_w, double w, double pv) { return e_w * (w - pv) / pv; }
 
-// Conductance of face f this step (Kozeny-Carman: harmonic mean of the two cells' factors).
+// Conductance of face f this step, K_a/gamma_w * (A/dx), m^3/(s Pa) (Kozeny-Carman: times the
+// harmonic mean of the two cells' factors). Read from the model every step, so that a run may
+// change K (packing, then test) with the same workspace.
 inline double faceConductance(const FluidModel& fm, const FluidWorkspace& fw, std::size_t f) {
-  if (!fm.kozeny_carman) return fw.face_conductance[f];
-  const double a = fw.cell_permeability_factor[fw.faces[f].c];
-  const double b = fw.cell_permeability_factor[fw.faces[f].d];
-  return fw.face_conductance[f] * (2.0 * a * b / (a + b));
+  const CellFace& cf = fw.faces[f];
+  const double t = fw.mobility[cf.axis] * fw.face_conductance[f];
+  if (!fm.kozeny_carman) return t;
+  const double a = fw.cell_permeability_factor[cf.c];
+  const double b = fw.cell_permeability_factor[cf.d];
+  return t * (2.0 * a * b / (a + b));
 }
 
 inline double boundaryConductance(const FluidModel& fm, const FluidWorkspace& fw, int c, int f) {
-  const double t = fw.boundary_conductance[6 * c + f];
+  const double t = fw.mobility[f / 2] * fw.boundary_conductance[6 * c + f];
   return fm.kozeny_carman ? t * fw.cell_permeability_factor[c] : t;
 }
 
@@ -257,8 +261,10 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.solid.assign(n, 0.0);
   fw.cell_permeability_factor.assign(n, 1.0);
   fw.force_factor.assign(n, Vec3::Zero());
+  fw.gradient.assign(n, Vec3::Zero());
+  fw.cell_cut_force.assign(n, Vec3::Zero());
+  fw.cut_force.assign(state.size(), Vec3::Zero());
 
-  const double gamma_w = waterUnitWeight(model);
   // Internal faces: each cell to its + neighbour (wrapping on periodic axes of two or more cells).
   std::vector<Eigen::Triplet<double>> pattern;
   for (int c = 0; c < n; ++c) {
@@ -276,7 +282,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
       cf.d = g.index(q);
       cf.axis = a;
       fw.faces.push_back(cf);
-      fw.face_conductance.push_back(fm.permeability[a] * g.faceArea(a) / (gamma_w * g.width[a]));
+      fw.face_conductance.push_back(g.faceArea(a) / g.width[a]);
       pattern.emplace_back(cf.c, cf.d, 1.0);
       pattern.emplace_back(cf.d, cf.c, 1.0);
     }
@@ -303,8 +309,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
     for (int f = 0; f < 6; ++f) {
       const int a = f / 2;
       if (g.periodic[a] || !onFace(g, p, f)) continue;
-      fw.boundary_conductance[6 * c + f] =
-          fm.permeability[a] * g.faceArea(a) / (gamma_w * 0.5 * g.width[a]);
+      fw.boundary_conductance[6 * c + f] = g.faceArea(a) / (0.5 * g.width[a]);
     }
   }
   for (Eigen::VectorXd* v : {&fw.rhs, &fw.solution, &fw.residual, &fw.direction, &fw.product,
@@ -322,6 +327,8 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws) {
   const int n = fm.grid.count();
   const double t0 = fs.time, t1 = state.time;
   if (t1 > t0) {
+    const double gamma_w = waterUnitWeight(model);
+    for (int a = 0; a < 3; ++a) fw.mobility[a] = fm.permeability[a] / gamma_w;
     if (fm.kozeny_carman) {
       for (int c = 0; c < n; ++c) {
         fw.cell_permeability_factor[c] = permeabilityFactor(fm, cellPorosity(fm, fs, c));

@@ -22,7 +22,7 @@ void splitSphere(const CellGrid& g, bool centre_rule, const Vec3& x, double r, S
   const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
   sp.x = x;
   if (centre_rule) {
-    sp.count = 1;
+    sp.mask = 0;
     sp.cell[0] = g.index(g.cellOf(x));
     sp.volume[0] = v;
     return;
@@ -43,23 +43,25 @@ void splitSphere(const CellGrid& g, bool centre_rule, const Vec3& x, double r, S
     split[a] = hi > lo;
     plane[a] = g.origin[a] + hi * g.width[a] - x[a];
   }
-  if (!split[0] && !split[1] && !split[2]) {
-    sp.count = 1;
-    for (int a = 0; a < 3; ++a) base[a] = ((base[a] % g.n[a]) + g.n[a]) % g.n[a];
-    sp.cell[0] = g.index(base);
+  sp.mask = (split[0] ? 1 : 0) | (split[1] ? 2 : 0) | (split[2] ? 4 : 0);
+  for (int m = 0; m < 8; ++m) {
+    if (m & ~sp.mask) continue;
+    Vec3i c = base + Vec3i(m & 1, (m >> 1) & 1, (m >> 2) & 1);
+    for (int a = 0; a < 3; ++a) c[a] = ((c[a] % g.n[a]) + g.n[a]) % g.n[a];  // periodic wrap
+    sp.cell[m] = g.index(c);
+  }
+  if (sp.mask == 0) {
     sp.volume[0] = v;
     return;
   }
-  const std::array<double, 8> piece = sphereSplitVolumes(r, plane, split);
-  const int mask = (split[0] ? 1 : 0) | (split[1] ? 2 : 0) | (split[2] ? 4 : 0);
-  sp.count = 0;
-  for (int m = 0; m < 8; ++m) {
-    if (m & ~mask) continue;
-    Vec3i c = base + Vec3i(m & 1, (m >> 1) & 1, (m >> 2) & 1);
-    for (int a = 0; a < 3; ++a) c[a] = ((c[a] % g.n[a]) + g.n[a]) % g.n[a];  // periodic wrap
-    sp.cell[sp.count] = g.index(c);
-    sp.volume[sp.count] = piece[m];
-    ++sp.count;
+  sp.volume = sphereSplitVolumes(r, plane, split);
+  // Cross-sections in the cut faces, for the pressure-difference force (pore_force.cpp).
+  for (int a = 0; a < 3; ++a) {
+    if (!split[a]) continue;
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    const int lo = std::min(b, c), hi = std::max(b, c);
+    const double rho = std::sqrt(std::max((r - plane[a]) * (r + plane[a]), 0.0));
+    sp.area[a] = discSplitAreas(rho, {plane[lo], plane[hi]}, {split[lo], split[hi]});
   }
 }
 
@@ -86,7 +88,10 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   std::fill(fw.solid.begin(), fw.solid.end(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const SpherePieces& sp = fw.pieces[i];
-    for (int p = 0; p < sp.count; ++p) fw.solid[sp.cell[p]] += sp.volume[p];
+    for (int m = 0; m < 8; ++m) {
+      if (m & ~sp.mask) continue;
+      fw.solid[sp.cell[m]] += sp.volume[m];
+    }
   }
   const double vc = g.cellVolume();
   for (std::size_t c = 0; c < fw.solid.size(); ++c) fs.pore_volume[c] = vc - fw.solid[c];

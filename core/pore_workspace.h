@@ -15,12 +15,15 @@
 namespace qs::core {
 
 // The cells a sphere overlaps and its volume in each (at most 2 per axis: cells are at least a
-// diameter wide).
+// diameter wide), indexed by m: bit a set for the upper cell along a split axis a. Also, per
+// split axis a, its cross-section in that axis's cell face, split among the cells by the other
+// two axes' planes (index k: bit 0 for the lower-numbered other axis, bit 1 for the higher).
 struct SpherePieces {
   Vec3 x = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // centre computed at, m
-  std::array<std::int32_t, 8> cell{};  // cell indices
+  std::int32_t mask = 0;               // split axes (bit a)
+  std::array<std::int32_t, 8> cell{};  // cell index of piece m (m a subset of mask)
   std::array<double, 8> volume{};      // m^3
-  std::int32_t count = 0;              // pieces in use
+  std::array<std::array<double, 4>, 3> area{};  // m^2
 };
 
 // One internal face between cells c and d = c's + neighbour along `axis`.
@@ -40,15 +43,19 @@ struct FluidWorkspace {
   std::vector<double> solid;         // per cell: solid volume, m^3
 
   std::vector<CellFace> faces;              // internal faces (periodic wrap included)
-  std::vector<double> face_conductance;     // per face: K A / (gamma_w dx), m^3/(s Pa)
-  std::vector<double> boundary_conductance; // per cell per bounded face (6 per cell), m^3/(s Pa)
+  std::vector<double> face_conductance;     // per face: A / dx (times K/gamma_w: m^3/(s Pa)), m
+  std::vector<double> boundary_conductance; // per cell per bounded face (6 per cell): A/(dx/2), m
+  std::array<double, 3> mobility{};         // K_a / gamma_w this step, m^2/(s Pa)
   std::vector<double> cell_permeability_factor;  // Kozeny-Carman factor per cell, -
 
   Eigen::SparseMatrix<double, Eigen::RowMajor> matrix;  // backward-Euler pressure matrix
   std::vector<std::int32_t> diagonal_at;                 // position of (c, c) in the values
   Eigen::VectorXd rhs, solution, residual, direction, product, preconditioned, inv_diagonal;
 
-  std::vector<Vec3> force_factor;  // per cell: -grad u / (1 - n), N/m^3
+  std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
+  std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
+  std::vector<Vec3> cut_force;       // per particle: pressure difference on its cut faces, N
+  std::vector<Vec3> cell_cut_force;  // per cell: the cut-face forces counted to it, N
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step
   std::int64_t total_iterations = 0;
 };

@@ -182,4 +182,68 @@ std::array<double, 8> sphereSplitVolumes(double r, const Vec3& p,
   return piece;
 }
 
+namespace {
+
+// Area of the disc segment x >= a, 0 <= a <= rho: rho^2 acos(a/rho) - a sqrt(rho^2 - a^2).
+inline double discSegmentArea(double rho, double a) {
+  if (a >= rho) return 0.0;
+  const double q = std::sqrt((rho - a) * (rho + a));
+  return rho * rho * std::atan2(q, a) - a * q;
+}
+
+// Area of the disc quadrant x >= a, y >= b, a, b >= 0 (the slice area A of the header comment):
+//   ab - (b/2) q_b - (a/2) q_a + (rho^2/2)(pi/2 - asin(a/rho) - asin(b/rho)), q_a = sqrt(rho^2-a^2).
+inline double discQuadrantArea(double rho, double a, double b) {
+  if (a * a + b * b >= rho * rho) return 0.0;
+  const double qa = std::sqrt((rho - a) * (rho + a));
+  const double qb = std::sqrt((rho - b) * (rho + b));
+  return std::max(a * b - 0.5 * b * qb - 0.5 * a * qa +
+                      0.5 * rho * rho * (0.5 * kPi - std::atan2(a, qa) - std::atan2(b, qb)),
+                  0.0);
+}
+
+}  // namespace
+
+std::array<double, 4> discSplitAreas(double rho, const std::array<double, 2>& p,
+                                     const std::array<bool, 2>& split) {
+  // As sphereSplitVolumes, one dimension down: U({}) = disc, U({k}) = segment, U({0,1}) = quadrant.
+  std::array<int, 2> axis{};
+  std::array<double, 2> q{};
+  std::array<bool, 2> flip{};
+  int k = 0;
+  for (int a = 0; a < 2; ++a) {
+    if (!split[a]) continue;
+    axis[k] = a;
+    flip[k] = p[a] < 0.0;
+    q[k] = std::fabs(p[a]);
+    ++k;
+  }
+  const int n_sub = 1 << k;
+  std::array<double, 4> beyond{};
+  for (int t = 0; t < n_sub; ++t) {
+    if (t == 0) {
+      beyond[t] = kPi * rho * rho;
+    } else if (t == 3) {
+      beyond[t] = discQuadrantArea(rho, q[0], q[1]);
+    } else {
+      beyond[t] = discSegmentArea(rho, q[t == 1 ? 0 : 1]);
+    }
+  }
+  std::array<double, 4> area{};
+  for (int s = 0; s < n_sub; ++s) {
+    double v = 0.0;
+    for (int t = s; t < n_sub; t = (t + 1) | s) {
+      const int extra = __builtin_popcount(static_cast<unsigned>(t & ~s));
+      v += (extra & 1) ? -beyond[t] : beyond[t];
+    }
+    int m = 0;
+    for (int i = 0; i < k; ++i) {
+      const bool plus = ((s >> i) & 1) != 0;
+      if (plus != flip[i]) m |= 1 << axis[i];
+    }
+    area[m] = std::max(v, 0.0);
+  }
+  return area;
+}
+
 }  // namespace qs::core

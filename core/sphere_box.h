@@ -32,6 +32,12 @@ double sphereBoxVolume(const Vec3& centre, double r, const Vec3& lo, const Vec3&
 // sum to 4/3 pi r^3 up to round-off. Costs at most four corner volumes (all planes cut).
 std::array<double, 8> sphereSplitVolumes(double r, const Vec3& p, const std::array<bool, 3>& split);
 
+// The 2-D analogue for the cross-section of the sphere by a plane: a disc of radius rho, cut by
+// up to two lines at offsets p[0], p[1] (relative to its centre) along its two in-plane axes.
+// area[m] has bit k set on the + side of line k; at most 2^(split lines) non-zero entries.
+std::array<double, 4> discSplitAreas(double rho, const std::array<double, 2>& p,
+                                     const std::array<bool, 2>& split);
+
 // Volume of the spherical cap { |p| <= r, x >= a } for -r <= a <= r: pi (r-a)^2 (2r+a) / 3.
 double sphereCapVolume(double r, double a);
 
