@@ -1,5 +1,6 @@
 #include "app/bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -8,6 +9,7 @@
 #include "core/measure.h"
 #include "core/parallel.h"
 #include "core/particles.h"
+#include "core/pore_water.h"
 #include "core/step.h"
 
 namespace qs::app {
@@ -41,11 +43,36 @@ void setUpBed(const std::string& path, int threads, core::Model& model, core::St
   core::prepareState(state, model.walls.size());
 }
 
+namespace {
+
+// --fluid on: cells two mean diameters wide over the bed and one layer of water above it; real
+// water (E_w = 2.2 GPa, K = 1e-4 m/s), implicit scheme, drained top face, the others closed.
+void addBedWater(core::Model& model, core::State& state, core::Workspace& ws) {
+  double d_sum = 0.0, z_top = model.domain.lo.z();
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    d_sum += 2.0 * state.radius[i];
+    z_top = std::max(z_top, state.x[i].z() + state.radius[i]);
+  }
+  const double width = 2.0 * d_sum / static_cast<double>(state.size());
+  core::FluidModel& f = model.fluid;
+  f.enabled = true;
+  f.grid = core::coveringGrid(model.domain, width, z_top + width);
+  f.bulk_modulus = 2.2e9;
+  f.density = 1000.0;
+  f.permeability = core::Vec3::Constant(1.0e-4);
+  f.scheme = core::FluidModel::Scheme::kImplicit;
+  f.faces[5].condition = core::FaceCondition::kDrained;
+  core::initFluid(model, state, ws);
+}
+
+}  // namespace
+
 int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   core::Model model;
   core::State state;
   setUpBed(opt.bed, opt.threads, model, state);
   core::Workspace ws;
+  if (opt.fluid) addBedWater(model, state, ws);
   const double dt_limit = core::stableTimeStep(model.contact, state.radius, state.mass);
   char buf[256];
   std::snprintf(buf, sizeof buf, "bed %s: %zu spheres, dt %.3g s (stable limit %.3g s), %d threads\n",
@@ -76,6 +103,16 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   out << buf;
   std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(state));
   out << buf;
+  if (opt.fluid) {
+    const core::CellGrid& g = model.fluid.grid;
+    std::snprintf(buf, sizeof buf,
+                  "water: %d x %d x %d cells of %.3g mm, %.1f CG iterations/step, "
+                  "balance error %.3g m^3 of %.3g m^3\n",
+                  g.n.x(), g.n.y(), g.n.z(), 1e3 * g.width.x(),
+                  static_cast<double>(ws.fluid.total_iterations) / (opt.warmup + opt.steps),
+                  core::waterBalanceError(state.fluid), core::totalWaterVolume(state.fluid));
+    out << buf;
+  }
   out << "stage times:\n";
   for (std::size_t s = 0; s < core::kStageCount; ++s) {
     if (ws.stage_seconds[s] == 0.0) continue;
