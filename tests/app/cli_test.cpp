@@ -1,0 +1,116 @@
+// The command line end to end: `scenarios`, bad input -> exit 2 naming the key, the demo run
+// (shortened with --until) writing every history column, the resolved scenario, and a VTK series
+// that VTK's own readers read back with the right points and arrays.
+#include <gtest/gtest.h>
+
+#include "tests/app/test_util.h"
+
+#if QS_HAVE_VTK
+#include <vtkCellData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
+#endif
+
+namespace qs::app {
+namespace {
+
+using namespace qs::app::testing;
+
+TEST(Cli, ScenariosListsTheBuiltins) {
+  const std::string dir = scratch("cli-scenarios");
+  ASSERT_EQ(shell(program() + " scenarios", dir + "/out.txt"), 0);
+  const std::string out = slurp(dir + "/out.txt");
+  for (const char* name : {"packing", "cyclic-torsion", "sand-boiling", "demo"}) {
+    EXPECT_NE(out.find(name), std::string::npos) << name;
+  }
+}
+
+TEST(Cli, BadInputExitsWithCode2NamingTheKey) {
+  const std::string dir = scratch("cli-bad");
+  struct Case {
+    std::string args, needle;
+  };
+  std::ofstream(dir + "/unknown.toml") << "[water]\nbulk_modulos = 2.2e9\n";
+  std::ofstream(dir + "/type.toml") << "[cyclic]\nperiod = \"slow\"\n";
+  std::ofstream(dir + "/range.toml") << "[contact]\nfriction = -1\n";
+  const std::vector<Case> cases = {
+      {dir + "/unknown.toml", "water.bulk_modulos"},
+      {dir + "/type.toml", "cyclic.period"},
+      {dir + "/range.toml", "contact.friction"},
+      {dir + "/missing.toml", "missing.toml"},
+      {"demo --set water.bulk_modulus=-3", "water.bulk_modulus"},
+      {"demo --set time.dt=1e-3", "time.dt"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const std::string log = dir + "/log.txt";
+    EXPECT_EQ(shell(program() + " run " + c.args + " --out " + dir + "/run --set specimen.cache_dir=" +
+                        specimenCache(),
+                    log),
+              2);
+    EXPECT_NE(slurp(log).find(c.needle), std::string::npos) << slurp(log);
+  }
+}
+
+TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
+  const std::string dir = scratch("cli-demo");
+  const std::string log = dir + "/log.txt";
+  ASSERT_EQ(shell(program() + " run demo --until 0.02 --vtk --out " + dir + " --set time.vtk_interval=0.01 "
+                      "--set specimen.cache_dir=" + specimenCache(),
+                  log),
+            0)
+      << slurp(log);
+  const Csv h = readCsv(dir + "/history.csv");
+  for (const char* col : {"time", "shear_displacement", "shear_stress_base", "sigma_v_eff", "p_eff", "u_mean", "r_u",
+                          "void_ratio", "kinetic_energy", "water_volume", "coordination", "u_2_2_2", "e_2_2_2",
+                          "u_2_2_3", "e_2_2_3"}) {
+    EXPECT_GE(h.col(col), 0) << col;
+  }
+  ASSERT_GE(h.rows.size(), 20u);
+  EXPECT_NEAR(h.rows.back()[h.col("time")], 0.02, 1e-9);
+  for (const auto& row : h.rows) ASSERT_EQ(row.size(), h.header.size());
+  // The resolved scenario is complete and is itself a valid scenario for the program.
+  const std::string resolved = slurp(dir + "/scenario.toml");
+  EXPECT_NE(resolved.find("bulk_modulus = 2200000000"), std::string::npos);
+  EXPECT_EQ(shell(program() + " run " + dir + "/scenario.toml --until 0.001 --out " + dir + "/again", dir + "/l2.txt"),
+            0)
+      << slurp(dir + "/l2.txt");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint.qs"));
+
+#if QS_HAVE_VTK
+  // Frames at t = 0, 0.01, 0.02; the .pvd carries their times.
+  const std::string pvd = slurp(dir + "/particles.pvd");
+  EXPECT_NE(pvd.find("timestep=\"0.01"), std::string::npos) << pvd;
+  vtkNew<vtkXMLPolyDataReader> pr;
+  pr->SetFileName((dir + "/vtk/particles_00002.vtp").c_str());
+  pr->Update();
+  vtkPolyData* poly = pr->GetOutput();
+  ASSERT_NE(poly, nullptr);
+  EXPECT_EQ(poly->GetNumberOfPoints(), 576);
+  for (const char* a : {"radius", "velocity", "displacement", "type", "cell_pressure", "cell_void_ratio"}) {
+    EXPECT_NE(poly->GetPointData()->GetArray(a), nullptr) << a;
+  }
+  EXPECT_EQ(poly->GetPointData()->GetArray("velocity")->GetNumberOfComponents(), 3);
+  vtkNew<vtkXMLImageDataReader> ir;
+  ir->SetFileName((dir + "/vtk/cells_00002.vti").c_str());
+  ir->Update();
+  vtkImageData* img = ir->GetOutput();
+  ASSERT_NE(img, nullptr);
+  EXPECT_EQ(img->GetNumberOfCells(), 4 * 4 * 4);
+  for (const char* a : {"pressure", "void_ratio", "porosity", "flow"}) {
+    EXPECT_NE(img->GetCellData()->GetArray(a), nullptr) << a;
+  }
+  // The void ratio in the cells is that of a packed specimen, not of empty water.
+  int ijk[3] = {1, 1, 1};
+  const double e = img->GetCellData()->GetArray("void_ratio")->GetTuple1(img->ComputeCellId(ijk));
+  EXPECT_GT(e, 0.3);
+  EXPECT_LT(e, 1.5);
+#endif
+}
+
+}  // namespace
+}  // namespace qs::app

@@ -1,0 +1,76 @@
+// Love-Weber stress from contact forces against a lattice whose stress is known in closed form,
+// and the base-plate force.
+#include <gtest/gtest.h>
+
+#include "core/contact_law.h"
+#include "core/particles.h"
+#include "core/step.h"
+#include "core/stress.h"
+
+namespace qs::core {
+namespace {
+
+// Columns of equal spheres on a square a x a grid, touching only along z with spacing
+// d = 2r - delta: every contact carries F = k_n delta, and there is one contact per a*a*d of
+// volume, so sigma_zz = F d / (a^2 d) = F / a^2 and every other component is zero.
+TEST(StressLoveWeber, ColumnLatticeMatchesClosedForm) {
+  const double r = 1.0e-3, delta = 1.0e-5, a = 2.5e-3, d = 2.0 * r - delta;
+  const int nx = 4, ny = 3, nz = 6;
+  Model model;
+  model.domain.lo = Vec3::Zero();
+  model.domain.hi = Vec3(nx * a, ny * a, nz * d);
+  model.domain.periodic = {true, true, true};
+  model.gravity.setZero();
+  model.contact.damping_normal = 0.0;
+  model.contact.damping_tangential = 0.0;
+  model.n_threads = 1;
+  State state;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) addParticle(state, Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * d), r, 2650.0);
+  prepareState(state, 0);
+  Workspace ws;
+  evaluateForces(model, state, ws);
+  const double f = normalStiffness(model.contact, r, r) * delta;
+  StressRegion region;
+  region.lo = Vec3::Zero();
+  region.hi = model.domain.hi;
+  const Mat3 s = contactStress(model, state, ws, region);
+  EXPECT_NEAR(s(2, 2), f / (a * a), 1e-9 * f / (a * a));
+  EXPECT_NEAR(meanStress(s), f / (a * a) / 3.0, 1e-9 * f / (a * a));
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q)
+      if (p != 2 || q != 2) EXPECT_NEAR(s(p, q), 0.0, 1e-12 * f / (a * a));
+  // Half the height holds half the contacts in half the volume: the same stress.
+  region.hi.z() = 0.5 * model.domain.hi.z();
+  EXPECT_NEAR(contactStress(model, state, ws, region)(2, 2), f / (a * a), 1e-9 * f / (a * a));
+}
+
+// A sphere pressed obliquely onto a fixed base-plate sphere: the force on the plate is the
+// contact force the upper sphere exerts, along the line of centres (pointing down, -x here).
+TEST(StressLoveWeber, BasePlateForceIsTheContactForceOnThePlate) {
+  Model model;
+  model.domain.lo = Vec3(-0.01, -0.01, -0.01);
+  model.domain.hi = Vec3(0.01, 0.01, 0.01);
+  model.gravity.setZero();
+  model.n_threads = 1;
+  State state;
+  const double r = 1.0e-3;
+  const Vec3 n = Vec3(1.0, 0.0, 1.0).normalized();
+  addParticle(state, Vec3::Zero(), r, 2650.0, ElementType::kBasePlate);
+  addParticle(state, -(2.0 * r - 2.0e-5) * n, r, 2650.0);  // below-left of the plate sphere
+  addParticle(state, Vec3(0.005, 0.0, 0.0), r, 2650.0);   // far away
+  prepareState(state, 0);
+  Workspace ws;
+  evaluateForces(model, state, ws);
+  const Vec3 f = basePlateForce(model, state, ws);
+  const double fn = normalStiffness(model.contact, r, r) * 2.0e-5;
+  // The lower-left sphere pushes the plate sphere up and to the right (+n).
+  EXPECT_NEAR(f.x(), fn * n.x(), 1e-9 * fn);
+  EXPECT_NEAR(f.z(), fn * n.z(), 1e-9 * fn);
+  EXPECT_NEAR(f.y(), 0.0, 1e-12);
+  EXPECT_NEAR((f - state.force[0]).norm(), 0.0, 1e-9 * fn);
+}
+
+}  // namespace
+}  // namespace qs::core
