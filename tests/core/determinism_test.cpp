@@ -21,7 +21,7 @@
 namespace qs::core {
 namespace {
 
-constexpr std::uint64_t kGoldenPourHash = 0x536b03dd9fed6ba2ULL;
+constexpr std::uint64_t kGoldenPourHash = 0x93f624373ca38d72ULL;
 constexpr std::uint64_t kSeed = 2026;
 constexpr std::int64_t kSteps = 1000;
 

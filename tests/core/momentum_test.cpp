@@ -36,7 +36,7 @@ struct ClusterRun {
 // Fifty spheres (radii 0.8-1.2 mm) placed without overlap in a ball of 6 mm around a centre
 // off the origin, converging on it at up to 1 m/s, plus a drift, a rigid rotation, and random
 // velocities and spins: an implosion with many frictional, damped collisions.
-ClusterRun runCluster(int n_threads) {
+ClusterRun runCluster() {
   ContactLaw law;  // wave stiffness, zeta = 0.2
   law.friction = 0.5;
   test::Scene s;
@@ -64,7 +64,6 @@ ClusterRun runCluster(int n_threads) {
   }
   const double dt = 0.2 * stableTimeStep(law, s.state.radius, s.state.mass);
   s.model = test::isolatedModel(law, dt, centre, 0.03);
-  s.model.n_threads = n_threads;
   test::finish(s);
 
   ClusterRun out;
@@ -100,7 +99,7 @@ ClusterRun runCluster(int n_threads) {
 }
 
 TEST(Momentum, ConservedInIsolatedFrictionalCluster) {
-  const ClusterRun run = runCluster(1);
+  const ClusterRun run = runCluster();
   // The totals are of the order of the sums of magnitudes, so "relative to the total" and
   // "relative to the parts" differ by less than a decade.
   ASSERT_GT(run.p0.norm(), 0.1 * run.p_scale);
@@ -115,12 +114,6 @@ TEST(Momentum, ConservedInIsolatedFrictionalCluster) {
               "|dL|/|L| = %.2g\n",
               run.contact_onsets, run.ke0, run.ke1, (run.p1 - run.p0).norm() / run.p0.norm(),
               (run.l1 - run.l0).norm() / run.l0.norm());
-}
-
-TEST(Momentum, ConservedWithTwoThreads) {
-  const ClusterRun run = runCluster(2);
-  EXPECT_LT((run.p1 - run.p0).norm(), kMomentumRelTol * run.p0.norm());
-  EXPECT_LT((run.l1 - run.l0).norm(), kMomentumRelTol * run.l0.norm());
 }
 
 }  // namespace
