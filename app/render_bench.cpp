@@ -82,9 +82,11 @@ int runRenderBench(const RenderBenchOptions& o, std::ostream& out) {
       ++frames;
       elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     }
-    char line[160];
-    std::snprintf(line, sizeof line, "  %7d spheres: %6.1f frames/s (%d frames in %.2f s)\n", n,
-                  frames / elapsed, frames, elapsed);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "  %7d spheres: %6.1f frames/s (%d frames in %.2f s; %zu spheres drawn after "
+                  "occlusion culling)\n",
+                  n, frames / elapsed, frames, elapsed, renderer.spheresDrawn());
     out << line;
   }
   return 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 
 #include "render/gl_api.h"
 #include "render/overlay.h"
+#include "render/sphere_cull.h"
 
 namespace qs::render {
 
@@ -72,6 +74,63 @@ void main() {
 }
 )";
 
+// Point sprites: one vertex per sphere, centred on the exact screen footprint of the sphere
+// (the tangent directions at theta +- asin(r / d) from the centre's direction theta, per axis), sized to hold it; the fragment rebuilds
+// its eye ray from gl_FragCoord. Only for spheres whose footprint lies inside the view and
+// within the largest point size (sphere_cull.h sorts them); the rest go through the quads.
+const char* kPointVertex = R"(#version 330 core
+layout(location = 0) in vec4 a_sphere;
+layout(location = 1) in vec4 a_color;
+uniform mat4 u_view;
+uniform mat4 u_proj;
+uniform vec2 u_viewport;
+flat out vec3 v_centre;
+flat out float v_radius;
+flat out vec3 v_color;
+// tan(theta -+ alpha) with tan(theta) = x / z, tan(alpha) = r / sqrt(d^2 - r^2), d^2 = x^2 + z^2,
+// without trigonometric functions (slow in llvmpipe's shaders).
+vec2 extent(float x, float z, float r, float scale) {
+  float w = sqrt(max(x * x + z * z - r * r, 1e-30));
+  return scale * vec2((x * w - r * z) / (z * w + x * r), (x * w + r * z) / (z * w - x * r));
+}
+void main() {
+  vec3 c = (u_view * vec4(a_sphere.xyz, 1.0)).xyz;
+  float r = a_sphere.w;
+  v_centre = c;
+  v_radius = r;
+  v_color = a_color.rgb;
+  vec2 ex = extent(c.x, -c.z, r, u_proj[0][0]);
+  vec2 ey = extent(c.y, -c.z, r, u_proj[1][1]);
+  vec2 size = 0.5 * vec2(ex.y - ex.x, ey.y - ey.x) * u_viewport;
+  gl_PointSize = max(size.x, size.y) + 2.0;
+  gl_Position = vec4(0.5 * (ex.x + ex.y), 0.5 * (ey.x + ey.y), 0.0, 1.0);
+}
+)";
+
+const char* kPointFragment = R"(#version 330 core
+flat in vec3 v_centre;
+flat in float v_radius;
+flat in vec3 v_color;
+uniform mat4 u_proj;
+uniform vec2 u_viewport;
+uniform float u_ambient;
+out vec4 o_color;
+void main() {
+  vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
+  vec3 dir = normalize(vec3(ndc.x / u_proj[0][0], ndc.y / u_proj[1][1], -1.0));
+  float b = dot(dir, v_centre);
+  vec3 q = v_centre - b * dir;
+  float h = v_radius * v_radius - dot(q, q);
+  if (h < 0.0) discard;
+  vec3 hit = (b - sqrt(h)) * dir;
+  vec3 n = (hit - v_centre) / v_radius;
+  float lambert = max(dot(n, -dir), 0.0);
+  o_color = vec4(v_color * (u_ambient + (1.0 - u_ambient) * lambert), 1.0);
+  vec4 clip = u_proj * vec4(hit, 1.0);
+  gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
+}
+)";
+
 const char* kFlatVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec4 a_color;
@@ -88,6 +147,8 @@ in vec4 v_color;
 out vec4 o_color;
 void main() { o_color = v_color; }
 )";
+
+constexpr float kAmbient = 0.25f;  // share of a sphere's colour at its silhouette
 
 struct SphereInstance {
   float x, y, z, r;
@@ -130,14 +191,21 @@ void pushQuad(std::vector<FlatVertex>& out, const Eigen::Vector3f* p, const Colo
 struct Renderer::Impl {
   GlContext& context;
   GlApi gl;
-  GLuint sphere_program = 0, flat_program = 0;
+  GLuint sphere_program = 0, point_program = 0, flat_program = 0;
   GLint sphere_view = -1, sphere_proj = -1, sphere_ambient = -1, flat_mvp = -1;
-  GLuint sphere_vao = 0, sphere_vbo = 0, flat_vao = 0, flat_vbo = 0;
+  GLint point_view = -1, point_proj = -1, point_ambient = -1, point_viewport = -1;
+  GLuint sphere_vao = 0, sphere_vbo = 0, point_vao = 0, flat_vao = 0, flat_vbo = 0;
   float max_line_width = 1.0f;
+  float max_point_size = 1.0f;
   int width = 0, height = 0;
+
+  bool cull = true;               // occlusion culling of spheres (sphere_cull.h)
+  std::size_t last_drawn = 0;     // spheres sent to GL in the last frame
 
   // Per-frame scratch (kept to avoid reallocating).
   std::vector<SphereInstance> instances;
+  std::vector<std::uint32_t> visible, as_quads;
+  std::vector<float> cull_tiles;
   std::vector<FlatVertex> lines, translucent, overlay;
   struct Piece {
     float depth;
@@ -154,6 +222,11 @@ struct Renderer::Impl {
     }
     sphere_program = link(kSphereVertex, kSphereFragment, "sphere");
     flat_program = link(kFlatVertex, kFlatFragment, "flat");
+    point_program = link(kPointVertex, kPointFragment, "point sphere");
+    point_view = gl.GetUniformLocation(point_program, "u_view");
+    point_proj = gl.GetUniformLocation(point_program, "u_proj");
+    point_ambient = gl.GetUniformLocation(point_program, "u_ambient");
+    point_viewport = gl.GetUniformLocation(point_program, "u_viewport");
     sphere_view = gl.GetUniformLocation(sphere_program, "u_view");
     sphere_proj = gl.GetUniformLocation(sphere_program, "u_proj");
     sphere_ambient = gl.GetUniformLocation(sphere_program, "u_ambient");
@@ -171,6 +244,15 @@ struct Renderer::Impl {
                            reinterpret_cast<void*>(offsetof(SphereInstance, c)));
     gl.VertexAttribDivisor(1, 1);
 
+    gl.GenVertexArrays(1, &point_vao);
+    gl.BindVertexArray(point_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, sphere_vbo);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(SphereInstance), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SphereInstance),
+                           reinterpret_cast<void*>(offsetof(SphereInstance, c)));
+
     gl.GenVertexArrays(1, &flat_vao);
     gl.GenBuffers(1, &flat_vbo);
     gl.BindVertexArray(flat_vao);
@@ -185,6 +267,9 @@ struct Renderer::Impl {
     GLfloat range[2] = {1.0f, 1.0f};
     gl.GetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
     max_line_width = range[1];
+    GLfloat points[2] = {1.0f, 1.0f};
+    gl.GetFloatv(GL_POINT_SIZE_RANGE, points);
+    max_point_size = points[1];
     while (gl.GetError() != GL_NO_ERROR) {
     }
   }
@@ -193,6 +278,8 @@ struct Renderer::Impl {
     gl.DeleteBuffers(1, &sphere_vbo);
     gl.DeleteBuffers(1, &flat_vbo);
     gl.DeleteVertexArrays(1, &sphere_vao);
+    gl.DeleteVertexArrays(1, &point_vao);
+    gl.DeleteProgram(point_program);
     gl.DeleteVertexArrays(1, &flat_vao);
     gl.DeleteProgram(sphere_program);
     gl.DeleteProgram(flat_program);
@@ -242,13 +329,22 @@ struct Renderer::Impl {
     gl.DrawArrays(mode, 0, static_cast<GLsizei>(v.size()));
   }
 
-  void drawSpheres(const SphereSet& s, const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj) {
-    const std::size_t n = s.size();
+  void drawSpheres(const SphereSet& s, const Eigen::Matrix4f& view, const Eigen::Matrix4f& proj,
+                   float near) {
+    const std::size_t total = s.size();
+    if (total == 0) return;
+    classifySpheres(s, view, proj(1, 1), proj(1, 1) / proj(0, 0), width, height, near, cull,
+                    max_point_size, visible, as_quads, cull_tiles);
+    const std::size_t n_points = visible.size();
+    visible.insert(visible.end(), as_quads.begin(), as_quads.end());
+    const std::size_t n = visible.size();
+    last_drawn = n;
     if (n == 0) return;
     instances.resize(n);
     const std::uint8_t sr = toByte(s.single.r), sg = toByte(s.single.g), sb = toByte(s.single.b);
-    for (std::size_t i = 0; i < n; ++i) {
-      SphereInstance& q = instances[i];
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = visible[k];
+      SphereInstance& q = instances[k];
       q.x = s.centre[i].x();
       q.y = s.centre[i].y();
       q.z = s.centre[i].z();
@@ -264,15 +360,34 @@ struct Renderer::Impl {
       }
       q.c[0] = toByte(c.r), q.c[1] = toByte(c.g), q.c[2] = toByte(c.b), q.c[3] = 255;
     }
-    gl.UseProgram(sphere_program);
-    gl.UniformMatrix4fv(sphere_view, 1, GL_FALSE, view.data());
-    gl.UniformMatrix4fv(sphere_proj, 1, GL_FALSE, proj.data());
-    gl.Uniform1f(sphere_ambient, 0.25f);
-    gl.BindVertexArray(sphere_vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, sphere_vbo);
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(n * sizeof(SphereInstance)),
                   instances.data(), GL_STREAM_DRAW);
-    gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+    if (n_points > 0) {
+      gl.UseProgram(point_program);
+      gl.UniformMatrix4fv(point_view, 1, GL_FALSE, view.data());
+      gl.UniformMatrix4fv(point_proj, 1, GL_FALSE, proj.data());
+      gl.Uniform1f(point_ambient, kAmbient);
+      gl.Uniform2f(point_viewport, static_cast<float>(width), static_cast<float>(height));
+      gl.Enable(GL_PROGRAM_POINT_SIZE);
+      gl.BindVertexArray(point_vao);
+      gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n_points));
+      gl.Disable(GL_PROGRAM_POINT_SIZE);
+    }
+    if (n > n_points) {
+      // No base instance in GL 3.3: point the instanced attributes at the quads' part.
+      gl.UseProgram(sphere_program);
+      gl.UniformMatrix4fv(sphere_view, 1, GL_FALSE, view.data());
+      gl.UniformMatrix4fv(sphere_proj, 1, GL_FALSE, proj.data());
+      gl.Uniform1f(sphere_ambient, kAmbient);
+      gl.BindVertexArray(sphere_vao);
+      const std::size_t base = n_points * sizeof(SphereInstance);
+      gl.VertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(SphereInstance),
+                             reinterpret_cast<void*>(base));
+      gl.VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SphereInstance),
+                             reinterpret_cast<void*>(base + offsetof(SphereInstance, c)));
+      gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n - n_points));
+    }
   }
 
   // Translucent pieces (one per cell box / quad), kept with a depth for back-to-front order.
@@ -419,7 +534,7 @@ struct Renderer::Impl {
     gl.Disable(GL_BLEND);
     gl.Disable(GL_CULL_FACE);
 
-    drawSpheres(s, view, proj);
+    drawSpheres(s, view, proj, near);
 
     // Opaque lines: segments and arrows.
     lines.clear();
@@ -527,6 +642,9 @@ void Renderer::render(const Scene& scene, int width, int height) {
 }
 
 void Renderer::readPixels(Image& image) { impl_->readPixels(image); }
+
+void Renderer::setOcclusionCulling(bool on) { impl_->cull = on; }
+std::size_t Renderer::spheresDrawn() const { return impl_->last_drawn; }
 
 std::string Renderer::description() const {
   auto str = [this](GLenum e) {

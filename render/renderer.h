@@ -42,6 +42,12 @@ class Renderer {
   // Reads the current framebuffer's colour (size of the last render) as RGB, rows top down.
   void readPixels(Image& image);
 
+  // Occlusion culling of hidden spheres on the CPU (render/sphere_cull.h); on by default. The
+  // image is the same either way; only the time differs.
+  void setOcclusionCulling(bool on);
+  // Spheres sent to GL in the last render (after culling).
+  std::size_t spheresDrawn() const;
+
   // GL_RENDERER and GL_VERSION strings of the context.
   std::string description() const;
 

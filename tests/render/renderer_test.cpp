@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "app/osmesa_context.h"
+#include "app/render_bench.h"
 #include "render/colormap.h"
 #include "render/renderer.h"
 #include "render/scene.h"
@@ -182,6 +183,44 @@ TEST_F(RendererTest, SliceAndOverlayDraw) {
     for (int x = kW / 2; x < kW; ++x)
       if (with_bar.pixel(x, y)[0] != byte(s.background.r)) ++changed;
   EXPECT_GT(changed, 200);
+}
+
+TEST_F(RendererTest, OcclusionCullingLeavesTheImageUnchanged) {
+  // A packed block seen from the isometric preset: most spheres are hidden and culled, and the
+  // picture is the same pixel for pixel.
+  Scene s = app::makeBenchScene(4000, kW, kH);
+  s.overlay = Overlay{};
+  s.overlay.show_time = false;
+  renderer->setOcclusionCulling(false);
+  const Image all = draw(s);
+  EXPECT_EQ(renderer->spheresDrawn(), 4000u);
+  renderer->setOcclusionCulling(true);
+  const Image culled = draw(s);
+  EXPECT_LT(renderer->spheresDrawn(), 2000u);
+  ASSERT_EQ(all.rgb.size(), culled.rgb.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < all.rgb.size(); ++i) differ += all.rgb[i] != culled.rgb[i];
+  EXPECT_EQ(differ, 0u);
+}
+
+TEST_F(RendererTest, SphereAcrossTheViewEdgeAndCloseUp) {
+  // A sphere whose centre is outside the view (drawn as a quad, not a point) still shows its
+  // visible part; a sphere filling the view (wider than the largest point) shows its centre.
+  Scene s = bareScene();
+  s.spheres.mode = ColorMode::kSingle;
+  s.spheres.single = {0.1f, 0.9f, 0.3f, 1.0f};
+  const float half_w = std::tan(0.3f) * 1.0f * kW / kH;  // half view width at the target
+  s.spheres.centre = {Eigen::Vector3f(half_w + 0.02f, 0.0f, 0.0f)};
+  s.spheres.radius = {0.1f};
+  Image im = draw(s);
+  const std::uint8_t* p = im.pixel(kW - 2, kH / 2);
+  EXPECT_GT(p[1], 80);
+  EXPECT_LT(p[0], 60);
+
+  s.spheres.centre = {Eigen::Vector3f(0.0f, 0.0f, 0.0f)};
+  s.spheres.radius = {0.5f};
+  im = draw(s);
+  expectPixel(im, kW / 2, kH / 2, s.spheres.single);
 }
 
 }  // namespace

@@ -1,0 +1,160 @@
+// The scene builder on the CPU: quantities per particle, cell lookup of a per-cell field, the
+// colour range, reduced radii and vectors in a strip, walls and seam, the type legend.
+#include <gtest/gtest.h>
+
+#include "app/scene_builder.h"
+#include "core/particles.h"
+
+namespace qs::app {
+namespace {
+
+struct Fixture {
+  core::Model model;
+  core::State state;
+  Fixture() {
+    model.domain.lo = core::Vec3(0, 0, 0);
+    model.domain.hi = core::Vec3(0.04, 0.02, 0.1);
+    model.domain.periodic = {true, false, false};
+    core::Wall base;
+    base.point = core::Vec3(0, 0, 0);
+    base.normal = core::Vec3::UnitZ();
+    model.walls.push_back(base);
+    core::addParticle(state, core::Vec3(0.005, 0.01, 0.005), 0.002, 2650.0,
+                      core::ElementType::kBasePlate);
+    core::addParticle(state, core::Vec3(0.015, 0.01, 0.015), 0.002, 2650.0);
+    core::addParticle(state, core::Vec3(0.025, 0.01, 0.025), 0.003, 2650.0,
+                      core::ElementType::kLoadingPlate);
+    core::prepareState(state, model.walls.size());
+    state.v[1] = core::Vec3(3.0, 4.0, 0.0);  // speed 5
+    state.travel[2] = core::Vec3(0.0, 0.0, 0.002);
+    state.time = 0.25;
+  }
+};
+
+TEST(SceneBuilder, SpeedAndAutoRange) {
+  Fixture f;
+  SceneOptions o;
+  o.color_by = ColorBy::kSpeed;
+  render::Scene s;
+  buildScene(f.model, f.state, o, nullptr, s);
+  ASSERT_EQ(s.spheres.size(), 3u);
+  EXPECT_EQ(s.spheres.mode, render::ColorMode::kScalar);
+  EXPECT_FLOAT_EQ(s.spheres.scalar[0], 0.0f);
+  EXPECT_FLOAT_EQ(s.spheres.scalar[1], 5.0f);
+  EXPECT_DOUBLE_EQ(s.spheres.scale.lo, 0.0);
+  EXPECT_DOUBLE_EQ(s.spheres.scale.hi, 5.0);
+  EXPECT_FLOAT_EQ(s.spheres.radius[2], 0.003f);
+  EXPECT_TRUE(s.overlay.bar.visible);
+  EXPECT_EQ(s.overlay.bar.name, "speed");
+  EXPECT_EQ(s.overlay.bar.unit, "m/s");
+  EXPECT_DOUBLE_EQ(s.overlay.time, 0.25);
+}
+
+TEST(SceneBuilder, DisplacementSinceReferenceAndFixedRange) {
+  Fixture f;
+  SceneOptions o;
+  o.color_by = ColorBy::kDisplacement;
+  o.travel_ref.assign(3, core::Vec3::Zero());
+  o.travel_ref[2] = core::Vec3(0.0, 0.0, 0.0005);
+  o.auto_range = false;
+  o.lo = 0.0;
+  o.hi = 0.01;
+  render::Scene s;
+  buildScene(f.model, f.state, o, nullptr, s);
+  EXPECT_NEAR(s.spheres.scalar[2], 0.0015f, 1e-9f);
+  EXPECT_DOUBLE_EQ(s.spheres.scale.hi, 0.01);
+  EXPECT_DOUBLE_EQ(s.overlay.bar.scale.hi, 0.01);
+}
+
+TEST(SceneBuilder, PerCellFieldColoursSpheresByTheirCell) {
+  Fixture f;
+  Field field;
+  field.name = "excess pore pressure";
+  field.unit = "Pa";
+  field.origin = core::Vec3(0, 0, 0);
+  field.width = core::Vec3(0.01, 0.02, 0.01);
+  field.n = core::Vec3i(4, 1, 10);
+  field.per_cell.resize(40);
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 4; ++i) field.per_cell[i + 4 * k] = 100.0 * k + i;
+  SceneOptions o;
+  o.color_by = ColorBy::kField;
+  o.map = render::ColorMap::kCoolWarm;
+  o.cell_view = render::CellView::kSlice;
+  o.slice_axis = 1;
+  o.slice_position = 0.01;
+  render::Scene s;
+  buildScene(f.model, f.state, o, &field, s);
+  EXPECT_FLOAT_EQ(s.spheres.scalar[0], 0.0f);    // cell (0, 0, 0)
+  EXPECT_FLOAT_EQ(s.spheres.scalar[1], 101.0f);  // cell (1, 0, 1)
+  EXPECT_FLOAT_EQ(s.spheres.scalar[2], 202.0f);  // cell (2, 0, 2)
+  // Diverging map: symmetric range over particles and cells (max 903).
+  EXPECT_DOUBLE_EQ(s.spheres.scale.hi, 903.0);
+  EXPECT_DOUBLE_EQ(s.spheres.scale.lo, -903.0);
+  EXPECT_EQ(s.cells.view, render::CellView::kSlice);
+  EXPECT_EQ(s.cells.value.size(), 40u);
+  EXPECT_EQ(s.overlay.bar.name, "excess pore pressure");
+  // Per-particle values win over the cells.
+  field.per_particle = {7.0, 8.0, 9.0};
+  buildScene(f.model, f.state, o, &field, s);
+  EXPECT_FLOAT_EQ(s.spheres.scalar[1], 8.0f);
+}
+
+TEST(SceneBuilder, TypesGetCategoricalColoursAndALegend) {
+  Fixture f;
+  SceneOptions o;
+  o.color_by = ColorBy::kType;
+  render::Scene s;
+  buildScene(f.model, f.state, o, nullptr, s);
+  EXPECT_EQ(s.spheres.mode, render::ColorMode::kRgb);
+  EXPECT_FLOAT_EQ(s.spheres.rgb[0].r, render::kTypeColors[1].r);
+  EXPECT_FLOAT_EQ(s.spheres.rgb[2].b, render::kTypeColors[2].b);
+  EXPECT_FALSE(s.overlay.bar.visible);
+  ASSERT_EQ(s.overlay.legend.size(), 3u);  // interior, base plate, loading plate
+  EXPECT_EQ(s.overlay.legend[0].label, "interior");
+}
+
+TEST(SceneBuilder, StripVectorsReduceRadiiAndHideTheRest) {
+  Fixture f;
+  SceneOptions o;
+  o.color_by = ColorBy::kSingle;
+  o.vectors = true;
+  o.strip_lo = core::Vec3(0.01, 0.0, 0.0);
+  o.strip_hi = core::Vec3(0.03, 0.02, 0.1);
+  o.project_axis = 1;
+  o.radius_factor = 0.25;
+  o.vector_scale = 2.0;
+  render::Scene s;
+  buildScene(f.model, f.state, o, nullptr, s);
+  ASSERT_EQ(s.spheres.size(), 2u);  // particles 1 and 2
+  EXPECT_FLOAT_EQ(s.spheres.radius[1], 0.25f * 0.003f);
+  ASSERT_EQ(s.arrows.size(), 2u);
+  const render::Arrow& a = s.arrows[1];
+  EXPECT_NEAR(a.to.z() - a.from.z(), 2.0f * 0.002f, 1e-7f);
+  EXPECT_NEAR(a.to.x() - a.from.x(), 0.0f, 1e-9f);
+}
+
+TEST(SceneBuilder, WallsSeamAndFraming) {
+  Fixture f;
+  SceneOptions o;
+  render::Scene s;
+  buildScene(f.model, f.state, o, nullptr, s);
+  // Two seam sheets (x periodic) and one wall sheet.
+  EXPECT_EQ(s.quads.size(), 3u);
+  EXPECT_EQ(s.segments.size(), 12u);  // the box outline
+  core::Vec3 lo, hi;
+  specimenBox(f.model, f.state, lo, hi);
+  EXPECT_DOUBLE_EQ(hi.z(), 0.028);  // top of the highest particle, not the domain's ceiling
+  EXPECT_DOUBLE_EQ(hi.x(), 0.04);
+}
+
+TEST(SceneBuilder, ParseColorBy) {
+  EXPECT_EQ(parseColorBy("type"), ColorBy::kType);
+  EXPECT_EQ(parseColorBy("speed"), ColorBy::kSpeed);
+  EXPECT_EQ(parseColorBy("displacement"), ColorBy::kDisplacement);
+  EXPECT_EQ(parseColorBy("single"), ColorBy::kSingle);
+  EXPECT_EQ(parseColorBy("pressure"), ColorBy::kField);
+}
+
+}  // namespace
+}  // namespace qs::app
