@@ -164,5 +164,29 @@ TEST(SphereBox, SplitPiecesMatchBoxVolumes) {
   }
 }
 
+// The cut-face areas are the rates at which the split volumes move across the planes:
+// d(piece on the + side)/d(plane offset) = -(its cross-section in that plane); checked by central
+// differences, and the disc pieces sum to the whole cross-section.
+TEST(SphereBox, DiscSplitAreasAreTheDerivativesOfTheSplitVolumes) {
+  Rng rng(17);
+  const double r = 1.0, eps = 1e-6;
+  for (int t = 0; t < 100; ++t) {
+    const Vec3 p(uniform(rng, -0.9, 0.9), uniform(rng, -0.9, 0.9), uniform(rng, -0.9, 0.9));
+    const std::array<bool, 3> split = {true, (t & 1) != 0, (t & 2) != 0};
+    const double rho = std::sqrt(r * r - p.x() * p.x());
+    const auto area = discSplitAreas(rho, {p.y(), p.z()}, {split[1], split[2]});
+    EXPECT_NEAR(area[0] + area[1] + area[2] + area[3], kPi * rho * rho, kRel * kPi);
+    Vec3 up = p, down = p;
+    up.x() += eps;
+    down.x() -= eps;
+    const auto vu = sphereSplitVolumes(r, up, split), vd = sphereSplitVolumes(r, down, split);
+    for (int k = 0; k < 4; ++k) {
+      const int m = 1 | ((k & 1) << 1) | (((k >> 1) & 1) << 2);  // + side of the x plane
+      const double derivative = (vu[m] - vd[m]) / (2 * eps);
+      EXPECT_NEAR(-derivative, area[k], 1e-6) << t << " " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace qs::core
