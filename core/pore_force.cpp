@@ -68,13 +68,8 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const double vc = g.cellVolume();
   const bool centre_rule = fm.centre_rule;
 
-  // Part 1 per sphere, in parallel into its own slot.
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
-  for (std::size_t i = 0; i < n; ++i) {
-    fw.cut_force[i] = centre_rule ? Vec3::Zero() : cutFaceForce(fw.pieces[i], fs.pressure);
-  }
-  // What part 1 gave each cell's grains: half of every cut-face force to each of its cells
-  // (serial, in particle order).
+  // What part 1 gives each cell's grains: half of every cut-face force to each of its cells
+  // (serial, in particle order; cheap, and one parallel region less per step).
   std::fill(fw.cell_cut_force.begin(), fw.cell_cut_force.end(), Vec3::Zero());
   if (!centre_rule) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -98,7 +93,6 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
 
   // Per cell: the face-mean gradient and the drag per unit solid volume.
   const double solid_min = (1.0 - fm.force_porosity_max) * vc;
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (int c = 0; c < n_cells; ++c) {
     const Vec3i p = g.cell(c);
     const double u = fs.pressure[c];
@@ -137,7 +131,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     const SpherePieces& sp = fw.pieces[i];
     const double r = state.radius[i];
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    Vec3 f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : fw.cut_force[i];
+    Vec3 f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
     for (int m = 0; m < 8; ++m) {
       if (m & ~sp.mask) continue;
       f += sp.volume[m] * fw.force_factor[sp.cell[m]];

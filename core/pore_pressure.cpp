@@ -263,7 +263,6 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.force_factor.assign(n, Vec3::Zero());
   fw.gradient.assign(n, Vec3::Zero());
   fw.cell_cut_force.assign(n, Vec3::Zero());
-  fw.cut_force.assign(state.size(), Vec3::Zero());
 
   // Internal faces: each cell to its + neighbour (wrapping on periodic axes of two or more cells).
   std::vector<Eigen::Triplet<double>> pattern;

@@ -54,7 +54,6 @@ struct FluidWorkspace {
 
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
   std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
-  std::vector<Vec3> cut_force;       // per particle: pressure difference on its cut faces, N
   std::vector<Vec3> cell_cut_force;  // per cell: the cut-face forces counted to it, N
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step
   std::int64_t total_iterations = 0;
