@@ -40,8 +40,10 @@ GuiLayout computeLayout(float status_height, bool classroom) {
   const float h = vp->WorkSize.y - status_height;
   const float fs = ImGui::GetFontSize();
   GuiLayout l;
-  const float left_w = std::clamp(classroom ? 0.24f * w : 0.22f * w, 18.0f * fs, 32.0f * fs);
-  const float right_w = std::clamp(0.32f * w, 22.0f * fs, 48.0f * fs);
+  // Classroom: no control panel (the keys still work; F2 brings it back), the view and three
+  // large plots share the screen.
+  const float left_w = classroom ? 0.0f : std::clamp(0.22f * w, 18.0f * fs, 32.0f * fs);
+  const float right_w = classroom ? 0.38f * w : std::clamp(0.32f * w, 22.0f * fs, 48.0f * fs);
   l.left_pos = vp->WorkPos;
   l.left_size = ImVec2(left_w, h);
   l.right_pos = ImVec2(vp->WorkPos.x + w - right_w, vp->WorkPos.y);
@@ -337,9 +339,9 @@ void drawInspector(const GuiState& g, const GuiLayout& layout) {
   if (!sel.element && !sel.cell) return;
   const Snapshot& s = g.snap;
   const float fs = ImGui::GetFontSize();
-  ImGui::SetNextWindowPos(ImVec2(layout.view_pos.x + 0.5f * fs,
-                                 layout.view_pos.y + layout.view_size.y - 0.5f * fs),
-                          ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  // Top left of the view, under the renderer's time line (the caption takes the bottom).
+  ImGui::SetNextWindowPos(ImVec2(layout.view_pos.x + 0.5f * fs, layout.view_pos.y + 2.5f * fs),
+                          ImGuiCond_Always, ImVec2(0.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("Inspect", nullptr,
                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |

@@ -1,6 +1,7 @@
 #include "app/gui_status.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cstdio>
 
 #include <imgui.h>
@@ -90,19 +91,21 @@ float drawStatusBar(const GuiState& g, bool playing, int steps_per_frame) {
   return h;
 }
 
-void drawCaption(const GuiState& g, float x0, float x1, float y) {
+void drawCaption(const GuiState& g, float x0, float x1, float y_bottom) {
   const std::string text = captionLine(g.snap);
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   ImFont* font = ImGui::GetFont();
-  const float size = ImGui::GetFontSize() * (g.classroom ? 1.35f : 1.1f);
-  const ImVec2 ts = font->CalcTextSizeA(size, x1 - x0, 0.0f, text.c_str());
-  const float x = std::max(x0 + 8.0f, 0.5f * (x0 + x1 - ts.x));
+  const float size = ImGui::GetFontSize() * (g.classroom ? 1.3f : 1.1f);
+  const float wrap = std::max(50.0f, x1 - x0 - 40.0f);
+  const ImVec2 ts = font->CalcTextSizeA(size, FLT_MAX, wrap, text.c_str());
+  const float x = std::max(x0 + 20.0f, 0.5f * (x0 + x1 - ts.x));
+  const float y = y_bottom - ts.y;
   const ImU32 col = g.snap.sim.control.liquefied || !g.snap.error.empty()
                         ? IM_COL32(255, 120, 90, 255)
                         : IM_COL32(255, 255, 255, 255);
   dl->AddRectFilled(ImVec2(x - 10.0f, y - 4.0f), ImVec2(x + ts.x + 10.0f, y + ts.y + 4.0f),
                     IM_COL32(0, 0, 0, 170), 6.0f);
-  dl->AddText(font, size, ImVec2(x, y), col, text.c_str(), nullptr, x1 - x0);
+  dl->AddText(font, size, ImVec2(x, y), col, text.c_str(), nullptr, wrap);
 }
 
 }  // namespace qs::app

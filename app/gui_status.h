@@ -14,7 +14,7 @@ std::string captionLine(const Snapshot& s);
 
 // Draws the status line as a bar along the bottom of the main viewport; returns its height.
 float drawStatusBar(const GuiState& g, bool playing, int steps_per_frame);
-// Draws the caption centred at the top of the rectangle [x0, x1] at height y, large.
-void drawCaption(const GuiState& g, float x0, float x1, float y);
+// Draws the caption large, centred over [x0, x1], its last line ending at y_bottom.
+void drawCaption(const GuiState& g, float x0, float x1, float y_bottom);
 
 }  // namespace qs::app

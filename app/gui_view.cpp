@@ -112,7 +112,7 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
     o.vector_scale = 1.0;
   }
   render::Scene scene;
-  scene.overlay.text_scale = g.classroom ? 3 : 0;
+  scene.overlay.text_scale = g.classroom ? 2 : 0;
   buildScene(sim.model, sim.state, o, &field, scene);
   scene.camera = g.view.camera;
   scene.overlay.title.clear();  // the window's caption says what is happening

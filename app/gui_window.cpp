@@ -183,7 +183,7 @@ int runGui(const GuiOptions& opt) {
     const Controls controls = sim.peekControls();
     const float status_h = drawStatusBar(g, controls.playing, controls.steps_per_frame);
     const GuiLayout layout = computeLayout(status_h, g.classroom);
-    drawControlPanel(g, sim, layout);
+    if (!g.classroom) drawControlPanel(g, sim, layout);
     drawPlotPanel(g, layout);
 
     // The 3-D view: the texture of the last drawing, as an image between the panels.
@@ -209,9 +209,9 @@ int runGui(const GuiOptions& opt) {
     ImGui::End();
     ImGui::PopStyleVar();
     drawInspector(g, layout);
-    // The caption over the view's top, left of the renderer's colour bar.
-    drawCaption(g, layout.view_pos.x, layout.view_pos.x + 0.78f * layout.view_size.x,
-                layout.view_pos.y + 2.0f * ImGui::GetFontSize());
+    // The caption along the view's bottom, clear of the renderer's time line and colour bar.
+    drawCaption(g, layout.view_pos.x, layout.view_pos.x + layout.view_size.x,
+                layout.view_pos.y + layout.view_size.y - 0.8f * ImGui::GetFontSize());
     drawHelp(g.show_help);
     ImGui::PopFont();
     ImGui::Render();
