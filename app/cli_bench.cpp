@@ -32,6 +32,8 @@ void addBenchCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--particles", render->particles,
                   "sphere counts (with --render; default 10000 100000)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--screenshot", render->screenshot,
+                  "write the last frame of the first count as PNG (with --render)");
   cmd->callback([opt, render, render_on, size, &action] {
     if (*render_on) {
       if (!parseSize(*size, render->width, render->height)) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "app/osmesa_context.h"
+#include "app/png_writer.h"
 #include "core/rng.h"
 #include "render/renderer.h"
 
@@ -46,7 +47,7 @@ render::Scene makeBenchScene(int n, int width, int height, std::uint64_t seed) {
   }
   s.camera = render::frameBox(lo, hi, render::ViewPreset::kIso,
                               static_cast<float>(width) / height * 0.8f);
-  render::pan(s.camera, 0.09f * width / height, 0.0f);
+  render::pan(s.camera, -0.1f * width / height, 0.0f);
   s.overlay.title = "render benchmark";
   s.overlay.bar.visible = true;
   s.overlay.bar.name = "scalar";
@@ -88,6 +89,10 @@ int runRenderBench(const RenderBenchOptions& o, std::ostream& out) {
                   "occlusion culling)\n",
                   n, frames / elapsed, frames, elapsed, renderer.spheresDrawn());
     out << line;
+    if (!o.screenshot.empty() && n == counts.front()) {
+      writePng(o.screenshot, image);
+      out << "  wrote " << o.screenshot << "\n";
+    }
   }
   return 0;
 }

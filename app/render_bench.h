@@ -17,6 +17,7 @@ struct RenderBenchOptions {
   int height = 720;                 // pixels
   std::vector<int> particles;       // sphere counts; empty = 10,000 and 100,000
   double seconds = 2.0;             // timed wall time per count (at least 5 frames)
+  std::string screenshot;           // if set, the last frame of the first count is written here (PNG)
 };
 
 // "1280x720" -> 1280, 720. False if malformed or not positive.

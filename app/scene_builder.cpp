@@ -96,9 +96,9 @@ render::Camera defaultCamera(const core::Model& model, const core::State& state,
   core::Vec3 lo, hi;
   specimenBox(model, state, lo, hi);
   // The colour bar takes the right side of the view: frame the box in the rest, then shift the
-  // target right so the specimen sits left of centre.
+  // view right so the specimen sits left of centre.
   render::Camera cam = render::frameBox(toF(lo), toF(hi), view, aspect * 0.8f);
-  render::pan(cam, 0.09f * aspect, 0.0f);
+  render::pan(cam, -0.1f * aspect, 0.0f);
   return cam;
 }
 
