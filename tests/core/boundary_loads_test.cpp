@@ -15,14 +15,14 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Setup {
+struct Rig {
   Model model;
   State state;
 };
 
 // Four elements in a 2x1x1 grid of cells with pressures 1000 Pa and 3000 Pa.
-Setup make() {
-  Setup s;
+Rig make() {
+  Rig s;
   s.model.domain.lo = Vec3::Zero();
   s.model.domain.hi = Vec3(0.02, 0.01, 0.01);
   s.model.fluid.enabled = true;
@@ -40,7 +40,7 @@ Setup make() {
 }
 
 TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
-  Setup s = make();
+  Rig s = make();
   BoundaryModel& b = s.model.boundary;
   b.side_pressure = true;
   b.confining_pressure = 20.0e3;
@@ -58,7 +58,7 @@ TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
 }
 
 TEST(BoundaryLoads, PlateUpliftIsPorePressureTimesAreaSharedByProjectedArea) {
-  Setup s = make();
+  Rig s = make();
   BoundaryModel& b = s.model.boundary;
   b.plate_uplift = true;
   b.plate_area = 0.02 * 0.01;
@@ -77,7 +77,7 @@ TEST(BoundaryLoads, PlateUpliftIsPorePressureTimesAreaSharedByProjectedArea) {
 }
 
 TEST(BoundaryLoads, LoadingPlateFollowsPrescribedVelocityWithoutSpin) {
-  Setup s = make();
+  Rig s = make();
   s.model.fluid.enabled = false;
   s.model.gravity = Vec3(0.0, 0.0, -9.81);
   s.model.dt = 1.0e-5;
