@@ -23,6 +23,10 @@
 #include "app/vtk_writer.h"
 #endif
 #include "core/stage.h"
+#if QS_WITH_RENDER
+#include "app/frame_recorder.h"
+#include "render/camera.h"
+#endif
 
 namespace qs::app {
 
@@ -36,7 +40,39 @@ struct RunOptions {
   int threads = -1;
   bool vtk = false;
   bool resume = false;
+  bool frames = false;       // --frames: PNG frames through OSMesa
+  double fps = 25.0;         // frames per simulated second
+  std::string size = "1280x720";
+  std::string color_by = "pressure";
+  std::string view = "iso";
+  bool movie = false;
 };
+
+#if QS_WITH_RENDER
+// The pore-water quantity a frame is coloured by (excess pressure, r_u or void ratio per cell).
+bool fillField(const Simulation& sim, const std::string& name, Field& f) {
+  const core::FluidModel& fm = sim.model.fluid;
+  const core::FluidState& fs = sim.state.fluid;
+  const int n = fm.grid.count();
+  if (static_cast<int>(fs.pressure.size()) != n || static_cast<int>(fs.pore_volume.size()) != n) return false;
+  f.origin = fm.grid.origin;
+  f.width = fm.grid.width;
+  f.n = fm.grid.n;
+  f.per_cell.resize(n);
+  for (int c = 0; c < n; ++c) {
+    if (name == "void_ratio") {
+      f.per_cell[c] = core::cellVoidRatio(fm, fs, c);
+    } else if (name == "ru") {
+      f.per_cell[c] = sim.control.sigma_v0 > 0.0 ? fs.pressure[c] / sim.control.sigma_v0 : 0.0;
+    } else {
+      f.per_cell[c] = fs.pressure[c];
+    }
+  }
+  f.name = name == "void_ratio" ? "void ratio" : name == "ru" ? "r_u" : "excess pore pressure";
+  f.unit = name == "pressure" ? "Pa" : "-";
+  return true;
+}
+#endif
 
 std::string historyText(const History& h) {
   std::string s = historyHeader(h) + "\n";
@@ -123,6 +159,46 @@ int runScenario(const RunOptions& opt) {
   const bool vtk_phase_ok = [&] { return true; }();
   (void)vtk_phase_ok;
 
+#if QS_WITH_RENDER
+  FrameOptions fo;
+  std::unique_ptr<FrameRecorder> rec;
+  Field field;
+  if (opt.frames) {
+    fo.dir = dir + "/frames";
+    fo.fps = opt.fps;
+    int w = 0, h = 0;
+    if (std::sscanf(opt.size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192) {
+      throw InputError("--size " + opt.size + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+    }
+    fo.width = w;
+    fo.height = h;
+    fo.scene.color_by = parseColorBy(opt.color_by);
+    if (fo.scene.color_by == ColorBy::kField && opt.color_by != "pressure" && opt.color_by != "ru" &&
+        opt.color_by != "void_ratio") {
+      throw InputError("--color-by " + opt.color_by +
+                       ": expected one of pressure, ru, void_ratio, speed, displacement, type, single");
+    }
+    if (opt.color_by == "pressure") fo.scene.map = render::ColorMap::kCoolWarm;
+    if (!render::parseViewPreset(opt.view, fo.scene.view)) {
+      throw InputError("--view " + opt.view + ": expected one of iso, x, y, z");
+    }
+    fo.scene.title = scenario.name;
+  }
+  const auto makeRecorder = [&] {
+    if (opt.frames && !rec && (sim.control.phase != Phase::kPacking || scenario.procedure == Procedure::kPacking)) {
+      rec = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
+    }
+  };
+  const auto capture = [&] {
+    if (!rec) return;
+    const Field* fp = fo.scene.color_by == ColorBy::kField && fillField(sim, opt.color_by, field) ? &field : nullptr;
+    rec->capture(sim.model, sim.state, fp);
+  };
+  makeRecorder();
+  capture();
+#else
+  if (opt.frames) throw InputError("--frames: this build has no renderer (QS_WITH_RENDER=OFF)");
+#endif
   Progress progress(std::cerr, scenario.end_time);
   std::int64_t steps_run = 0;
   auto vtkDue = [&]() {
@@ -142,6 +218,12 @@ int runScenario(const RunOptions& opt) {
       std::int64_t n = ckpt_steps - s % ckpt_steps;
       n = std::min(n, out_steps - s % out_steps);
       if (vtk_steps > 0) n = std::min(n, vtk_steps - s % vtk_steps);
+#if QS_WITH_RENDER
+      if (rec) {
+        const std::int64_t f = rec->stepsToNextFrame(sim.state);
+        if (f > 0) n = std::min(n, f);
+      }
+#endif
       const Phase before = sim.control.phase;
       advanceSimulation(sim, n);
       steps_run += n;
@@ -164,6 +246,10 @@ int runScenario(const RunOptions& opt) {
 #if QS_HAVE_VTK
       if (vtk && vtkDue() && (sim.state.step % vtk_steps == 0 || restarted)) vtk->write(sim);
 #endif
+#if QS_WITH_RENDER
+      if (restarted) makeRecorder();
+      capture();
+#endif
       if (sim.state.step % ckpt_steps == 0 || simulationDone(sim)) {
         checkDivergence(sim);
         writeCheckpoint(sim, ckpt);
@@ -181,6 +267,19 @@ int runScenario(const RunOptions& opt) {
   }
   progress.update(sim.state.time, steps_run, phaseCaption(sim), true);
   progress.finish();
+#if QS_WITH_RENDER
+  if (rec) {
+    std::cerr << "  " << rec->framesWritten() << " frames in " << fo.dir << "/\n";
+    if (opt.movie) {
+      std::string msg;
+      if (makeMovie(fo.dir, dir + "/movie.mp4", 25.0, &msg)) {
+        std::cerr << "  movie " << dir << "/movie.mp4\n";
+      } else {
+        std::cerr << "  no movie: " << msg << "\n";
+      }
+    }
+  }
+#endif
   double total = 0.0;
   for (double t : sim.ws.stage_seconds) total += t;
   std::string stages = "  stage times:";
@@ -211,6 +310,13 @@ void addRunCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--threads", opt->threads, "worker threads (0 = all cores)");
   cmd->add_flag("--vtk", opt->vtk, "write a ParaView series (particles .vtp, cells .vti, .pvd)");
   cmd->add_flag("--resume", opt->resume, "continue from DIR/checkpoint.qs");
+  cmd->add_flag("--frames", opt->frames, "write PNG frames DIR/frames/frame_NNNNN.png (OSMesa) during the test");
+  cmd->add_option("--fps", opt->fps, "frames per simulated second (default 25)")->check(CLI::PositiveNumber);
+  cmd->add_option("--size", opt->size, "frame size WIDTHxHEIGHT (default 1280x720)");
+  cmd->add_option("--color-by", opt->color_by,
+                  "pressure, ru, void_ratio, speed, displacement, type or single (default pressure)");
+  cmd->add_option("--view", opt->view, "iso, x, y or z (default iso)");
+  cmd->add_flag("--movie", opt->movie, "with --frames: also DIR/movie.mp4 when ffmpeg is on the PATH");
   cmd->callback([opt, &action] { action = [opt] { return runScenario(*opt); }; });
 }
 

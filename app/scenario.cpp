@@ -73,6 +73,7 @@ const std::vector<Key>& keys() {
       {"water.kozeny_carman", Kind::kBool, 0, 0, false, QS_FIELD(kozeny_carman)},
       {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
 
+      {"packing.water", Kind::kBool, 0, 0, false, QS_FIELD(packing_water)},
       {"packing.friction", Kind::kDouble, 0, 10, false, QS_FIELD(packing_friction)},
       {"packing.bulk_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(packing_bulk_modulus)},
       {"packing.permeability", Kind::kDouble, 0, 1e3, false, QS_FIELD(packing_permeability)},

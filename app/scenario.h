@@ -58,6 +58,7 @@ struct Scenario {
   bool implicit = true;               // backward Euler (true) or the seed's explicit update
 
   // [packing]
+  bool packing_water = true;          // false: the elements settle dry (no pore-water stages)
   double packing_friction = 0.5;      // large coefficient for a loose packing, -
   double packing_bulk_modulus = 2.0e7; // softer water while settling, Pa
   double packing_permeability = 1.0;  // larger K while settling, m/s

@@ -406,6 +406,7 @@ void configureModel(Simulation& sim) {
   core::FaceBoundary drained;
   drained.condition = core::FaceCondition::kDrained;
   if (c.phase == Phase::kPacking) {
+    f.enabled = s.packing_water;
     f.grid = packingGrid(s);
     f.bulk_modulus = s.packing_bulk_modulus;
     f.permeability = Vec3::Constant(s.packing_permeability);
