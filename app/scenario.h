@@ -42,7 +42,7 @@ struct Scenario {
   double wall_friction = 0.0;         // Coulomb coefficient against walls, -
 
   // [time]
-  double dt = 8.0e-6;                 // s
+  double dt = 4.0e-6;                 // s (half the two-body limit: a grain with several contacts is stiffer)
   double end_time = 1.0;              // simulated end time of the scenario, s (after packing)
   double output_interval = 1.0e-3;    // history rows, s
   std::int64_t checkpoint_steps = 5000;  // steps between checkpoints
