@@ -129,9 +129,18 @@ std::string fmt(double v) {
   return s;
 }
 
+// Short form of a number for messages (the resolved file keeps all 17 digits).
+std::string brief(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 std::string nodeText(const toml::node& n) {
   std::ostringstream o;
-  if (auto s = n.as_string()) {
+  if (auto f = n.as_floating_point()) {
+    o << brief(f->get());
+  } else if (auto s = n.as_string()) {
     o << '"' << s->get() << '"';
   } else {
     n.visit([&o](auto&& v) { o << v; });
@@ -145,8 +154,8 @@ std::string nodeText(const toml::node& n) {
 }
 
 std::string rangeText(const Key& k) {
-  std::string lo = k.lo_open ? "> " + fmt(k.lo) : ">= " + fmt(k.lo);
-  return lo + " and <= " + fmt(k.hi);
+  std::string lo = k.lo_open ? "> " + brief(k.lo) : ">= " + brief(k.lo);
+  return lo + " and <= " + brief(k.hi);
 }
 
 double number(const toml::node& n, const Key& k, const std::string& src, bool integer) {
