@@ -29,23 +29,49 @@ bool needsRebuild(const Model& model, const State& state, const Workspace& ws) {
 namespace {
 
 // Bins every particle into the cell grid (counting sort, so each cell lists its particles in
-// ascending index order). Positions outside a bounded axis are clamped to the edge cell.
+// ascending index order). Periodic axes span the domain; bounded axes span only the particles'
+// extent, so a few particles in a large region cost a few cells, and the grid is coarsened until
+// it has at most a few cells per particle. Cells stay at least one cut-off wide.
 void binParticles(const Model& model, const State& state, double cutoff, CellList& cells) {
   const Domain& dom = model.domain;
-  const Vec3 len = dom.length();
+  const std::size_t n = state.size();
+  Vec3 lo = dom.lo;
+  Vec3 len = dom.length();
+  for (int a = 0; a < 3; ++a) {
+    if (dom.periodic[a]) continue;
+    double x_min = 0.0, x_max = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xa = state.x[i][a];
+      if (i == 0 || xa < x_min) x_min = xa;
+      if (i == 0 || xa > x_max) x_max = xa;
+    }
+    lo[a] = x_min;
+    len[a] = std::max(x_max - x_min, cutoff);
+  }
   for (int a = 0; a < 3; ++a) {
     cells.n[a] = std::max(1, static_cast<int>(std::floor(len[a] / cutoff)));
-    cells.size[a] = len[a] / cells.n[a];
   }
+  const double max_cells = std::max<double>(64.0, 4.0 * static_cast<double>(n));
+  while (static_cast<double>(cells.n[0]) * cells.n[1] * cells.n[2] > max_cells) {
+    int widest = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (!dom.periodic[a] && cells.n[a] > 1 && (widest < 0 || cells.n[a] > cells.n[widest])) {
+        widest = a;
+      }
+    }
+    if (widest < 0) break;
+    cells.n[widest] = (cells.n[widest] + 1) / 2;
+  }
+  for (int a = 0; a < 3; ++a) cells.size[a] = len[a] / cells.n[a];
+  cells.origin = lo;
   const std::size_t n_cells = static_cast<std::size_t>(cells.n.prod());
-  const std::size_t n = state.size();
   cells.start.assign(n_cells + 1, 0);
   cells.cell_of.resize(n);
   cells.particles.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
-      c[a] = static_cast<int>(std::floor((state.x[i][a] - dom.lo[a]) / cells.size[a]));
+      c[a] = static_cast<int>(std::floor((state.x[i][a] - cells.origin[a]) / cells.size[a]));
       c[a] = std::clamp(c[a], 0, cells.n[a] - 1);
     }
     const std::uint32_t id =

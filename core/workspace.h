@@ -15,6 +15,7 @@ namespace qs::core {
 
 struct CellList {
   Vec3i n = Vec3i::Zero();          // cells per axis
+  Vec3 origin = Vec3::Zero();       // lower corner of cell (0,0,0), m
   Vec3 size = Vec3::Zero();         // cell widths, m
   std::vector<std::uint32_t> start;     // n.prod() + 1 offsets into `particles`
   std::vector<std::uint32_t> particles; // particle indices, ascending within a cell
