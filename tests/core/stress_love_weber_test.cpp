@@ -41,8 +41,10 @@ TEST(StressLoveWeber, ColumnLatticeMatchesClosedForm) {
   for (int p = 0; p < 3; ++p)
     for (int q = 0; q < 3; ++q)
       if (p != 2 || q != 2) EXPECT_NEAR(s(p, q), 0.0, 1e-12 * f / (a * a));
-  // Half the height holds half the contacts in half the volume: the same stress.
-  region.hi.z() = 0.5 * model.domain.hi.z();
+  // Half the height holds half the contacts in half the volume: the same stress. The slab is
+  // placed between contact layers (contacts sit at z = k*d), so none lies on its faces.
+  region.lo.z() = 0.5 * d;
+  region.hi.z() = 3.5 * d;
   EXPECT_NEAR(contactStress(model, state, ws, region)(2, 2), f / (a * a), 1e-9 * f / (a * a));
 }
 
