@@ -15,7 +15,8 @@ option(QS_NATIVE "Tune for the build machine (-march=native)" OFF)
 option(QS_WITH_RENDER "Build the OpenGL renderer, the OSMesa path and the window" ON)
 option(QS_WITH_VTK "Write ParaView files with VTK" ON)
 
-add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+# -fno-math-errno lets sqrt compile to one instruction; it changes no result.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math -fno-math-errno)
 if(QS_NATIVE)
   add_compile_options(-march=native)
 endif()
