@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 peers=$(cd "$root/../shared/peers" && pwd)
-bed=${1:-$peers/bed10k_mu0.5.data}
+bed=$(readlink -f "${1:-$peers/bed10k_mu0.5.data}")
 steps=${2:-5000}
 rounds=${3:-3}
 warm=1000

@@ -112,6 +112,17 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   const double* mass = state.mass.data();
   const PeriodicImage box(model.domain);
 
+  // Pack what the pair pass reads of partner j into two cache-friendly records.
+  ws.packed_position.resize(n);
+  ws.packed_motion.resize(n);
+  PackedPosition* pp = ws.packed_position.data();
+  PackedMotion* pm = ws.packed_motion.data();
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t i = 0; i < n; ++i) {
+    pp[i] = {x[i][0], x[i][1], x[i][2], rad[i]};
+    pm[i] = {v[i][0], v[i][1], v[i][2], mass[i], w[i][0], w[i][1], w[i][2], 0.0};
+  }
+
   // Pass 1: every candidate pair (i, j > i) of row i. Row i sums what its pairs put on i
   // (ascending j) into State::force/torque; what they put on j goes to the pair's own slot.
 #pragma omp parallel for schedule(static) num_threads(nt)
@@ -125,8 +136,9 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
     const double mi = mass[i];
     for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
       const std::uint32_t j = cl.partner[p];
-      const D3 d = image(box, load(x[j]) - xpos);
-      const double rj = rad[j];
+      const PackedPosition& pj = pp[j];
+      const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
+      const double rj = pj.r;
       const double rsum = ri + rj;
       const double dist2 = dot(d, d);
       if (dist2 >= rsum * rsum) {
@@ -144,8 +156,10 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       // a_i + a_j = dist, which makes the pair's moments conserve angular momentum exactly.
       const double a_i = 0.5 * (dist + (ri - rj) * rsum * inv_dist);
       const double a_j = dist - a_i;
-      const D3 vr = (load(v[j]) - cross(load(w[j]), a_j * nrm)) - (vi + cross(wi, a_i * nrm));
-      const double m_eff = mi * mass[j] / (mi + mass[j]);
+      const PackedMotion& mj = pm[j];
+      const D3 vr = (D3{mj.vx, mj.vy, mj.vz} - cross(D3{mj.wx, mj.wy, mj.wz}, a_j * nrm)) -
+                    (vi + cross(wi, a_i * nrm));
+      const double m_eff = mi * mj.m / (mi + mj.m);
       double k_n, k_t, c_n, c_t;
       law.eval(2.0 * ri * rj / rsum, m_eff, k_n, k_t, c_n, c_t);
       D3 spring = load(cl.spring[p]);

@@ -29,6 +29,16 @@ struct PairResult {
   Vec3 torque_j;  // torque on j, N m
 };
 
+// Per-particle copies packed for the pair pass: the overlap test reads one 32-byte record of
+// partner j, and only touching pairs read its 64-byte kinematics record (one cache line).
+struct alignas(32) PackedPosition {
+  double x, y, z, r;  // centre (m) and radius (m)
+};
+struct alignas(64) PackedMotion {
+  double vx, vy, vz, m;  // velocity (m/s) and mass (kg)
+  double wx, wy, wz, pad;  // angular velocity (rad/s)
+};
+
 struct Workspace {
   bool neighbours_valid = false;    // false: rebuild before the next contact evaluation
   std::vector<Vec3> x_ref;          // positions at the last rebuild, m
@@ -47,6 +57,8 @@ struct Workspace {
 
   // Per pair, written by the pair pass, read by the per-particle gather (only where touching).
   std::vector<PairResult> pair;
+  std::vector<PackedPosition> packed_position;
+  std::vector<PackedMotion> packed_motion;
   std::vector<std::uint8_t> pair_touching;  // 1 if the pair was in contact at the last evaluation
 
   FluidWorkspace fluid;
