@@ -36,9 +36,10 @@ namespace qs::core {
 
 namespace {
 
-// The pressure-difference force of part 1 on one sphere, N.
-inline Vec3 cutFaceForce(const SpherePieces& sp, const std::vector<double>& u) {
-  Vec3 f = Vec3::Zero();
+// Calls f(a, m_lo, m_hi, area) for every cell face of axis a that cuts the sphere: area is the
+// sphere's cross-section in that face, m_lo / m_hi the pieces on either side of it.
+template <class F>
+inline void forEachCutFace(const SpherePieces& sp, F&& f) {
   for (int a = 0; a < 3; ++a) {
     if (!((sp.mask >> a) & 1)) continue;
     const int b = (a + 1) % 3, c = (a + 2) % 3;
@@ -46,10 +47,17 @@ inline Vec3 cutFaceForce(const SpherePieces& sp, const std::vector<double>& u) {
     for (int k = 0; k < 4; ++k) {
       const int m_lo = ((k & 1) << lo) | (((k >> 1) & 1) << hi);
       if (m_lo & ~sp.mask) continue;
-      const int m_hi = m_lo | (1 << a);
-      f[a] -= sp.area[a][k] * (u[sp.cell[m_hi]] - u[sp.cell[m_lo]]);
+      f(a, m_lo, m_lo | (1 << a), sp.area[a][k]);
     }
   }
+}
+
+// The pressure-difference force of part 1 on one sphere, N.
+inline Vec3 cutFaceForce(const SpherePieces& sp, const std::vector<double>& u) {
+  Vec3 f = Vec3::Zero();
+  forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+    f[a] -= area * (u[sp.cell[m_hi]] - u[sp.cell[m_lo]]);
+  });
   return f;
 }
 
@@ -74,20 +82,11 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   if (!centre_rule) {
     for (std::size_t i = 0; i < n; ++i) {
       const SpherePieces& sp = fw.pieces[i];
-      for (int a = 0; a < 3; ++a) {
-        if (!((sp.mask >> a) & 1)) continue;
-        const int b = (a + 1) % 3, c = (a + 2) % 3;
-        const int lo = std::min(b, c), hi = std::max(b, c);
-        for (int k = 0; k < 4; ++k) {
-          const int m_lo = ((k & 1) << lo) | (((k >> 1) & 1) << hi);
-          if (m_lo & ~sp.mask) continue;
-          const int m_hi = m_lo | (1 << a);
-          const double f = -0.5 * sp.area[a][k] *
-                           (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
-          fw.cell_cut_force[sp.cell[m_lo]][a] += f;
-          fw.cell_cut_force[sp.cell[m_hi]][a] += f;
-        }
-      }
+      forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+        const double f = -0.5 * area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
+        fw.cell_cut_force[sp.cell[m_lo]][a] += f;
+        fw.cell_cut_force[sp.cell[m_hi]][a] += f;
+      });
     }
   }
 
