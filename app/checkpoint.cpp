@@ -12,7 +12,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '1'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '2'};
 constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '1'};
 
 struct Writer {
@@ -237,6 +237,7 @@ void writeCheckpoint(const Simulation& sim, const std::string& path) {
   w.pod(c.void_ratio0);
   w.pod(c.specimen_top);
   w.pod(c.plate_level);
+  w.pod(c.plate_travel0);
   w.pod(c.stress_lo);
   w.pod(c.stress_hi);
   w.pod(c.liquefied);
@@ -269,6 +270,7 @@ void readCheckpoint(Simulation& sim, const std::string& path) {
   r.pod(c.void_ratio0);
   r.pod(c.specimen_top);
   r.pod(c.plate_level);
+  r.pod(c.plate_travel0);
   r.pod(c.stress_lo);
   r.pod(c.stress_hi);
   r.pod(c.liquefied);

@@ -70,11 +70,11 @@ struct Scenario {
   // [cyclic]
   double confining_pressure = 20.0e3; // P_c, Pa
   double vertical_stress = 20.0e3;    // sigma_v from the loading plate, Pa
-  double amplitude = 0.3e-3;          // shear displacement amplitude, m
+  double amplitude = 0.02e-3;         // shear displacement amplitude, m
   double period = 0.05;               // s
   int cycles = 10;                    // -
   double side_thickness = 2.0e-3;     // y_c: side layer thickness, m
-  double plate_thickness = 2.5e-3;    // loading plate: centres within this of the top, m
+  double plate_thickness = 5.0e-3;    // loading plate: centres within this of the top, m
   double consolidation_time = 0.03;   // drained consolidation under P_c, sigma_v before loading, s
   double liquefied_r_u = 0.9;         // r_u that the caption calls liquefied, -
 

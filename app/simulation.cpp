@@ -115,6 +115,15 @@ core::CellGrid packingGrid(const Scenario& s) {
 
 bool testPhase(Phase p) { return p != Phase::kPacking; }
 
+// The rigid loading plate's vertical travel since the test began (that of its first element;
+// they all move together), m. 0 without a plate.
+double plateTravel(const core::State& st) {
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    if (st.type[i] == core::ElementType::kLoadingPlate) return st.travel[i].z();
+  }
+  return 0.0;
+}
+
 // Fraction (0..1) of the test loads applied: ramped over the first half of consolidation so
 // the specimen is not hit by a step load.
 double loadRamp(const Simulation& sim) {
@@ -166,9 +175,16 @@ void divergenceCheck(const Simulation& sim) {
   }
 }
 
-// Cells that hold the specimen: solid fraction above 20 %.
-bool specimenCell(const core::FluidModel& fm, const core::FluidState& fs, int c) {
-  return core::cellPorosity(fm, fs, c) < 0.8;
+// Cells that hold the specimen. In the test: the cells whose centres lie below the loading plate
+// (cyclic torsion) or below the packed top (sand boiling), a fixed set, so that the averages do
+// not jump as a cell's porosity crosses a threshold. While packing: solid fraction above 20 %.
+bool specimenCell(const Simulation& sim, int c) {
+  const core::FluidModel& fm = sim.model.fluid;
+  const Controller& ctl = sim.control;
+  if (!testPhase(ctl.phase)) return core::cellPorosity(fm, sim.state.fluid, c) < 0.8;
+  const double top = sim.scenario.procedure == Procedure::kCyclicTorsion ? ctl.plate_level : ctl.specimen_top;
+  const core::CellGrid& g = fm.grid;
+  return g.origin.z() + (g.cell(c).z() + 0.5) * g.width.z() < top;
 }
 
 void beginTest(Simulation& sim);
@@ -176,6 +192,9 @@ void beginTest(Simulation& sim);
 void beginLoading(Simulation& sim) {
   sim.control.phase = Phase::kLoading;
   sim.control.phase_start_step = sim.state.step;
+  // The top closes and the platen starts to pass u on; from here the water's boundary follows
+  // the plate too (from where it is now, so that no cell's pore volume jumps).
+  sim.control.plate_travel0 = plateTravel(sim.state);
   configureModel(sim);
   const HistoryRow r = latestHistory(sim);
   sim.control.sigma_v0 = r.sigma_v_eff;
@@ -205,10 +224,16 @@ void beginTest(Simulation& sim) {
   Controller& c = sim.control;
   c.specimen_top = core::specimenTop(st);
   c.plate_level = c.specimen_top - s.plate_thickness;
+  // Love-Weber region (history.h): the interior, a grain layer or more clear of the base (whose
+  // wall contacts are not pairs), the loading plate and the sides, where the pair estimate is
+  // unbiased.
+  const double m = 2.0 * s.radius_mean;
   // The test's clock starts at zero from the packed specimen.
   st.time = 0.0;
   st.step = 0;
   st.fluid = core::FluidState{};
+  // Displacements count from the packed specimen (the water's boundary follows them, boundary.h).
+  std::fill(st.travel.begin(), st.travel.end(), Vec3::Zero());
   c.phase_start_step = 0;
   if (s.procedure == Procedure::kCyclicTorsion) {
     core::TypeRule rule;
@@ -220,13 +245,13 @@ void beginTest(Simulation& sim) {
     rule.y_c = s.side_thickness;
     core::assignElementTypes(st, rule);
     c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
-    c.stress_lo = Vec3(0.0, 0.0, 0.0);
-    c.stress_hi = Vec3(b.lx, b.ly, c.plate_level);
+    c.stress_lo = Vec3(0.0, m, 3.0 * s.radius_mean);
+    c.stress_hi = Vec3(b.lx, b.ly - m, c.plate_level - s.radius_mean);
   } else {
     std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
     c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
-    c.stress_lo = Vec3::Zero();
-    c.stress_hi = Vec3(b.lx, b.ly, c.specimen_top);
+    c.stress_lo = Vec3(0.0, m, 3.0 * s.radius_mean);
+    c.stress_hi = Vec3(b.lx, b.ly - m, c.specimen_top - 2.0 * s.radius_mean);
   }
   sim.history.rows.clear();
   sim.ws = core::Workspace{};
@@ -435,10 +460,17 @@ void configureModel(Simulation& sim) {
     bm.fixed[static_cast<int>(core::ElementType::kBasePlate)] = true;
     bm.side_pressure = true;
     bm.pass_pore_pressure = true;
-    bm.plate_uplift = true;
+    bm.moving_water_boundary = true;
+    // The platen passes u on only while the top is closed: with the top drained the seepage
+    // force of the fluid stage already carries the pressure drop to the drained face onto the
+    // skeleton (its sum over the specimen is u_base * A), and an uplift u * A on top of it
+    // would count the same pressure twice and lift the specimen.
+    bm.plate_uplift = c.phase == Phase::kLoading;
     bm.plate_area = b.lx * b.ly;
     bm.plate_projected_area = core::projectedArea(sim.state, core::ElementType::kLoadingPlate);
     bm.plate_prescribed_x = c.phase == Phase::kLoading;
+    bm.plate_rigid = true;
+    bm.plate_travel_reference = c.plate_travel0;
     bm.confining_pressure = sim.live.confining_pressure;
   }
   // Keep the per-step control values (set again before every step anyway).
@@ -546,7 +578,7 @@ HistoryRow latestHistory(const Simulation& sim) {
     int n = 0;
     const double vc = fm.grid.cellVolume();
     for (int cell = 0; cell < fm.grid.count(); ++cell) {
-      if (!specimenCell(fm, fs, cell)) continue;
+      if (!specimenCell(sim, cell)) continue;
       u_sum += fs.pressure[cell];
       pv += fs.pore_volume[cell];
       solid += vc - fs.pore_volume[cell];

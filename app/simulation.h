@@ -59,6 +59,7 @@ struct Controller {
   double void_ratio0 = 0.0;       // specimen void ratio when loading began, -
   double specimen_top = 0.0;      // top of the packed specimen (highest z + r), m
   double plate_level = 0.0;       // z above which centres belong to the loading plate, m
+  double plate_travel0 = 0.0;     // the plate's vertical travel when loading began, m
   core::Vec3 stress_lo = core::Vec3::Zero();  // Love-Weber averaging region, m
   core::Vec3 stress_hi = core::Vec3::Zero();
   bool liquefied = false;         // r_u has reached the liquefaction threshold

@@ -44,11 +44,54 @@ struct BoundaryModel {
   double plate_projected_area = 0.0;  // sum of pi*r^2 over the type-2 elements, m^2
   bool plate_prescribed_x = false;
   double plate_velocity_x = 0.0;      // m/s over the coming step
+  // The loading plate is rigid, as the laboratory's top cap: its elements translate together
+  // with the plate's velocity (their momentum-weighted mean), which the total force on them
+  // changes, and do not spin. Without it each heavy plate element (weight_factor of a thousand)
+  // is a grain of its own and punches down between the grains below.
+  bool plate_rigid = false;
+
+  // The closed boundary is made of these elements, so the water's boundary moves with them (as
+  // the membrane and the platen of the laboratory test): each side and loading-plate element
+  // adds to the pore volume of its cells its pass-on area times its outward travel (State::travel,
+  // zeroed when the test begins), shared among the cells by its volume pieces. An undrained
+  // specimen then keeps its volume: a side element pushed out by u > P_c makes room for water and
+  // u falls; the plate pressed down raises u in every cell below it. The pass-on forces are then
+  // exactly -dE/dx of the water's stored energy (dE = -sum_c u_c dPV_c), as the cut-face forces
+  // of pore_force.cpp are, so the coupling cannot pump energy into the boundary. Without it a
+  // side element feels u but its motion changes no cell's water, and one pushed out by u > P_c
+  // leaves the specimen.
+  bool moving_water_boundary = false;
+  // The plate's vertical travel at which its share of that volume is zero (where it was when the
+  // top closed and the plate began to pass u on), m.
+  double plate_travel_reference = 0.0;
 };
+
+// The area over which a boundary element passes the excess pore pressure on, and the axis and
+// sign of its outward normal: type 3 pi r^2 along -y, type 4 pi r^2 along +y (with
+// side_pressure and pass_pore_pressure), type 2 pi r^2 * plate_area / plate_projected_area along
+// +z (with plate_uplift), from the plate's reference travel. Area 0 for every other element.
+struct PassOn {
+  double area = 0.0;  // m^2
+  int axis = 0;
+  double sign = 0.0;  // +1 or -1: the outward direction along axis
+  double reference = 0.0;  // travel along axis at which the element displaces no water, m
+};
+inline PassOn pressurePassOn(const BoundaryModel& b, ElementType t, double r) {
+  const double a = 3.141592653589793 * r * r;
+  if (b.side_pressure && b.pass_pore_pressure) {
+    if (t == ElementType::kSideLow) return {a, 1, -1.0};
+    if (t == ElementType::kSideHigh) return {a, 1, 1.0};
+  }
+  if (b.plate_uplift && t == ElementType::kLoadingPlate && b.plate_projected_area > 0.0) {
+    return {a * (b.plate_area / b.plate_projected_area), 2, 1.0, b.plate_travel_reference};
+  }
+  return {};
+}
 
 // Holds the prescribed parts of an element's motion (loading plate: x velocity, no spin).
 // Called by the integrator after each half kick.
 inline void holdPrescribedMotion(const BoundaryModel& b, ElementType t, Vec3& v, Vec3& w) {
+  if (b.plate_rigid && t == ElementType::kLoadingPlate) w.setZero();
   if (b.plate_prescribed_x && t == ElementType::kLoadingPlate) {
     v.x() = b.plate_velocity_x;
     w.setZero();
@@ -58,8 +101,14 @@ inline void holdPrescribedMotion(const BoundaryModel& b, ElementType t, Vec3& v,
 struct Model;
 struct State;
 
+struct Workspace;
+
 // Adds the prescribed boundary loads (sides and loading-plate uplift above) to State::force.
-// Reads the cell pressures of State::fluid when the model's water is enabled (u = 0 otherwise).
-void addBoundaryLoads(const Model& model, State& state);
+// The u an element feels is that of its cells weighted by its volume pieces in them (the pore-
+// volume stage's, in ws; the centre's cell when there are none), u = 0 without water.
+void addBoundaryLoads(const Model& model, State& state, const Workspace& ws);
+
+// The excess pore pressure element i feels, as addBoundaryLoads takes it, Pa.
+double elementPorePressure(const Model& model, const State& state, const Workspace& ws, std::size_t i);
 
 }  // namespace qs::core

@@ -8,12 +8,44 @@ namespace {
 inline bool isFixed(const Model& model, ElementType t) {
   return model.boundary.fixed[static_cast<int>(t)];
 }
+// The rigid loading plate's velocity after a half kick h: its momentum-weighted mean velocity
+// plus h times the total force over the total mass (serial, in element order: deterministic).
+// False when the plate is not rigid or has no elements.
+bool rigidPlateVelocity(const Model& model, const State& state, double h, Vec3& v_plate) {
+  if (!model.boundary.plate_rigid) return false;
+  Vec3 p = Vec3::Zero(), f = Vec3::Zero();
+  double m = 0.0;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (state.type[i] != ElementType::kLoadingPlate) continue;
+    p += state.mass[i] * state.v[i];
+    f += state.force[i];
+    m += state.mass[i];
+  }
+  if (!(m > 0.0)) return false;
+  v_plate = (p + h * f) / m;
+  return true;
+}
+
+// The half kick of element i: its own force, or the plate's velocity for a rigid plate's element.
+inline void halfKick(const Model& model, State& state, std::size_t i, double h, bool rigid,
+                     const Vec3& v_plate) {
+  if (rigid && state.type[i] == ElementType::kLoadingPlate) {
+    state.v[i] = v_plate;
+  } else {
+    state.v[i] += (h / state.mass[i]) * state.force[i];
+    state.w[i] += (h / state.inertia[i]) * state.torque[i];
+  }
+  holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
+}
+
 }  // namespace
 
 void kickDrift(const Model& model, State& state) {
   const double h = 0.5 * model.dt;
   const double dt = model.dt;
   const std::size_t n = state.size();
+  Vec3 v_plate = Vec3::Zero();
+  const bool rigid = rigidPlateVelocity(model, state, h, v_plate);
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     if (isFixed(model, state.type[i])) {
@@ -21,9 +53,7 @@ void kickDrift(const Model& model, State& state) {
       state.w[i].setZero();
       continue;
     }
-    state.v[i] += (h / state.mass[i]) * state.force[i];
-    state.w[i] += (h / state.inertia[i]) * state.torque[i];
-    holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
+    halfKick(model, state, i, h, rigid, v_plate);
     const Vec3 dx = dt * state.v[i];
     state.x[i] += dx;
     state.travel[i] += dx;
@@ -35,12 +65,12 @@ void kickDrift(const Model& model, State& state) {
 void kick(const Model& model, State& state) {
   const double h = 0.5 * model.dt;
   const std::size_t n = state.size();
+  Vec3 v_plate = Vec3::Zero();
+  const bool rigid = rigidPlateVelocity(model, state, h, v_plate);
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     if (isFixed(model, state.type[i])) continue;
-    state.v[i] += (h / state.mass[i]) * state.force[i];
-    state.w[i] += (h / state.inertia[i]) * state.torque[i];
-    holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
+    halfKick(model, state, i, h, rigid, v_plate);
   }
   ++state.step;
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/boundary.h"
 #include "core/parallel.h"
 #include "core/pore_water.h"
 #include "core/sphere_box.h"
@@ -65,6 +66,28 @@ void splitSphere(const CellGrid& g, bool centre_rule, const Vec3& x, double r, S
   }
 }
 
+// The water's boundary moves with the side and plate elements (boundary.h): each adds its
+// pass-on area times its outward travel to its cells, shared by its volume pieces. Serial, in
+// particle order (only boundary elements do anything).
+void addMovedBoundaryVolume(const Model& model, State& state, const FluidWorkspace& fw) {
+  const BoundaryModel& b = model.boundary;
+  std::vector<double>& pv = state.fluid.pore_volume;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    const PassOn p = pressurePassOn(b, state.type[i], state.radius[i]);
+    if (p.area == 0.0) continue;
+    const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
+    const SpherePieces& sp = fw.pieces[i];
+    double v = 0.0;
+    for (int m = 0; m < 8; ++m) {
+      if (!(m & ~sp.mask)) v += sp.volume[m];
+    }
+    for (int m = 0; m < 8; ++m) {
+      if (m & ~sp.mask) continue;
+      pv[sp.cell[m]] += dv * (sp.volume[m] / v);
+    }
+  }
+}
+
 }  // namespace
 
 void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
@@ -95,6 +118,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   }
   const double vc = g.cellVolume();
   for (std::size_t c = 0; c < fw.solid.size(); ++c) fs.pore_volume[c] = vc - fw.solid[c];
+  if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, state, fw);
 }
 
 }  // namespace qs::core

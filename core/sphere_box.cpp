@@ -35,26 +35,29 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kNoPlane = -std::numeric_limits<double>::infinity();
 
-// I_a of the header comment at height z, with q_a = sqrt(r^2 - a^2 - z^2) given. The arcsines are
-// taken as atan2 of the legs (asin(a/rho) = atan2(a, q_a), asin(z/s_a) = atan2(z, q_a)), which
-// stay accurate where their argument nears 1, as it does at the top of the corner (z = h).
-inline double sliceAsinIntegral(double r, double a, double z, double poly, double qa) {
-  const double r2 = r * r;
-  const double sa2 = r2 - a * a;
-  return poly * std::atan2(a, qa) -
-         a * ((sa2 / 6.0 - 2.0 * r2 / 3.0) * std::atan2(z, qa) - z * qa / 6.0) -
-         (2.0 * r2 * r / 3.0) * std::atan2(a * z, r * qa);
-}
+// G(z) of the header comment, given q_a = sqrt(s_a^2 - z^2), q_b = sqrt(s_b^2 - z^2) and the six
+// angles it needs (each arcsine taken as atan2 of its legs, accurate where the argument nears 1,
+// as it does at the top of the corner): asin(z/s_a) = atan2(z, q_a), asin(a/rho) = atan2(a, q_a),
+// and atan(a z/(r q_a)) = atan2(a z, r q_a), likewise for b.
+struct CornerAngles {
+  double z_a, z_b;    // asin(z/s_a), asin(z/s_b)
+  double a_rho, b_rho;  // asin(a/rho), asin(b/rho)
+  double t_a, t_b;    // atan(a z/(r q_a)), atan(b z/(r q_b))
+};
 
-// G(z) of the header comment; q_a = sqrt(s_a^2 - z^2), q_b = sqrt(s_b^2 - z^2) given.
-inline double cornerAntiderivative(double r, double a, double b, double z, double qa, double qb) {
+inline double cornerAntiderivative(double r, double a, double b, double z, double qa, double qb,
+                                   const CornerAngles& g) {
   const double r2 = r * r;
   const double sa2 = r2 - a * a;
   const double sb2 = r2 - b * b;
   const double poly = r2 * z - z * z * z / 3.0;
-  return a * b * z - 0.25 * b * (z * qb + sb2 * std::atan2(z, qb)) -
-         0.25 * a * (z * qa + sa2 * std::atan2(z, qa)) + 0.25 * kPi * poly -
-         0.5 * sliceAsinIntegral(r, a, z, poly, qa) - 0.5 * sliceAsinIntegral(r, b, z, poly, qb);
+  // I_a and I_b of the header comment.
+  const double ia = poly * g.a_rho - a * ((sa2 / 6.0 - 2.0 * r2 / 3.0) * g.z_a - z * qa / 6.0) -
+                    (2.0 * r2 * r / 3.0) * g.t_a;
+  const double ib = poly * g.b_rho - b * ((sb2 / 6.0 - 2.0 * r2 / 3.0) * g.z_b - z * qb / 6.0) -
+                    (2.0 * r2 * r / 3.0) * g.t_b;
+  return a * b * z - 0.25 * b * (z * qb + sb2 * g.z_b) - 0.25 * a * (z * qa + sa2 * g.z_a) +
+         0.25 * kPi * poly - 0.5 * ia - 0.5 * ib;
 }
 
 }  // namespace
@@ -62,12 +65,31 @@ inline double cornerAntiderivative(double r, double a, double b, double z, doubl
 double sphereCornerVolume(double r, double a, double b, double c) {
   const double r2 = r * r;
   if (a * a + b * b + c * c >= r2) return 0.0;
-  // At the top, z = h, the legs are known exactly: q_a = b, q_b = a.
+  // At the top, z = h, the legs are known exactly: q_a = b, q_b = a, so asin(a/rho) = atan2(a, b)
+  // and asin(b/rho) = pi/2 - atan2(a, b): five arctangents instead of six.
   const double h = std::sqrt((r - a) * (r + a) - b * b);
-  const double qa = std::sqrt(std::max((r - a) * (r + a) - c * c, 0.0));
-  const double qb = std::sqrt(std::max((r - b) * (r + b) - c * c, 0.0));
-  return std::max(
-      cornerAntiderivative(r, a, b, h, b, a) - cornerAntiderivative(r, a, b, c, qa, qb), 0.0);
+  CornerAngles top;
+  top.z_a = std::atan2(h, b);
+  top.z_b = std::atan2(h, a);
+  top.a_rho = std::atan2(a, b);
+  top.b_rho = a == 0.0 && b == 0.0 ? 0.0 : 0.5 * kPi - top.a_rho;  // atan2(0, 0) = 0 for both
+  top.t_a = std::atan2(a * h, r * b);
+  top.t_b = std::atan2(b * h, r * a);
+  double v = cornerAntiderivative(r, a, b, h, b, a, top);
+  // G(0) = 0 (every term carries z or an angle that vanishes with it): two-plane corners stop here.
+  if (c != 0.0) {
+    const double qa = std::sqrt(std::max((r - a) * (r + a) - c * c, 0.0));
+    const double qb = std::sqrt(std::max((r - b) * (r + b) - c * c, 0.0));
+    CornerAngles low;
+    low.z_a = std::atan2(c, qa);
+    low.z_b = std::atan2(c, qb);
+    low.a_rho = std::atan2(a, qa);
+    low.b_rho = std::atan2(b, qb);
+    low.t_a = std::atan2(a * c, r * qa);
+    low.t_b = std::atan2(b * c, r * qb);
+    v -= cornerAntiderivative(r, a, b, c, qa, qb, low);
+  }
+  return std::max(v, 0.0);
 }
 
 double sphereCapVolume(double r, double a) {

@@ -42,7 +42,7 @@ struct State {
   std::vector<Vec3> w;               // angular velocity, rad/s
   std::vector<Vec3> force;           // total force of the last evaluation, N
   std::vector<Vec3> torque;          // total torque of the last evaluation, N m
-  std::vector<Vec3> travel;          // unwrapped displacement since creation, m
+  std::vector<Vec3> travel;          // unwrapped displacement since creation (or since a test began), m
 
   ContactList contacts;              // candidate pairs with tangential springs
   std::vector<Vec3> wall_spring;     // tangential spring per (wall w, particle i) at w*n + i, m

@@ -65,7 +65,7 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
     // Gravity (weight per element type) and prescribed boundary loads.
     StageTimer t(ws, Stage::kBoundaries);
     addGravity(model, state);
-    addBoundaryLoads(model, state);
+    addBoundaryLoads(model, state, ws);
   }
 }
 

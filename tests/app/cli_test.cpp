@@ -56,10 +56,7 @@ TEST(Cli, BadInputExitsWithCode2NamingTheKey) {
   }
 }
 
-// DISABLED while issue 4 is open: the test phase diverges ~3 ms into consolidation (an element
-// leaves the region along y at ~1 m/s, with real or softened water and with P_c = 0), so no
-// scenario reaches loading. The assertions stay as they are; re-enable with the fix.
-TEST(Cli, DISABLED_DemoRunsEndToEndWithEveryColumnAndVtk) {
+TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
   const std::string dir = scratch("cli-demo");
   const std::string log = dir + "/log.txt";
   ASSERT_EQ(shell(program() + " run demo --until 0.02 --vtk --out " + dir + " --set time.vtk_interval=0.01 "

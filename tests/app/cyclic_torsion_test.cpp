@@ -18,10 +18,7 @@ namespace {
 
 using namespace qs::app::testing;
 
-// DISABLED while issue 4 is open: the test phase diverges ~3 ms into consolidation (an element
-// leaves the region along y at ~1 m/s, with real or softened water and with P_c = 0), so no
-// scenario reaches loading. The assertions stay as they are; re-enable with the fix.
-TEST(CyclicTorsion, DISABLED_UndrainedLoadingLiquefiesTheLoosePacking) {
+TEST(CyclicTorsion, UndrainedLoadingLiquefiesTheLoosePacking) {
   const Scenario s = readScenario("demo", {"specimen.cache_dir=" + specimenCache()});
   Simulation sim = makeSimulation(s);
   while (!simulationDone(sim)) advanceSimulation(sim, 1000);

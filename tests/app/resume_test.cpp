@@ -40,10 +40,7 @@ TEST(Resume, SaveLoadContinueEqualsContinue) {
   EXPECT_EQ(a.state.step, b.state.step);
 }
 
-// DISABLED while issue 4 is open: the test phase diverges ~3 ms into consolidation (an element
-// leaves the region along y at ~1 m/s, with real or softened water and with P_c = 0), so no
-// scenario reaches loading. The assertions stay as they are; re-enable with the fix.
-TEST(Resume, DISABLED_KilledRunResumesBitForBit) {
+TEST(Resume, KilledRunResumesBitForBit) {
   const std::string dir = scratch("resume-kill");
   const std::string common = " --until 0.05 --set time.checkpoint_steps=500 --set specimen.cache_dir=" + specimenCache();
   // Make sure the specimen is cached so both runs start from the same file.

@@ -9,6 +9,7 @@
 #include "core/model.h"
 #include "core/particles.h"
 #include "core/state.h"
+#include "core/workspace.h"
 
 namespace qs::core {
 namespace {
@@ -44,7 +45,7 @@ TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
   BoundaryModel& b = s.model.boundary;
   b.side_pressure = true;
   b.confining_pressure = 20.0e3;
-  addBoundaryLoads(s.model, s.state);
+  addBoundaryLoads(s.model, s.state, Workspace{});
   // Type 3 pushed in +y with (P_c - u) pi r^2, type 4 in -y.
   EXPECT_NEAR(s.state.force[0].y(), (20.0e3 - 1000.0) * kPi * 1.0e-6, 1e-12);
   EXPECT_NEAR(s.state.force[1].y(), -(20.0e3 - 3000.0) * kPi * 2.25e-6, 1e-12);
@@ -53,7 +54,7 @@ TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
   // Without passing u on: eq. 4 as printed.
   for (auto& f : s.state.force) f.setZero();
   b.pass_pore_pressure = false;
-  addBoundaryLoads(s.model, s.state);
+  addBoundaryLoads(s.model, s.state, Workspace{});
   EXPECT_NEAR(s.state.force[1].y(), -20.0e3 * kPi * 2.25e-6, 1e-12);
 }
 
@@ -63,7 +64,7 @@ TEST(BoundaryLoads, PlateUpliftIsPorePressureTimesAreaSharedByProjectedArea) {
   b.plate_uplift = true;
   b.plate_area = 0.02 * 0.01;
   b.plate_projected_area = kPi * (1.0e-6 + 4.0e-6);
-  addBoundaryLoads(s.model, s.state);
+  addBoundaryLoads(s.model, s.state, Workspace{});
   const double share2 = kPi * 1.0e-6 / b.plate_projected_area;
   const double share3 = kPi * 4.0e-6 / b.plate_projected_area;
   EXPECT_NEAR(s.state.force[2].z(), 1000.0 * b.plate_area * share2, 1e-12);
@@ -71,7 +72,7 @@ TEST(BoundaryLoads, PlateUpliftIsPorePressureTimesAreaSharedByProjectedArea) {
   // Uniform u: the plate as a whole is pushed up by exactly u * A.
   s.state.fluid.pressure = {2500.0, 2500.0};
   for (auto& f : s.state.force) f.setZero();
-  addBoundaryLoads(s.model, s.state);
+  addBoundaryLoads(s.model, s.state, Workspace{});
   EXPECT_NEAR(s.state.force[2].z() + s.state.force[3].z(), 2500.0 * b.plate_area, 1e-12);
   EXPECT_EQ(s.state.force[0].y(), 0.0);  // sides untouched without side_pressure
 }
