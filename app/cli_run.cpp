@@ -45,6 +45,8 @@ struct RunOptions {
   std::string size = "1280x720";
   std::string color_by = "pressure";
   std::string view = "iso";
+  bool section = false;      // --section: the vertical section of seed Fig. 11
+  std::string range;         // --range LO:HI, the fixed colour range
   bool movie = false;
 };
 
@@ -183,9 +185,45 @@ int runScenario(const RunOptions& opt) {
       throw InputError("--view " + opt.view + ": expected one of iso, x, y, z");
     }
     fo.scene.title = scenario.name;
+    if (!opt.range.empty()) {
+      double lo = 0.0, hi = 0.0;
+      char tail = 0;
+      if (std::sscanf(opt.range.c_str(), "%lf:%lf%c", &lo, &hi, &tail) != 2 || !(hi > lo)) {
+        throw InputError("--range " + opt.range + ": expected LO:HI with LO < HI, e.g. -2e4:2e4");
+      }
+      fo.scene.auto_range = false;
+      fo.scene.lo = lo;
+      fo.scene.hi = hi;
+    } else if (scenario.procedure == Procedure::kCyclicTorsion && opt.color_by == "pressure") {
+      // The scale of the test: u rises towards the total vertical stress the plate applies.
+      fo.scene.auto_range = false;
+      fo.scene.lo = -scenario.vertical_stress;
+      fo.scene.hi = scenario.vertical_stress;
+    } else if (opt.color_by == "ru") {
+      fo.scene.auto_range = false;
+      fo.scene.lo = 0.0;
+      fo.scene.hi = 1.0;
+    }
   }
   const auto makeRecorder = [&] {
     if (opt.frames && !rec && (sim.control.phase != Phase::kPacking || scenario.procedure == Procedure::kPacking)) {
+      if (opt.section) {
+        // Seed Fig. 11: looking along y at the section, its cells cut by the mid plane coloured
+        // by the quantity, its elements drawn small with their displacement since the test began.
+        SceneOptions& so = fo.scene;
+        sectionBox(sim, so.strip_lo, so.strip_hi);
+        so.view = render::ViewPreset::kY;
+        so.cell_view = render::CellView::kSlice;
+        so.slice_axis = 1;
+        so.slice_position = 0.5 * (so.strip_lo.y() + so.strip_hi.y());
+        so.cell_alpha = 0.9f;
+        so.vectors = true;
+        so.project_axis = 1;
+        so.vector_scale = 1.0;
+        so.radius_factor = 0.35;
+        so.hide_outside_strip = true;
+        so.travel_ref = sim.state.travel;
+      }
       rec = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
     }
   };
@@ -316,6 +354,12 @@ void addRunCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--color-by", opt->color_by,
                   "pressure, ru, void_ratio, speed, displacement, type or single (default pressure)");
   cmd->add_option("--view", opt->view, "iso, x, y or z (default iso)");
+  cmd->add_option("--range", opt->range,
+                  "with --frames: fixed colour range LO:HI (default: cyclic torsion pressure +-sigma_v, r_u 0:1, "
+                  "else the first frame's range, kept for the series)");
+  cmd->add_flag("--section", opt->section,
+                 "with --frames: the vertical section of seed Fig. 11 (cells cut by the mid y plane, the strip's "
+                 "elements small with displacement vectors, looking along y)");
   cmd->add_flag("--movie", opt->movie, "with --frames: also DIR/movie.mp4 when ffmpeg is on the PATH");
   cmd->callback([opt, &action] { action = [opt] { return runScenario(*opt); }; });
 }

@@ -40,27 +40,6 @@ static Field cellField(const Simulation& sim, ViewQuantity q) {
   return f;
 }
 
-// The strip whose displacement vectors are drawn: the scenario's strip cells (sand boiling), else
-// the middle layer of cells across y (the seed's (j,3,l) strip of Fig. 11).
-static void stripBox(const Simulation& sim, core::Vec3& lo, core::Vec3& hi) {
-  const core::CellGrid& grid = sim.model.fluid.grid;
-  lo = core::Vec3::Constant(1e300);
-  hi = core::Vec3::Constant(-1e300);
-  for (const Cell& c : sim.scenario.strip) {
-    const core::Vec3 a = grid.origin + core::Vec3(c.j - 1, c.k - 1, c.l - 1).cwiseProduct(grid.width);
-    lo = lo.cwiseMin(a);
-    hi = hi.cwiseMax(a + grid.width);
-  }
-  if (sim.scenario.strip.empty() || !(lo.x() <= hi.x())) {
-    lo = sim.model.domain.lo;
-    hi = sim.model.domain.hi;
-    const double mid = 0.5 * (lo.y() + hi.y());
-    const double half = 0.5 * std::max(grid.width.y(), 4.0 * sim.scenario.radius_mean);
-    lo.y() = mid - half;
-    hi.y() = mid + half;
-  }
-}
-
 render::Scene buildViewScene(GuiState& g, int width, int height) {
   const Simulation& sim = g.snap.sim;
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
@@ -107,7 +86,7 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
   o.cell_outline = v.cells != render::CellView::kHidden;
   o.vectors = v.vectors;
   if (o.vectors) {
-    stripBox(sim, o.strip_lo, o.strip_hi);
+    sectionBox(sim, o.strip_lo, o.strip_hi);
     o.project_axis = 1;  // onto the x-z plane, as seed Fig. 11 shows them
     o.vector_scale = 1.0;
   }

@@ -176,15 +176,18 @@ void divergenceCheck(const Simulation& sim) {
 }
 
 // Cells that hold the specimen. In the test: the cells whose centres lie below the loading plate
-// (cyclic torsion) or below the packed top (sand boiling), a fixed set, so that the averages do
+// (cyclic torsion) or wholly below the packed top (sand boiling), a fixed set, so that the averages do
 // not jump as a cell's porosity crosses a threshold. While packing: solid fraction above 20 %.
 bool specimenCell(const Simulation& sim, int c) {
   const core::FluidModel& fm = sim.model.fluid;
   const Controller& ctl = sim.control;
   if (!testPhase(ctl.phase)) return core::cellPorosity(fm, sim.state.fluid, c) < 0.8;
-  const double top = sim.scenario.procedure == Procedure::kCyclicTorsion ? ctl.plate_level : ctl.specimen_top;
   const core::CellGrid& g = fm.grid;
-  return g.origin.z() + (g.cell(c).z() + 0.5) * g.width.z() < top;
+  if (sim.scenario.procedure == Procedure::kCyclicTorsion) {
+    return g.origin.z() + (g.cell(c).z() + 0.5) * g.width.z() < ctl.plate_level;
+  }
+  // Sand boiling: cells wholly below the packed top (grains lifted above it leave the set).
+  return g.origin.z() + (g.cell(c).z() + 1.0) * g.width.z() <= ctl.specimen_top;
 }
 
 void beginTest(Simulation& sim);
@@ -638,6 +641,25 @@ bool cellValues(const Simulation& sim, int j, int k, int l, double& u, double& e
   u = fs.pressure[c];
   e = core::cellVoidRatio(fm, fs, c);
   return true;
+}
+
+void sectionBox(const Simulation& sim, core::Vec3& lo, core::Vec3& hi) {
+  const core::CellGrid& grid = sim.model.fluid.grid;
+  lo = core::Vec3::Constant(1e300);
+  hi = core::Vec3::Constant(-1e300);
+  for (const Cell& c : sim.scenario.strip) {
+    const core::Vec3 a = grid.origin + core::Vec3(c.j - 1, c.k - 1, c.l - 1).cwiseProduct(grid.width);
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(a + grid.width);
+  }
+  if (sim.scenario.strip.empty() || !(lo.x() <= hi.x())) {
+    lo = sim.model.domain.lo;
+    hi = sim.model.domain.hi;
+    const double mid = 0.5 * (lo.y() + hi.y());
+    const double half = 0.5 * std::max(grid.width.y(), 4.0 * sim.scenario.radius_mean);
+    lo.y() = mid - half;
+    hi.y() = mid + half;
+  }
 }
 
 }  // namespace qs::app

@@ -125,6 +125,10 @@ std::string phaseCaption(const Simulation& sim);
 // The built-in name or path, with `key=value` overrides applied (scenario.h).
 Scenario loadScenario(const std::string& name_or_path, const std::vector<std::string>& sets);
 
+// The section whose elements' displacement vectors are drawn (seed Fig. 11): the box of the
+// scenario's strip cells (sand boiling), else the middle layer of cells across y, m.
+void sectionBox(const Simulation& sim, core::Vec3& lo, core::Vec3& hi);
+
 // Excess pore pressure (Pa) and void ratio (-) of a cell given 1-based (j,k,l), for probes and
 // the window's inspector. Returns false when the cell is outside the grid.
 bool cellValues(const Simulation& sim, int j, int k, int l, double& u, double& e);
