@@ -117,6 +117,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   ws.packed_motion.resize(n);
   PackedPosition* pp = ws.packed_position.data();
   PackedMotion* pm = ws.packed_motion.data();
+  const std::uint32_t* slot = ws.pair_slot.data();
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i) {
     pp[i] = {x[i][0], x[i][1], x[i][2], rad[i]};
@@ -142,10 +143,14 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       const double rsum = ri + rj;
       const double dist2 = dot(d, d);
       if (dist2 >= rsum * rsum) {
-        // Not touching: the spring history ends (it is already zero if it was not touching).
+        // Not touching: the spring history ends (it is already zero if it was not touching),
+        // and the pair gives the gather zeros.
         if (ws.pair_touching[p]) {
           cl.spring[p].setZero();
           ws.pair_touching[p] = 0;
+          PairResult& out = ws.pair[slot[p]];
+          out.force.setZero();
+          out.torque_j.setZero();
         }
         continue;
       }
@@ -168,7 +173,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       const D3 t = cross(nrm, f);
       f_i += f;
       t_i += a_i * t;
-      PairResult& out = ws.pair[p];
+      PairResult& out = ws.pair[slot[p]];
       store(out.force, f);
       store(out.torque_j, a_j * t);
       ws.pair_touching[p] = 1;
@@ -177,18 +182,19 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
     store(state.torque[i], t_i);
   }
 
-  // Pass 2: per particle, add the pairs (j < i, ascending j, through the reverse index), then
+  // Pass 2: per particle, add the pairs (j < i, ascending j, at their reverse positions), then
   // the walls. Every sum runs in a fixed order: the same bits for any thread count.
   const std::size_t n_walls = model.walls.size();
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t i = 0; i < n; ++i) {
     D3 f = load(state.force[i]);
     D3 t = load(state.torque[i]);
+    // Contiguous: the pairs (j < i) sit at their reverse positions, zero where not touching
+    // (adding an exact zero changes no bit, so this equals skipping them).
+    const PairResult* rp = ws.pair.data();
     for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
-      const std::uint32_t p = ws.rev_pair[q];
-      if (!ws.pair_touching[p]) continue;
-      f -= load(ws.pair[p].force);
-      t += load(ws.pair[p].torque_j);
+      f -= load(rp[q].force);
+      t += load(rp[q].torque_j);
     }
     for (std::size_t k = 0; k < n_walls; ++k) {
       const Wall& wall = model.walls[k];

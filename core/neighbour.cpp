@@ -196,10 +196,13 @@ void rebuildNeighbours(const Model& model, State& state, Workspace& ws) {
   for (std::size_t p = 0; p < n_pairs; ++p) ++ws.rev_offset[cl.partner[p] + 1];
   for (std::size_t j = 0; j < n; ++j) ws.rev_offset[j + 1] += ws.rev_offset[j];
   ws.rev_pair.resize(n_pairs);
+  ws.pair_slot.resize(n_pairs);
   ws.row_count.assign(ws.rev_offset.begin(), ws.rev_offset.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
-      ws.rev_pair[ws.row_count[cl.partner[p]]++] = p;
+      const std::uint32_t q = ws.row_count[cl.partner[p]]++;
+      ws.rev_pair[q] = p;
+      ws.pair_slot[p] = q;
     }
   }
 

@@ -17,7 +17,7 @@ Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
       Vec3 c = state.x[i] + d * (state.radius[i] / (state.radius[i] + state.radius[j]));
       wrapPosition(model.domain, c);
       if ((c.array() < region.lo.array()).any() || (c.array() > region.hi.array()).any()) continue;
-      sum -= ws.pair[p].force * d.transpose();
+      sum -= ws.pair[ws.pair_slot[p]].force * d.transpose();
     }
   }
   const double v = region.volume();
@@ -36,7 +36,8 @@ Vec3 basePlateForce(const Model& model, const State& state, const Workspace& ws)
       const bool base_j = state.type[cl.partner[p]] == ElementType::kBasePlate;
       if (base_i == base_j) continue;
       // pair force is the force on i from j; on j it is the opposite.
-      f += base_i ? ws.pair[p].force : Vec3(-ws.pair[p].force);
+      const Vec3& fp = ws.pair[ws.pair_slot[p]].force;
+      f += base_i ? fp : Vec3(-fp);
     }
   }
   return f;

@@ -51,11 +51,14 @@ struct Workspace {
   std::vector<Vec3> new_spring;
   std::vector<std::uint32_t> row_count;
 
-  // Reverse index: for each particle j, the pairs (i, j) with i < j, ascending i.
+  // Reverse index: for each particle j, the pairs (i, j) with i < j, ascending i: rev_pair[q] is
+  // the pair at reverse position q, pair_slot[p] the reverse position of pair p.
   std::vector<std::uint32_t> rev_offset;
   std::vector<std::uint32_t> rev_pair;
+  std::vector<std::uint32_t> pair_slot;
 
-  // Per pair, written by the pair pass, read by the per-particle gather (only where touching).
+  // Per pair, at its reverse position (pair[pair_slot[p]]): written by the pair pass (zero while
+  // not touching), read in one contiguous sweep per particle by the gather.
   std::vector<PairResult> pair;
   std::vector<PackedPosition> packed_position;
   std::vector<PackedMotion> packed_motion;
