@@ -37,16 +37,15 @@ namespace qs::core {
 namespace {
 
 // Calls f(a, m_lo, m_hi, area) for every cell face of axis a that cuts the sphere: area is the
-// sphere's cross-section in that face, m_lo / m_hi the pieces on either side of it.
+// sphere's cross-section in that face, m_lo / m_hi the pieces on either side of it. The pieces
+// are dense (pore_volume.cpp: zero areas where no face cuts, every cell index valid), so this
+// visits all twelve (a, k) without a branch; the zero terms change no sum.
 template <class F>
 inline void forEachCutFace(const SpherePieces& sp, F&& f) {
+  constexpr int kLo[3] = {1, 0, 0}, kHi[3] = {2, 2, 1};  // the other two axes of a
   for (int a = 0; a < 3; ++a) {
-    if (!((sp.mask >> a) & 1)) continue;
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
-    const int lo = std::min(b, c), hi = std::max(b, c);
     for (int k = 0; k < 4; ++k) {
-      const int m_lo = ((k & 1) << lo) | (((k >> 1) & 1) << hi);
-      if (m_lo & ~sp.mask) continue;
+      const int m_lo = ((k & 1) << kLo[a]) | (((k >> 1) & 1) << kHi[a]);
       f(a, m_lo, m_lo | (1 << a), sp.area[a][k]);
     }
   }
@@ -131,10 +130,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     const double r = state.radius[i];
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     Vec3 f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
-    for (int m = 0; m < 8; ++m) {
-      if (m & ~sp.mask) continue;
-      f += sp.volume[m] * fw.force_factor[sp.cell[m]];
-    }
+    for (int m = 0; m < 8; ++m) f += sp.volume[m] * fw.force_factor[sp.cell[m]];
     state.force[i] += f - (rho_w * v) * gravity;
   }
 }

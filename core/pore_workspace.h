@@ -18,12 +18,13 @@ namespace qs::core {
 // diameter wide), indexed by m: bit a set for the upper cell along a split axis a. Also, per
 // split axis a, its cross-section in that axis's cell face, split among the cells by the other
 // two axes' planes (index k: bit 0 for the lower-numbered other axis, bit 1 for the higher).
+// What the per-cell sum reads (mask, cells, volumes) comes first, together.
 struct SpherePieces {
-  Vec3 x = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // centre computed at, m
   std::int32_t mask = 0;               // split axes (bit a)
   std::array<std::int32_t, 8> cell{};  // cell index of piece m (m a subset of mask)
   std::array<double, 8> volume{};      // m^3
   std::array<std::array<double, 4>, 3> area{};  // m^2
+  Vec3 x = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // centre computed at, m
 };
 
 // One internal face between cells c and d = c's + neighbour along `axis`.
@@ -40,6 +41,9 @@ struct FluidWorkspace {
   bool centre_rule = false;                                       // and the volume rule
 
   std::vector<SpherePieces> pieces;  // per particle
+  std::vector<Vec3> split_plane;          // per particle: plane offsets of this step's split, m
+  std::vector<std::int8_t> split_mask;    // per particle: its split mask this step, -1: none
+  std::vector<std::int32_t> split_order;  // the particles to split, grouped by split mask
   std::vector<double> solid;         // per cell: solid volume, m^3
 
   std::vector<CellFace> faces;              // internal faces (periodic wrap included)

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 
 #include "core/rng.h"
@@ -186,6 +188,87 @@ TEST(SphereBox, DiscSplitAreasAreTheDerivativesOfTheSplitVolumes) {
       EXPECT_NEAR(-derivative, area[k], 1e-6) << t << " " << k;
     }
   }
+}
+
+// The combined split (volumes and cut-face areas sharing their arctangents) against the separate
+// reference formulas: volumes against the box volumes, areas against discSplitAreas; random
+// offsets plus planes through the centre, grazing the sphere and at +-0.
+TEST(SphereBox, CombinedSplitMatchesBoxVolumesAndDiscAreas) {
+  Rng rng(23);
+  const double r = 1.7e-3;
+  const double v = sphereVolume(r);
+  const double special[] = {0.0, -0.0, 1e-15 * r, -1e-9 * r, 0.5 * r, -0.5 * r, 0.7071 * r,
+                            r * (1 - 1e-9), -r * (1 - 1e-12), 0.999 * r};
+  for (int t = 0; t < 3000; ++t) {
+    Vec3 p;
+    for (int a = 0; a < 3; ++a) {
+      p[a] = (t % 3 == 0) ? special[static_cast<int>(uniform(rng, 0.0, 9.999))] : uniform(rng, -r, r);
+    }
+    const std::array<bool, 3> split = {(t & 1) != 0, (t & 2) != 0, (t & 4) != 0};
+    std::array<double, 8> volume;
+    std::array<std::array<double, 4>, 3> area;
+    for (auto& row : area) row.fill(-1.0);  // sentinel: every entry is written
+    sphereSplitPieces(r, p, split, volume, area);
+    double sum = 0.0;
+    for (int m = 0; m < 8; ++m) {
+      Vec3 lo, hi;
+      bool used = true;
+      for (int a = 0; a < 3; ++a) {
+        const bool plus = ((m >> a) & 1) != 0;
+        if (!split[a]) {
+          if (plus) used = false;
+          lo[a] = -kBig;
+          hi[a] = kBig;
+        } else {
+          lo[a] = plus ? p[a] : -kBig;
+          hi[a] = plus ? kBig : p[a];
+        }
+      }
+      if (!used) {
+        EXPECT_EQ(volume[m], 0.0);
+        continue;
+      }
+      EXPECT_NEAR(volume[m], sphereBoxVolume(Vec3::Zero(), r, lo, hi), kRel * v) << t << " " << m;
+      sum += volume[m];
+    }
+    EXPECT_NEAR(sum, v, kRel * v) << t;
+    for (int a = 0; a < 3; ++a) {
+      if (!split[a]) {
+        for (double x : area[a]) EXPECT_EQ(x, 0.0);
+        continue;
+      }
+      const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;
+      const double rho = std::sqrt(std::max((r - p[a]) * (r + p[a]), 0.0));
+      const auto ref = discSplitAreas(rho, {p[b], p[c]}, {split[b], split[c]});
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(area[a][k], ref[k], kRel * kPi * r * r) << t << " " << a << " " << k;
+      }
+    }
+  }
+}
+
+// The branch-free arctangent of the split against std::atan2: within one ulp, on random legs of
+// every ratio (across its reduction intervals 7/16, 11/16, 1 and their inverses) and the edges.
+TEST(SphereBox, NonNegativeArctangentMatchesStdAtan2) {
+  Rng rng(31);
+  auto ulps = [](double a, double b) {
+    std::int64_t ia, ib;
+    std::memcpy(&ia, &a, sizeof a);
+    std::memcpy(&ib, &b, sizeof b);
+    return ia > ib ? ia - ib : ib - ia;
+  };
+  const double ratios[] = {0.0, 1e-300, 1e-12, 0.4375, 0.6875, 1.0, 1.0 / 0.6875, 1.0 / 0.4375, 1e12};
+  for (int t = 0; t < 200000; ++t) {
+    const double x = uniform(rng, 0.0, 2.0e-3);
+    double y = x * std::exp(uniform(rng, -8.0, 8.0));
+    if (t % 5 == 0) y = x * ratios[t / 5 % 9] * (1.0 + 1e-9 * uniform(rng, -1.0, 1.0));
+    EXPECT_LE(ulps(atan2NonNegative(y, x), std::atan2(y, x)), 1) << y << " " << x;
+    EXPECT_LE(ulps(atan2NonNegative(x, y), std::atan2(x, y)), 1) << x << " " << y;
+  }
+  EXPECT_EQ(atan2NonNegative(0.0, 0.0), 0.0);
+  EXPECT_EQ(atan2NonNegative(0.0, 1.0), 0.0);
+  EXPECT_EQ(atan2NonNegative(1.0, 0.0), std::atan2(1.0, 0.0));
+  EXPECT_EQ(atan2NonNegative(2.0, 2.0), std::atan2(2.0, 2.0));
 }
 
 }  // namespace
