@@ -32,13 +32,15 @@ inline int floorIndex(double t) {
 // The cells of the pieces and the plane offsets (the split itself is done in batches by mask,
 // see computePoreVolumes). Cells for all eight m (on an unsplit axis both entries are its one
 // cell): the per-cell sum and the forces then run without branches. Returns the split mask.
-int locateSphere(const CellGrid& g, const Vec3& x, double r, SpherePieces& sp, Vec3& plane) {
+int locateSphere(const CellGrid& g, const Vec3& inv_width, const Vec3& x, double r,
+                 SpherePieces& sp, Vec3& plane) {
   int mask = 0;
   std::array<std::array<int, 2>, 3> at;  // per axis: the lower and upper cell's index term
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
   for (int a = 0; a < 3; ++a) {
-    int lo = floorIndex((x[a] - r - g.origin[a]) / g.width[a]);
-    int hi = floorIndex((x[a] + r - g.origin[a]) / g.width[a]);
+    // (A plane within round-off of the sphere's surface may or may not count: its piece is ~0.)
+    int lo = floorIndex((x[a] - r - g.origin[a]) * inv_width[a]);
+    int hi = floorIndex((x[a] + r - g.origin[a]) * inv_width[a]);
     const int n = g.n[a];
     if (!g.periodic[a]) {
       // The outer cells reach to infinity: nothing of the sphere is lost outside the grid.
@@ -114,6 +116,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   fw.split_order.resize(n);
   std::int8_t* const split_mask = fw.split_mask.data();
   std::int32_t* const order = fw.split_order.data();
+  const Vec3 inv_width = g.width.cwiseInverse();
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     SpherePieces& sp = fw.pieces[i];
@@ -122,7 +125,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       if (centre_rule) {
         centreRulePieces(g, state.x[i], state.radius[i], sp);
       } else {
-        mask = locateSphere(g, state.x[i], state.radius[i], sp, fw.split_plane[i]);
+        mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
       }
     }
     split_mask[i] = static_cast<std::int8_t>(mask);

@@ -18,13 +18,14 @@ namespace qs::core {
 // diameter wide), indexed by m: bit a set for the upper cell along a split axis a. Also, per
 // split axis a, its cross-section in that axis's cell face, split among the cells by the other
 // two axes' planes (index k: bit 0 for the lower-numbered other axis, bit 1 for the higher).
-// What the per-cell sum reads (mask, cells, volumes) comes first, together.
-struct SpherePieces {
+// Laid out in whole cache lines: the first holds what locating a sphere writes (centre, mask,
+// cells), the second the volumes (with the first, all the per-cell sum reads), then the areas.
+struct alignas(64) SpherePieces {
+  Vec3 x = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // centre computed at, m
   std::int32_t mask = 0;               // split axes (bit a)
   std::array<std::int32_t, 8> cell{};  // cell index of piece m (m a subset of mask)
-  std::array<double, 8> volume{};      // m^3
+  alignas(64) std::array<double, 8> volume{};   // m^3
   std::array<std::array<double, 4>, 3> area{};  // m^2
-  Vec3 x = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // centre computed at, m
 };
 
 // One internal face between cells c and d = c's + neighbour along `axis`.
