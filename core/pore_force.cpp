@@ -27,6 +27,7 @@
 //
 // With the centre rule (no cut areas) the pressure difference is spread instead: -grad u_c V_i.
 #include <algorithm>
+#include <limits>
 #include <numbers>
 
 #include "core/parallel.h"
@@ -121,6 +122,18 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     fw.force_factor[c] = (-grad * vc - part1) / solid;
   }
 
+  // Beyond an open (drained or prescribed) face the water is at its face pressure and at rest:
+  // a sphere wholly beyond one (a grain thrown out of the bed above the drained top) feels
+  // buoyancy only. (The outer cells reach to infinity for the volumes, so without this it would
+  // keep the top cell's seepage force however far it rose.)
+  Vec3 open_lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 open_hi = Vec3::Constant(std::numeric_limits<double>::infinity());
+  for (int a = 0; a < 3; ++a) {
+    if (g.periodic[a]) continue;
+    if (fm.faces[2 * a].condition != FaceCondition::kClosed) open_lo[a] = g.origin[a];
+    if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) open_hi[a] = g.origin[a] + g.n[a] * g.width[a];
+  }
+
   // Per sphere: part 1, its share of its cells' drag, buoyancy.
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
@@ -129,8 +142,13 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     const SpherePieces& sp = fw.pieces[i];
     const double r = state.radius[i];
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    Vec3 f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
-    for (int m = 0; m < 8; ++m) f += sp.volume[m] * fw.force_factor[sp.cell[m]];
+    const Vec3& x = state.x[i];
+    const bool beyond = (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
+    Vec3 f = Vec3::Zero();
+    if (!beyond) {
+      f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
+      for (int m = 0; m < 8; ++m) f += sp.volume[m] * fw.force_factor[sp.cell[m]];
+    }
     state.force[i] += f - (rho_w * v) * gravity;
   }
 }
