@@ -103,7 +103,9 @@ struct FluidModel {
     kExplicit,  // the seed's forward update, sub-cycled to its stable limit automatically
   };
   Scheme scheme = Scheme::kImplicit;
-  double solver_tolerance = 1.0e-6;  // implicit: max_c |residual_c| E_w / PV_c, Pa
+  double solver_tolerance = 1.0e-3;  // implicit: max_c |residual_c| E_w / PV_c, Pa (1 mPa: far below
+                                     // the pressures of grains jostling, ~1 Pa; water is conserved
+                                     // exactly whatever the tolerance)
   int solver_max_iterations = 5000;  // implicit: conjugate-gradient iterations per step
   double explicit_safety = 0.9;      // explicit: fraction of the stable sub-step used
 
