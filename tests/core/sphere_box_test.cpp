@@ -132,6 +132,23 @@ TEST(SphereBox, PiecesOverAnyCoveringGridSumToTheSphere) {
 
 // The split pieces used by the pore-volume stage agree with the box volumes of the eight octant
 // boxes and sum to the sphere.
+// The box of piece m of a sphere at the origin split by the planes p (on the axes in split):
+// false when m has a + side on an axis that is not split (no such piece).
+bool pieceBox(const Vec3& p, const std::array<bool, 3>& split, int m, Vec3& lo, Vec3& hi) {
+  for (int a = 0; a < 3; ++a) {
+    const bool plus = ((m >> a) & 1) != 0;
+    if (!split[a]) {
+      if (plus) return false;
+      lo[a] = -kBig;
+      hi[a] = kBig;
+    } else {
+      lo[a] = plus ? p[a] : -kBig;
+      hi[a] = plus ? kBig : p[a];
+    }
+  }
+  return true;
+}
+
 TEST(SphereBox, SplitPiecesMatchBoxVolumes) {
   Rng rng(5);
   const double r = 1.0;
@@ -143,19 +160,7 @@ TEST(SphereBox, SplitPiecesMatchBoxVolumes) {
     double sum = 0.0;
     for (int m = 0; m < 8; ++m) {
       Vec3 lo, hi;
-      bool used = true;
-      for (int a = 0; a < 3; ++a) {
-        const bool plus = ((m >> a) & 1) != 0;
-        if (!split[a]) {
-          if (plus) used = false;
-          lo[a] = -kBig;
-          hi[a] = kBig;
-        } else {
-          lo[a] = plus ? p[a] : -kBig;
-          hi[a] = plus ? kBig : p[a];
-        }
-      }
-      if (!used) {
+      if (!pieceBox(p, split, m, lo, hi)) {
         EXPECT_EQ(piece[m], 0.0);
         continue;
       }
@@ -212,19 +217,7 @@ TEST(SphereBox, CombinedSplitMatchesBoxVolumesAndDiscAreas) {
     double sum = 0.0;
     for (int m = 0; m < 8; ++m) {
       Vec3 lo, hi;
-      bool used = true;
-      for (int a = 0; a < 3; ++a) {
-        const bool plus = ((m >> a) & 1) != 0;
-        if (!split[a]) {
-          if (plus) used = false;
-          lo[a] = -kBig;
-          hi[a] = kBig;
-        } else {
-          lo[a] = plus ? p[a] : -kBig;
-          hi[a] = plus ? kBig : p[a];
-        }
-      }
-      if (!used) {
+      if (!pieceBox(p, split, m, lo, hi)) {
         EXPECT_EQ(volume[m], 0.0);
         continue;
       }
