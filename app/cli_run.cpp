@@ -225,6 +225,16 @@ int runScenario(const RunOptions& opt) {
         so.travel_ref = sim.state.travel;
       }
       rec = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
+      if (opt.section) {
+        // Frame the sliced grid across x and z (the slice spans it), the section's depth in y,
+        // with room above for the grains the seepage lifts.
+        const core::CellGrid& g = sim.model.fluid.grid;
+        core::Vec3 lo = g.origin, hi = g.origin + g.n.cast<double>().cwiseProduct(g.width);
+        lo.y() = fo.scene.strip_lo.y();
+        hi.y() = fo.scene.strip_hi.y();
+        hi.z() += 0.15 * (hi.z() - lo.z());
+        rec->camera() = boxCamera(lo, hi, fo.scene.view, static_cast<float>(fo.width) / fo.height);
+      }
     }
   };
   const auto capture = [&] {

@@ -91,15 +91,19 @@ void specimenBox(const core::Model& model, const core::State& state, core::Vec3&
   if (top > lo.z()) hi.z() = std::min(hi.z(), top);
 }
 
+render::Camera boxCamera(const core::Vec3& lo, const core::Vec3& hi, render::ViewPreset view, float aspect) {
+  // The colour bar takes the right side of the view: frame the box in the rest, then shift the
+  // view right so the box sits left of centre.
+  render::Camera cam = render::frameBox(toF(lo), toF(hi), view, aspect * 0.8f);
+  render::pan(cam, -0.1f * aspect, 0.0f);
+  return cam;
+}
+
 render::Camera defaultCamera(const core::Model& model, const core::State& state,
                              render::ViewPreset view, float aspect) {
   core::Vec3 lo, hi;
   specimenBox(model, state, lo, hi);
-  // The colour bar takes the right side of the view: frame the box in the rest, then shift the
-  // view right so the specimen sits left of centre.
-  render::Camera cam = render::frameBox(toF(lo), toF(hi), view, aspect * 0.8f);
-  render::pan(cam, -0.1f * aspect, 0.0f);
-  return cam;
+  return boxCamera(lo, hi, view, aspect);
 }
 
 std::vector<float> particleScalar(const core::State& state, const SceneOptions& o,

@@ -87,6 +87,10 @@ struct SceneOptions {
 void specimenBox(const core::Model& model, const core::State& state, core::Vec3& lo,
                  core::Vec3& hi);
 
+// A camera framing the box lo..hi for a view of the given aspect ratio (width / height), leaving
+// the right side for the colour bar.
+render::Camera boxCamera(const core::Vec3& lo, const core::Vec3& hi, render::ViewPreset view, float aspect);
+
 // A camera on the specimen box for a view of the given aspect ratio (width / height).
 render::Camera defaultCamera(const core::Model& model, const core::State& state,
                              render::ViewPreset view, float aspect);
