@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 
 #include "core/vec.h"
 
@@ -77,7 +78,7 @@ struct PassOn {
   double reference = 0.0;  // travel along axis at which the element displaces no water, m
 };
 inline PassOn pressurePassOn(const BoundaryModel& b, ElementType t, double r) {
-  const double a = 3.141592653589793 * r * r;
+  const double a = std::numbers::pi * r * r;
   if (b.side_pressure && b.pass_pore_pressure) {
     if (t == ElementType::kSideLow) return {a, 1, -1.0};
     if (t == ElementType::kSideHigh) return {a, 1, 1.0};
