@@ -50,32 +50,6 @@ struct RunOptions {
   bool movie = false;
 };
 
-#if QS_WITH_RENDER
-// The pore-water quantity a frame is coloured by (excess pressure, r_u or void ratio per cell).
-bool fillField(const Simulation& sim, const std::string& name, Field& f) {
-  const core::FluidModel& fm = sim.model.fluid;
-  const core::FluidState& fs = sim.state.fluid;
-  const int n = fm.grid.count();
-  if (static_cast<int>(fs.pressure.size()) != n || static_cast<int>(fs.pore_volume.size()) != n) return false;
-  f.origin = fm.grid.origin;
-  f.width = fm.grid.width;
-  f.n = fm.grid.n;
-  f.per_cell.resize(n);
-  for (int c = 0; c < n; ++c) {
-    if (name == "void_ratio") {
-      f.per_cell[c] = core::cellVoidRatio(fm, fs, c);
-    } else if (name == "ru") {
-      f.per_cell[c] = sim.control.sigma_v0 > 0.0 ? fs.pressure[c] / sim.control.sigma_v0 : 0.0;
-    } else {
-      f.per_cell[c] = fs.pressure[c];
-    }
-  }
-  f.name = name == "void_ratio" ? "void ratio" : name == "ru" ? "r_u" : "excess pore pressure";
-  f.unit = name == "pressure" ? "Pa" : "-";
-  return true;
-}
-#endif
-
 std::string historyText(const History& h) {
   std::string s = historyHeader(h) + "\n";
   for (const HistoryRow& r : h.rows) s += historyLine(r) + "\n";
@@ -239,7 +213,13 @@ int runScenario(const RunOptions& opt) {
   };
   const auto capture = [&] {
     if (!rec) return;
-    const Field* fp = fo.scene.color_by == ColorBy::kField && fillField(sim, opt.color_by, field) ? &field : nullptr;
+    if (fo.scene.color_by == ColorBy::kField) {
+      const CellQuantity q = opt.color_by == "ru"           ? CellQuantity::kRu
+                             : opt.color_by == "void_ratio" ? CellQuantity::kVoidRatio
+                                                            : CellQuantity::kPressure;
+      field = cellField(sim.model, sim.state, q, sim.control.sigma_v0);
+    }
+    const Field* fp = field.per_cell.empty() ? nullptr : &field;
     rec->capture(sim.model, sim.state, fp);
   };
   makeRecorder();

@@ -11,35 +11,6 @@ namespace qs::app {
 // The pore-water quantities of the snapshot's cells as a Field for the scene builder: excess
 // pore pressure (Pa), r_u (u over the vertical effective stress when the test began, -) or void
 // ratio (-), per cell of the pore-water grid (spheres take their centre's cell).
-static Field cellField(const Simulation& sim, ViewQuantity q) {
-  Field f;
-  const core::CellGrid& grid = sim.model.fluid.grid;
-  if (!sim.model.fluid.enabled || grid.count() <= 0) return f;
-  f.origin = grid.origin;
-  f.width = grid.width;
-  f.n = grid.n;
-  f.per_cell.resize(grid.count());
-  const double sigma0 = sim.control.sigma_v0;
-  for (int l = 0; l < grid.n.z(); ++l) {
-    for (int k = 0; k < grid.n.y(); ++k) {
-      for (int j = 0; j < grid.n.x(); ++j) {
-        double u = 0.0, e = 0.0;
-        cellValues(sim, j + 1, k + 1, l + 1, u, e);
-        double v = u;
-        if (q == ViewQuantity::kRu) v = sigma0 > 0.0 ? u / sigma0 : 0.0;
-        if (q == ViewQuantity::kVoidRatio) v = e;
-        f.per_cell[grid.index(j, k, l)] = v;
-      }
-    }
-  }
-  switch (q) {
-    case ViewQuantity::kRu: f.name = "r_u"; f.unit = "-"; break;
-    case ViewQuantity::kVoidRatio: f.name = "void ratio"; f.unit = "-"; break;
-    default: f.name = "excess pore pressure"; f.unit = "Pa"; break;
-  }
-  return f;
-}
-
 render::Scene buildViewScene(GuiState& g, int width, int height) {
   const Simulation& sim = g.snap.sim;
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
@@ -63,10 +34,10 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
   o.hi = v.range_hi;
   o.view = v.preset;
   o.travel_ref = g.travel_ref;
-  Field field;
-  const bool fluid = v.color_by == ViewQuantity::kPressure || v.color_by == ViewQuantity::kRu ||
-                     v.color_by == ViewQuantity::kVoidRatio;
-  field = cellField(sim, fluid ? v.color_by : ViewQuantity::kPressure);
+  const CellQuantity cq = v.color_by == ViewQuantity::kRu          ? CellQuantity::kRu
+                          : v.color_by == ViewQuantity::kVoidRatio ? CellQuantity::kVoidRatio
+                                                                   : CellQuantity::kPressure;
+  Field field = cellField(sim.model, sim.state, cq, sim.control.sigma_v0);
   switch (v.color_by) {
     case ViewQuantity::kPressure:
     case ViewQuantity::kRu:

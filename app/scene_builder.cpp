@@ -81,6 +81,34 @@ const char* colorByName(ColorBy by) {
   return "field";
 }
 
+Field cellField(const core::Model& model, const core::State& state, CellQuantity q, double sigma_v0) {
+  Field f;
+  const core::FluidModel& fm = model.fluid;
+  const core::FluidState& fs = state.fluid;
+  const int n = fm.grid.count();
+  if (!fm.enabled || n <= 0 || static_cast<int>(fs.pressure.size()) != n ||
+      static_cast<int>(fs.pore_volume.size()) != n) {
+    return f;
+  }
+  f.origin = fm.grid.origin;
+  f.width = fm.grid.width;
+  f.n = fm.grid.n;
+  f.per_cell.resize(n);
+  for (int c = 0; c < n; ++c) {
+    switch (q) {
+      case CellQuantity::kPressure: f.per_cell[c] = fs.pressure[c]; break;
+      case CellQuantity::kRu: f.per_cell[c] = sigma_v0 > 0.0 ? fs.pressure[c] / sigma_v0 : 0.0; break;
+      case CellQuantity::kVoidRatio: f.per_cell[c] = core::cellVoidRatio(fm, fs, c); break;
+    }
+  }
+  switch (q) {
+    case CellQuantity::kPressure: f.name = "excess pore pressure"; f.unit = "Pa"; break;
+    case CellQuantity::kRu: f.name = "r_u"; f.unit = "-"; break;
+    case CellQuantity::kVoidRatio: f.name = "void ratio"; f.unit = "-"; break;
+  }
+  return f;
+}
+
 void specimenBox(const core::Model& model, const core::State& state, core::Vec3& lo,
                  core::Vec3& hi) {
   lo = model.domain.lo;
