@@ -1,5 +1,8 @@
 #include "core/contact_force.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "core/d3.h"
@@ -96,6 +99,67 @@ struct Constants {
   return ft - fn * n;
 }
 
+// The contact law over a batch of touching pairs, lane by lane: contactForce and the pair pass's
+// geometry written without branches (both sides of each choice computed, one kept), so the loop
+// runs in SIMD lanes. Each lane does the same operations in the same order as the scalar code,
+// so the results are the same bits. (Unused sides may divide by zero; their infinities are
+// never kept.)
+template <StiffnessRule kStiff, DampingRule kDamp>
+[[gnu::target_clones("avx512f", "avx2", "default")]] void contactLanes(const Constants<kStiff, kDamp>& law, double mu, double dt, int count,
+                  PairBatch& b) {
+#pragma omp simd
+  for (int k = 0; k < count; ++k) {
+    const D3 d = {b.dx[k], b.dy[k], b.dz[k]};
+    const double ri = b.ri[k], rj = b.rj[k], rsum = ri + rj;
+    const double dist = std::sqrt(b.dist2[k]);
+    const double inv_dist = 1.0 / dist;
+    const D3 nrm = inv_dist * d;
+    // Contact point on the line of centres where the two spheres' surfaces intersect:
+    // a_i + a_j = dist, which makes the pair's moments conserve angular momentum exactly.
+    const double a_i = 0.5 * (dist + (ri - rj) * rsum * inv_dist);
+    const double a_j = dist - a_i;
+    const D3 vi = {b.vix[k], b.viy[k], b.viz[k]}, wi = {b.wix[k], b.wiy[k], b.wiz[k]};
+    const D3 vj = {b.vjx[k], b.vjy[k], b.vjz[k]}, wj = {b.wjx[k], b.wjy[k], b.wjz[k]};
+    const D3 vr = (vj - cross(wj, a_j * nrm)) - (vi + cross(wi, a_i * nrm));
+    const double mi = b.mi[k], mj = b.mj[k];
+    const double m_eff = mi * mj / (mi + mj);
+    double k_n, k_t, c_n, c_t;
+    law.eval(2.0 * ri * rj / rsum, m_eff, k_n, k_t, c_n, c_t);
+    // contactForce (above), branch-free.
+    const double vn = dot(vr, nrm);
+    const D3 vt = vr - vn * nrm;
+    double fn = k_n * (rsum - dist) - c_n * vn;
+    fn = fn < 0.0 ? 0.0 : fn;
+    D3 xi = {b.sx[k], b.sy[k], b.sz[k]};
+    const double xi2 = dot(xi, xi);
+    const D3 xr = xi - dot(xi, nrm) * nrm;
+    const double now2 = dot(xr, xr);
+    const D3 xs = std::sqrt(xi2 / now2) * xr;
+    const bool rotate = xi2 > 0.0, rescale = now2 > 0.0;
+    xi.x = rotate ? (rescale ? xs.x : xr.x) : xi.x;
+    xi.y = rotate ? (rescale ? xs.y : xr.y) : xi.y;
+    xi.z = rotate ? (rescale ? xs.z : xr.z) : xi.z;
+    xi += dt * vt;
+    D3 ft = k_t * xi + c_t * vt;
+    const double ft2 = dot(ft, ft);
+    const double cap = mu * fn;
+    const bool slide = ft2 > cap * cap;
+    const D3 fc = (cap / std::sqrt(ft2)) * ft;
+    ft.x = slide ? fc.x : ft.x;
+    ft.y = slide ? fc.y : ft.y;
+    ft.z = slide ? fc.z : ft.z;
+    const D3 xc = (1.0 / k_t) * (ft - c_t * vt);
+    b.sx[k] = slide ? xc.x : xi.x;
+    b.sy[k] = slide ? xc.y : xi.y;
+    b.sz[k] = slide ? xc.z : xi.z;
+    const D3 f = ft - fn * nrm;
+    const D3 t = cross(nrm, f);
+    b.fx[k] = f.x, b.fy[k] = f.y, b.fz[k] = f.z;
+    b.tx[k] = t.x, b.ty[k] = t.y, b.tz[k] = t.z;
+    b.ai[k] = a_i, b.aj[k] = a_j;
+  }
+}
+
 template <StiffnessRule kStiff, DampingRule kDamp>
 void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   const Constants<kStiff, kDamp> law(model.contact);
@@ -124,62 +188,89 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
     pm[i] = {v[i][0], v[i][1], v[i][2], mass[i], w[i][0], w[i][1], w[i][2], 0.0};
   }
 
-  // Pass 1: every candidate pair (i, j > i) of row i. Row i sums what its pairs put on i
-  // (ascending j) into State::force/torque; what they put on j goes to the pair's own slot.
-#pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::size_t i = 0; i < n; ++i) {
-    D3 f_i = {0.0, 0.0, 0.0};
-    D3 t_i = {0.0, 0.0, 0.0};
-    const D3 xpos = load(x[i]);
-    const D3 vi = load(v[i]);
-    const D3 wi = load(w[i]);
-    const double ri = rad[i];
-    const double mi = mass[i];
-    for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
-      const std::uint32_t j = cl.partner[p];
-      const PackedPosition& pj = pp[j];
-      const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
-      const double rj = pj.r;
-      const double rsum = ri + rj;
-      const double dist2 = dot(d, d);
-      if (dist2 >= rsum * rsum) {
-        // Not touching: the spring history ends (it is already zero if it was not touching),
-        // and the pair gives the gather zeros.
-        if (ws.pair_touching[p]) {
-          cl.spring[p].setZero();
-          ws.pair_touching[p] = 0;
-          PairResult& out = ws.pair[slot[p]];
+  // Pass 1: every candidate pair (i, j > i) of row i. Each thread takes a contiguous run of
+  // rows and gathers their touching pairs into a batch (PairBatch), in row order; the contact law
+  // then runs over the batch in SIMD lanes (contactLanes) and the results are scattered back:
+  // row i sums what its pairs put on i (ascending j) into State::force/torque, what they put on
+  // j goes to the pair's own slot. The sums keep their order, so the bits do not depend on the
+  // batching or the thread count.
+  if (ws.pair_batch.size() < static_cast<std::size_t>(nt)) ws.pair_batch.resize(nt);
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const int nth = omp_get_num_threads();
+    // The rows schedule(static) would give this thread.
+    const std::size_t per = n / nth, extra = n % nth;
+    const std::size_t lo = tid * per + std::min<std::size_t>(tid, extra);
+    const std::size_t hi = lo + per + (static_cast<std::size_t>(tid) < extra ? 1 : 0);
+    PairBatch& b = ws.pair_batch[tid];
+    // Local copies: the batch stores would otherwise make the compiler reload them.
+    const std::uint32_t* const offset = cl.offset.data();
+    const std::uint32_t* const partner = cl.partner.data();
+    Vec3* const spring = cl.spring.data();
+    std::uint8_t* const was_touching = ws.pair_touching.data();
+    PairResult* const result = ws.pair.data();
+    Vec3* const force = state.force.data();
+    Vec3* const torque = state.torque.data();
+    int count = 0;
+    const auto flush = [&] {
+      for (int k = 0; k < count; ++k) {
+        const std::uint32_t i = b.row[k], j = b.partner[k];
+        b.mi[k] = mass[i];
+        b.mj[k] = pm[j].m;
+        b.vix[k] = v[i][0], b.viy[k] = v[i][1], b.viz[k] = v[i][2];
+        b.wix[k] = w[i][0], b.wiy[k] = w[i][1], b.wiz[k] = w[i][2];
+        b.vjx[k] = pm[j].vx, b.vjy[k] = pm[j].vy, b.vjz[k] = pm[j].vz;
+        b.wjx[k] = pm[j].wx, b.wjy[k] = pm[j].wy, b.wjz[k] = pm[j].wz;
+        const Vec3& sp = spring[b.pair[k]];
+        b.sx[k] = sp[0], b.sy[k] = sp[1], b.sz[k] = sp[2];
+      }
+      contactLanes(law, mu, dt, count, b);
+      for (int k = 0; k < count; ++k) {
+        const std::uint32_t p = b.pair[k], i = b.row[k];
+        Vec3& sp = spring[p];
+        sp[0] = b.sx[k], sp[1] = b.sy[k], sp[2] = b.sz[k];
+        const D3 f = {b.fx[k], b.fy[k], b.fz[k]};
+        const D3 t = {b.tx[k], b.ty[k], b.tz[k]};
+        PairResult& out = result[slot[p]];
+        store(out.force, f);
+        store(out.torque_j, b.aj[k] * t);
+        was_touching[p] = 1;
+        store(force[i], load(force[i]) + f);
+        store(torque[i], load(torque[i]) + b.ai[k] * t);
+      }
+      count = 0;
+    };
+    for (std::size_t i = lo; i < hi; ++i) {
+      force[i].setZero();
+      torque[i].setZero();
+      const D3 xpos = load(x[i]);
+      const double ri = rad[i];
+      for (std::uint32_t p = offset[i]; p < offset[i + 1]; ++p) {
+        const std::uint32_t j = partner[p];
+        const PackedPosition& pj = pp[j];
+        const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
+        const double rsum = ri + pj.r;
+        const double dist2 = dot(d, d);
+        const int touching = dist2 < rsum * rsum ? 1 : 0;
+        // Written whatever the test says; kept only if touching (no branch to mispredict).
+        b.pair[count] = p, b.row[count] = static_cast<std::uint32_t>(i), b.partner[count] = j;
+        b.dx[count] = d.x, b.dy[count] = d.y, b.dz[count] = d.z, b.dist2[count] = dist2;
+        b.ri[count] = ri, b.rj[count] = pj.r;
+        if (was_touching[p] > touching) {
+          // Came apart: the spring history ends (it is already zero if it was not touching),
+          // and the pair gives the gather zeros. (One rarely taken branch.)
+          spring[p].setZero();
+          was_touching[p] = 0;
+          PairResult& out = result[slot[p]];
           out.force.setZero();
           out.torque_j.setZero();
         }
-        continue;
+        count += touching;
+        if (count == PairBatch::kCapacity) flush();
       }
-      const double dist = std::sqrt(dist2);
-      const double inv_dist = 1.0 / dist;
-      const D3 nrm = inv_dist * d;
-      // Contact point on the line of centres where the two spheres' surfaces intersect:
-      // a_i + a_j = dist, which makes the pair's moments conserve angular momentum exactly.
-      const double a_i = 0.5 * (dist + (ri - rj) * rsum * inv_dist);
-      const double a_j = dist - a_i;
-      const PackedMotion& mj = pm[j];
-      const D3 vr = (D3{mj.vx, mj.vy, mj.vz} - cross(D3{mj.wx, mj.wy, mj.wz}, a_j * nrm)) -
-                    (vi + cross(wi, a_i * nrm));
-      const double m_eff = mi * mj.m / (mi + mj.m);
-      double k_n, k_t, c_n, c_t;
-      law.eval(2.0 * ri * rj / rsum, m_eff, k_n, k_t, c_n, c_t);
-      D3 spring = load(cl.spring[p]);
-      const D3 f = contactForce(nrm, vr, rsum - dist, k_n, k_t, c_n, c_t, mu, dt, spring);
-      store(cl.spring[p], spring);
-      const D3 t = cross(nrm, f);
-      f_i += f;
-      t_i += a_i * t;
-      PairResult& out = ws.pair[slot[p]];
-      store(out.force, f);
-      store(out.torque_j, a_j * t);
-      ws.pair_touching[p] = 1;
     }
-    store(state.force[i], f_i);
-    store(state.torque[i], t_i);
+    flush();
   }
 
   // Pass 2: per particle, add the pairs (j < i, ascending j, at their reverse positions), then

@@ -39,6 +39,22 @@ struct alignas(64) PackedMotion {
   double wx, wy, wz, pad;  // angular velocity (rad/s)
 };
 
+// Per-thread scratch of the pair pass: the touching pairs of a run of rows, gathered into
+// structure-of-arrays form so the contact law runs over them in SIMD lanes (contact_force.cpp).
+// kCapacity pairs keep all of it (about 17 KB) in the first-level cache.
+struct PairBatch {
+  static constexpr int kCapacity = 64;
+  template <class T>
+  using Lane = std::array<T, kCapacity>;
+  alignas(64) Lane<std::uint32_t> pair, row, partner;
+  // In: separation (j - i, minimum image), its square, radii, masses, velocities, spins, spring.
+  alignas(64) Lane<double> dx, dy, dz, dist2, ri, rj, mi, mj;
+  alignas(64) Lane<double> vix, viy, viz, wix, wiy, wiz, vjx, vjy, vjz, wjx, wjy, wjz;
+  alignas(64) Lane<double> sx, sy, sz;  // the spring, updated in place
+  // Out: force on i, n x force, and the two lever arms.
+  alignas(64) Lane<double> fx, fy, fz, tx, ty, tz, ai, aj;
+};
+
 struct Workspace {
   bool neighbours_valid = false;    // false: rebuild before the next contact evaluation
   std::vector<Vec3> x_ref;          // positions at the last rebuild, m
@@ -63,6 +79,7 @@ struct Workspace {
   std::vector<PackedPosition> packed_position;
   std::vector<PackedMotion> packed_motion;
   std::vector<std::uint8_t> pair_touching;  // 1 if the pair was in contact at the last evaluation
+  std::vector<PairBatch> pair_batch;        // one per thread
 
   FluidWorkspace fluid;
 
