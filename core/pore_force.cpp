@@ -76,52 +76,6 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const double vc = g.cellVolume();
   const bool centre_rule = fm.centre_rule;
 
-  // What part 1 gives each cell's grains: half of every cut-face force to each of its cells
-  // (serial, in particle order; cheap, and one parallel region less per step).
-  std::fill(fw.cell_cut_force.begin(), fw.cell_cut_force.end(), Vec3::Zero());
-  if (!centre_rule) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const SpherePieces& sp = fw.pieces[i];
-      forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
-        const double f = -0.5 * area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
-        fw.cell_cut_force[sp.cell[m_lo]][a] += f;
-        fw.cell_cut_force[sp.cell[m_hi]][a] += f;
-      });
-    }
-  }
-
-  // Per cell: the face-mean gradient and the drag per unit solid volume.
-  const double solid_min = (1.0 - fm.force_porosity_max) * vc;
-  for (int c = 0; c < n_cells; ++c) {
-    const Vec3i p = g.cell(c);
-    const double u = fs.pressure[c];
-    Vec3 grad;
-    for (int a = 0; a < 3; ++a) {
-      const double dx = g.width[a];
-      double up = 0.0, down = 0.0;  // gradients across the + and - faces, Pa/m
-      if (g.n[a] > 1 || !g.periodic[a]) {
-        Vec3i q = p;
-        if (p[a] + 1 < g.n[a] || g.periodic[a]) {
-          q[a] = (p[a] + 1) % g.n[a];
-          up = (fs.pressure[g.index(q)] - u) / dx;
-        } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
-          up = (u_face[2 * a + 1] - u) / (0.5 * dx);
-        }
-        if (p[a] > 0 || g.periodic[a]) {
-          q[a] = (p[a] + g.n[a] - 1) % g.n[a];
-          down = (u - fs.pressure[g.index(q)]) / dx;
-        } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
-          down = (u - u_face[2 * a]) / (0.5 * dx);
-        }
-      }
-      grad[a] = 0.5 * (up + down);
-    }
-    fw.gradient[c] = grad;
-    const double solid = std::max(vc - fs.pore_volume[c], solid_min);
-    const Vec3 part1 = centre_rule ? Vec3(-grad * (vc - fs.pore_volume[c])) : fw.cell_cut_force[c];
-    fw.force_factor[c] = (-grad * vc - part1) / solid;
-  }
-
   // Beyond an open (drained or prescribed) face the water is at its face pressure and at rest:
   // a sphere wholly beyond one (a grain thrown out of the bed above the drained top) feels
   // buoyancy only. (The outer cells reach to infinity for the volumes, so without this it would
@@ -131,25 +85,95 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   for (int a = 0; a < 3; ++a) {
     if (g.periodic[a]) continue;
     if (fm.faces[2 * a].condition != FaceCondition::kClosed) open_lo[a] = g.origin[a];
-    if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) open_hi[a] = g.origin[a] + g.n[a] * g.width[a];
+    if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
+      open_hi[a] = g.origin[a] + g.n[a] * g.width[a];
+    }
   }
 
-  // Per sphere: part 1, its share of its cells' drag, buoyancy.
+  const double solid_min = (1.0 - fm.force_porosity_max) * vc;
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
-  for (std::size_t i = 0; i < n; ++i) {
-    const SpherePieces& sp = fw.pieces[i];
-    const double r = state.radius[i];
-    const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    const Vec3& x = state.x[i];
-    const bool beyond = (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
-    Vec3 f = Vec3::Zero();
-    if (!beyond) {
-      f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
-      for (int m = 0; m < 8; ++m) f += sp.volume[m] * fw.force_factor[sp.cell[m]];
+#pragma omp parallel num_threads(threadCount(model))
+  {
+    // What part 1 gives each cell's grains: half of every cut-face force to each of its cells,
+    // summed chunk by chunk (pore_workspace.h), dealt out as threads come free.
+    if (!centre_rule) {
+#pragma omp for schedule(dynamic, 1)
+      for (int k = 0; k < kSumChunks; ++k) {
+        Vec3* const cut = fw.chunk_cut_force.data() + static_cast<std::size_t>(k) * n_cells;
+        const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
+        const auto cells = chunkCells(fw.pieces, begin, end);
+        fw.chunk_cells[k] = cells;
+        std::fill(cut + cells[0], cut + cells[1], Vec3::Zero());
+        for (std::size_t i = begin; i < end; ++i) {
+          const SpherePieces& sp = fw.pieces[i];
+          forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+            const double du = fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]];
+            const double f = -0.5 * area * du;
+            cut[sp.cell[m_lo]][a] += f;
+            cut[sp.cell[m_hi]][a] += f;
+          });
+        }
+      }
     }
-    state.force[i] += f - (rho_w * v) * gravity;
+
+    // Per cell: the face-mean gradient and the drag per unit solid volume.
+#pragma omp for schedule(static)
+    for (int c = 0; c < n_cells; ++c) {
+      const Vec3i p = g.cell(c);
+      const double u = fs.pressure[c];
+      Vec3 grad;
+      for (int a = 0; a < 3; ++a) {
+        const double dx = g.width[a];
+        double up = 0.0, down = 0.0;  // gradients across the + and - faces, Pa/m
+        if (g.n[a] > 1 || !g.periodic[a]) {
+          Vec3i q = p;
+          if (p[a] + 1 < g.n[a] || g.periodic[a]) {
+            q[a] = (p[a] + 1) % g.n[a];
+            up = (fs.pressure[g.index(q)] - u) / dx;
+          } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
+            up = (u_face[2 * a + 1] - u) / (0.5 * dx);
+          }
+          if (p[a] > 0 || g.periodic[a]) {
+            q[a] = (p[a] + g.n[a] - 1) % g.n[a];
+            down = (u - fs.pressure[g.index(q)]) / dx;
+          } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
+            down = (u - u_face[2 * a]) / (0.5 * dx);
+          }
+        }
+        grad[a] = 0.5 * (up + down);
+      }
+      fw.gradient[c] = grad;
+      const double solid = std::max(vc - fs.pore_volume[c], solid_min);
+      Vec3 part1;
+      if (centre_rule) {
+        part1 = -grad * (vc - fs.pore_volume[c]);
+      } else {
+        part1 = Vec3::Zero();
+        for (int k = 0; k < kSumChunks; ++k) {
+          if (c < fw.chunk_cells[k][0] || c >= fw.chunk_cells[k][1]) continue;
+          part1 += fw.chunk_cut_force[static_cast<std::size_t>(k) * n_cells + c];
+        }
+      }
+      fw.force_factor[c] = (-grad * vc - part1) / solid;
+    }
+
+    // Per sphere: part 1, its share of its cells' drag, buoyancy.
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const SpherePieces& sp = fw.pieces[i];
+      const double r = state.radius[i];
+      const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+      const Vec3& x = state.x[i];
+      const bool beyond =
+          (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
+      Vec3 f = Vec3::Zero();
+      if (!beyond) {
+        f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
+        for (int m = 0; m < 8; ++m) f += sp.volume[m] * fw.force_factor[sp.cell[m]];
+      }
+      state.force[i] += f - (rho_w * v) * gravity;
+    }
   }
 }
 

@@ -17,7 +17,8 @@
 //     u_c' = E_w (W_c' - PV_c)/PV_c   <=>   W_c' = PV_c + (PV_c/E_w) u_c',
 // which is the symmetric positive definite system
 //     (PV_c/E_w) u_c' + h sum T (u_c' - u_d') + h sum 2T u_c' = W_c - PV_c + S_c + h sum 2T u_b,
-// solved by Jacobi-preconditioned conjugate gradients from the last pressure. The flows are then
+// solved by conjugate gradients from the last pressure (symmetric Gauss-Seidel preconditioned,
+// see solvePressure). The flows are then
 // taken from the solution and applied to W face by face (each face adds to one cell what it takes
 // from the other), and u is derived from W again: the solver's tolerance only decides how close
 // that u is to the solver's (to max |residual_c| E_w/PV_c), never whether water is conserved.
@@ -28,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.h"
 #include "core/pore_water.h"
 
 namespace qs::core {
@@ -109,87 +111,203 @@ void addSources(const FluidModel& fm, FluidState& fs, double t0, double t1) {
   }
 }
 
-// Max over cells of |r_c| E_w / PV_c: how far the pressure derived from the flows of this
-// iterate would be from the iterate itself, Pa.
-double pressureMismatch(const FluidModel& fm, const FluidState& fs, const Eigen::VectorXd& r) {
-  double m = 0.0;
-  for (Eigen::Index c = 0; c < r.size(); ++c) {
-    m = std::max(m, std::fabs(r[c]) * fm.bulk_modulus / fs.pore_volume[c]);
-  }
-  return m;
+// Sum of per-chunk partial sums, in chunk order (pore_workspace.h).
+inline double chunkSum(const std::array<double, kSumChunks>& part) {
+  double s = 0.0;
+  for (double v : part) s += v;
+  return s;
 }
 
-void implicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, double t0, double t1,
-                  double* inflow) {
+inline int rowChunkBegin(int n, int k) {
+  return static_cast<int>(chunkBegin(static_cast<std::size_t>(n), k));
+}
+
+// Conjugate gradients for A u = b from the last pressure, in fw.solution; returns the iterations.
+// Serial: an iteration is a few microseconds of work, less than what the barriers between two
+// threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance.
+//
+// Preconditioner: symmetric Gauss-Seidel, z = (D + L^T)^-1 D (D + L)^-1 r with D, L the diagonal
+// and lower part of A (about 15 iterations a step for the 10k bench bed, against 39 with Jacobi;
+// each costs about two of Jacobi's). (A coarse correction on the layers of cells cut that to 12.5
+// but let a settled column keep rocking: the test of it no longer came to rest.)
+int solvePressure(const FluidModel& fm, FluidWorkspace& fw) {
+  const int n = static_cast<int>(fw.rhs.size());
+  const int* outer = fw.matrix.outerIndexPtr();
+  const int* inner = fw.matrix.innerIndexPtr();
+  const double* val = fw.matrix.valuePtr();
+  const std::int32_t* diag_at = fw.diagonal_at.data();
+  const double* b = fw.rhs.data();
+  const double* inv_diag = fw.inv_diagonal.data();
+  const double* scale = fw.mismatch_scale.data();
+  double* x = fw.solution.data();
+  double* r = fw.residual.data();
+  double* z = fw.preconditioned.data();
+  double* p = fw.direction.data();
+  double* q = fw.product.data();
+  double m = 0.0;  // max mismatch of the residual
+  for (int c = 0; c < n; ++c) {
+    double ax = 0.0;
+    for (int j = outer[c]; j < outer[c + 1]; ++j) ax += val[j] * x[inner[j]];
+    r[c] = b[c] - ax;
+    m = std::max(m, std::fabs(r[c]) * scale[c]);
+  }
+  double rz = 0.0;
+  for (int it = 0;; ++it) {
+    if (!(m > fm.solver_tolerance) || it >= fm.solver_max_iterations) return it;
+    // z = M^-1 r: forward sweep, then backward sweep (with r.z).
+    for (int c = 0; c < n; ++c) {
+      double s = r[c];
+      for (int j = outer[c]; j < diag_at[c]; ++j) s -= val[j] * z[inner[j]];
+      z[c] = s * inv_diag[c];
+    }
+    double rz_new = 0.0;
+    for (int c = n - 1; c >= 0; --c) {
+      double s = 0.0;
+      for (int j = diag_at[c] + 1; j < outer[c + 1]; ++j) s += val[j] * z[inner[j]];
+      z[c] -= inv_diag[c] * s;
+      rz_new += r[c] * z[c];
+    }
+    const double beta = it == 0 ? 0.0 : rz_new / rz;
+    rz = rz_new;
+    if (it == 0) {
+      for (int c = 0; c < n; ++c) p[c] = z[c];
+    } else {
+      for (int c = 0; c < n; ++c) p[c] = z[c] + beta * p[c];
+    }
+    // q = A p, and the step.
+    double pq = 0.0;
+    for (int c = 0; c < n; ++c) {
+      double s = 0.0;
+      for (int j = outer[c]; j < outer[c + 1]; ++j) s += val[j] * p[inner[j]];
+      q[c] = s;
+      pq += p[c] * s;
+    }
+    if (!(pq > 0.0)) return it;
+    const double alpha = rz / pq;
+    m = 0.0;
+    for (int c = 0; c < n; ++c) {
+      x[c] += alpha * p[c];
+      r[c] -= alpha * q[c];
+      m = std::max(m, std::fabs(r[c]) * scale[c]);
+    }
+  }
+}
+
+// One backward-Euler step in one parallel region: the matrix and right-hand side row by row, the
+// solve (serial), then the flows and the new pressures cell by cell. Rows write their own slots;
+// the one sum over cells (boundary inflow) is taken per fixed chunk of rows and the chunks added
+// in order, so nothing depends on the thread count.
+void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, FluidState& fs,
+                  double t0, double t1, double* inflow) {
   const double h = t1 - t0;
   const CellGrid& g = fm.grid;
   const int n = g.count();
   std::array<double, 6> u_face{};
   for (int f = 0; f < 6; ++f) u_face[f] = facePressure(fm.faces[f], t1);
-
-  // Matrix values and right-hand side, in place (the pattern never changes).
+  unsigned open = 0;  // bit f: region face f drained or prescribed
+  for (int f = 0; f < 6; ++f) open |= (boundedFaceOpen(fm, f) ? 1u : 0u) << f;
+  const int* outer = fw.matrix.outerIndexPtr();
   double* val = fw.matrix.valuePtr();
-  std::fill(val, val + fw.matrix.nonZeros(), 0.0);
-  for (int c = 0; c < n; ++c) {
-    val[fw.diagonal_at[c]] = fs.pore_volume[c] / fm.bulk_modulus;
-    fw.rhs[c] = fs.water_volume[c] - fs.pore_volume[c];
-  }
-  for (const WaterSource& s : fm.sources) fw.rhs[g.index(s.cell)] += sourceVolume(s, t0, t1);
-  for (int f = 0; f < 6; ++f) {
-    if (!boundedFaceOpen(fm, f)) continue;
-    for (int c = 0; c < n; ++c) {
-      if (!onFace(g, g.cell(c), f)) continue;
-      const double t = h * boundaryConductance(fm, fw, c, f);
-      val[fw.diagonal_at[c]] += t;
-      fw.rhs[c] += t * u_face[f];
-    }
-  }
-  for (std::size_t f = 0; f < fw.faces.size(); ++f) {
-    const CellFace& cf = fw.faces[f];
-    const double t = h * faceConductance(fm, fw, f);
-    val[fw.diagonal_at[cf.c]] += t;
-    val[fw.diagonal_at[cf.d]] += t;
-    val[cf.at_cd] -= t;
-    val[cf.at_dc] -= t;
-  }
+  const double* x = fw.solution.data();
+  std::array<double, kSumChunks> part_inflow{};
+  int iterations = 0;
 
-  // Jacobi-preconditioned conjugate gradients, warm-started from the last pressure.
-  for (int c = 0; c < n; ++c) fw.inv_diagonal[c] = 1.0 / val[fw.diagonal_at[c]];
-  Eigen::VectorXd& x = fw.solution;
-  for (int c = 0; c < n; ++c) x[c] = fs.pressure[c];
-  fw.product.noalias() = fw.matrix * x;
-  fw.residual = fw.rhs - fw.product;
-  int it = 0;
-  if (pressureMismatch(fm, fs, fw.residual) > fm.solver_tolerance) {
-    fw.preconditioned = fw.inv_diagonal.cwiseProduct(fw.residual);
-    fw.direction = fw.preconditioned;
-    double rz = fw.residual.dot(fw.preconditioned);
-    while (it < fm.solver_max_iterations) {
-      fw.product.noalias() = fw.matrix * fw.direction;
-      const double pq = fw.direction.dot(fw.product);
-      if (!(pq > 0.0)) break;
-      const double alpha = rz / pq;
-      x += alpha * fw.direction;
-      fw.residual -= alpha * fw.product;
-      ++it;
-      if (pressureMismatch(fm, fs, fw.residual) <= fm.solver_tolerance) break;
-      fw.preconditioned = fw.inv_diagonal.cwiseProduct(fw.residual);
-      const double rz_new = fw.residual.dot(fw.preconditioned);
-      fw.direction = fw.preconditioned + (rz_new / rz) * fw.direction;
-      rz = rz_new;
-    }
-  }
-  fw.last_iterations = it;
-  fw.total_iterations += it;
-
-  applyFlows(fm, fw, fs, x, u_face, h, inflow);
-  addSources(fm, fs, t0, t1);
-  for (int a = 0; a < 3; ++a) {
+#pragma omp parallel num_threads(n_threads)
+  {
+    // Matrix values (the pattern never changes) and right-hand side, row by row. A face's h T is
+    // computed alike in both its cells' rows and kept per value for the flows.
+#pragma omp for schedule(static)
     for (int c = 0; c < n; ++c) {
-      fs.face_flow[a][c] /= h;
-      fs.low_face_flow[a][c] /= h;
+      double diag = fs.pore_volume[c] / fm.bulk_modulus;
+      double rhs = fs.water_volume[c] - fs.pore_volume[c];
+      const unsigned on = fw.on_region_face[c] & open;
+      for (int f = 0; f < 6; ++f) {
+        if (!((on >> f) & 1u)) continue;
+        const double t = h * boundaryConductance(fm, fw, c, f);
+        diag += t;
+        rhs += t * u_face[f];
+      }
+      for (int j = outer[c]; j < outer[c + 1]; ++j) {
+        if (j == fw.diagonal_at[c]) continue;
+        double v = 0.0;
+        for (int s = 0; s < 2; ++s) {
+          const std::int32_t f = fw.value_faces[j][s];
+          if (f < 0) continue;
+          const double t = h * faceConductance(fm, fw, f);
+          fw.value_steps[j][s] = t;
+          v -= t;
+        }
+        val[j] = v;
+        diag -= v;
+      }
+      val[fw.diagonal_at[c]] = diag;
+      fw.inv_diagonal[c] = 1.0 / diag;
+      fw.mismatch_scale[c] = fm.bulk_modulus / fs.pore_volume[c];
+      fw.rhs[c] = rhs;
+      fw.solution[c] = fs.pressure[c];
+    }
+#pragma omp single
+    {
+      for (const WaterSource& s : fm.sources) fw.rhs[g.index(s.cell)] += sourceVolume(s, t0, t1);
+      iterations = solvePressure(fm, fw);
+    }
+
+    // The flows from the solution and the new pressures, cell by cell: each face's volume is
+    // computed alike in both its cells' rows, taken from one and given to the other (water is
+    // conserved exactly).
+#pragma omp for schedule(static)
+    for (int k = 0; k < kSumChunks; ++k) {
+      double in_k = 0.0;
+      for (int c = rowChunkBegin(n, k); c < rowChunkBegin(n, k + 1); ++c) {
+        double w = fs.water_volume[c];
+        std::array<double, 3> up{}, low{};  // through the + and - faces, m^3
+        for (int j = outer[c]; j < outer[c + 1]; ++j) {
+          for (int s = 0; s < 2; ++s) {
+            const std::int32_t f = fw.value_faces[j][s];
+            if (f < 0) continue;
+            const CellFace& cf = fw.faces[f];
+            const double v = fw.value_steps[j][s] * (x[cf.c] - x[cf.d]);  // from cf.c to cf.d
+            if (cf.c == c) {
+              w -= v;
+              up[cf.axis] += v;
+            } else {
+              w += v;
+            }
+          }
+        }
+        const unsigned on = fw.on_region_face[c] & open;
+        for (int f = 0; f < 6; ++f) {
+          if (!((on >> f) & 1u)) continue;
+          const double v = h * boundaryConductance(fm, fw, c, f) * (u_face[f] - x[c]);  // into c
+          w += v;
+          in_k += v;
+          if (f & 1) {
+            up[f / 2] -= v;
+          } else {
+            low[f / 2] += v;
+          }
+        }
+        fs.water_volume[c] = w;
+        fs.pressure[c] = derivedPressure(fm.bulk_modulus, w, fs.pore_volume[c]);
+        for (int a = 0; a < 3; ++a) {
+          fs.face_flow[a][c] = up[a] / h;
+          fs.low_face_flow[a][c] = low[a] / h;
+        }
+      }
+      part_inflow[k] = in_k;
+    }
+#pragma omp single
+    {
+      *inflow += chunkSum(part_inflow);
+      addSources(fm, fs, t0, t1);
+      for (const WaterSource& s : fm.sources) {
+        const int c = g.index(s.cell);
+        fs.pressure[c] = derivedPressure(fm.bulk_modulus, fs.water_volume[c], fs.pore_volume[c]);
+      }
     }
   }
+  fw.last_iterations = iterations;
+  fw.total_iterations += iterations;
 }
 
 void explicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, double t0, double t1,
@@ -258,11 +376,15 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.centre_rule = fm.centre_rule;
   const int n = g.count();
   fw.pieces.assign(state.size(), SpherePieces{});
-  fw.solid.assign(n, 0.0);
+  fw.split_plane.assign(state.size(), Vec3::Zero());
+  fw.split_mask.assign(state.size(), -1);
+  fw.split_order.assign(state.size(), 0);
+  fw.passing_on.assign(state.size(), 0);
+  fw.chunk_solid.assign(static_cast<std::size_t>(kSumChunks) * n, 0.0);
+  fw.chunk_cut_force.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
   fw.cell_permeability_factor.assign(n, 1.0);
   fw.force_factor.assign(n, Vec3::Zero());
   fw.gradient.assign(n, Vec3::Zero());
-  fw.cell_cut_force.assign(n, Vec3::Zero());
 
   // Internal faces: each cell to its + neighbour (wrapping on periodic axes of two or more cells).
   std::vector<Eigen::Triplet<double>> pattern;
@@ -297,22 +419,32 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   };
   fw.diagonal_at.resize(n);
   for (int c = 0; c < n; ++c) fw.diagonal_at[c] = position(c, c);
-  for (CellFace& cf : fw.faces) {
+  fw.value_faces.assign(fw.matrix.nonZeros(), {-1, -1});
+  for (std::size_t f = 0; f < fw.faces.size(); ++f) {
+    CellFace& cf = fw.faces[f];
     cf.at_cd = position(cf.c, cf.d);
     cf.at_dc = position(cf.d, cf.c);
+    // Two faces share a value only across a periodic axis of two cells.
+    for (std::int32_t at : {cf.at_cd, cf.at_dc}) {
+      auto& slot = fw.value_faces[at];
+      slot[slot[0] < 0 ? 0 : 1] = static_cast<std::int32_t>(f);
+    }
   }
+  fw.value_steps.assign(fw.matrix.nonZeros(), {0.0, 0.0});
   // Drained faces: the face pressure acts half a cell from the centre.
   fw.boundary_conductance.assign(6 * static_cast<std::size_t>(n), 0.0);
+  fw.on_region_face.assign(n, 0);
   for (int c = 0; c < n; ++c) {
     const Vec3i p = g.cell(c);
     for (int f = 0; f < 6; ++f) {
       const int a = f / 2;
       if (g.periodic[a] || !onFace(g, p, f)) continue;
       fw.boundary_conductance[6 * c + f] = g.faceArea(a) / (0.5 * g.width[a]);
+      fw.on_region_face[c] |= static_cast<std::uint8_t>(1u << f);
     }
   }
   for (Eigen::VectorXd* v : {&fw.rhs, &fw.solution, &fw.residual, &fw.direction, &fw.product,
-                             &fw.preconditioned, &fw.inv_diagonal}) {
+                             &fw.preconditioned, &fw.inv_diagonal, &fw.mismatch_scale}) {
     v->setZero(n);
   }
   fw.built = true;
@@ -329,20 +461,22 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws) {
     const double gamma_w = waterUnitWeight(model);
     for (int a = 0; a < 3; ++a) fw.mobility[a] = fm.permeability[a] / gamma_w;
     if (fm.kozeny_carman) {
+#pragma omp parallel for schedule(static) num_threads(threadCount(model))
       for (int c = 0; c < n; ++c) {
         fw.cell_permeability_factor[c] = permeabilityFactor(fm, cellPorosity(fm, fs, c));
       }
+    }
+    fs.time = t1;
+    if (fm.scheme == FluidModel::Scheme::kImplicit) {
+      // Writes every face flow, and derives the pressures itself.
+      implicitStep(fm, threadCount(model), fw, fs, t0, t1, &fs.boundary_inflow);
+      return;
     }
     for (int a = 0; a < 3; ++a) {
       std::fill(fs.face_flow[a].begin(), fs.face_flow[a].end(), 0.0);
       std::fill(fs.low_face_flow[a].begin(), fs.low_face_flow[a].end(), 0.0);
     }
-    if (fm.scheme == FluidModel::Scheme::kImplicit) {
-      implicitStep(fm, fw, fs, t0, t1, &fs.boundary_inflow);
-    } else {
-      explicitStep(fm, fw, fs, t0, t1, &fs.boundary_inflow);
-    }
-    fs.time = t1;
+    explicitStep(fm, fw, fs, t0, t1, &fs.boundary_inflow);
   }
   for (int c = 0; c < n; ++c) {
     fs.pressure[c] = derivedPressure(fm.bulk_modulus, fs.water_volume[c], fs.pore_volume[c]);

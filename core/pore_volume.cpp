@@ -7,9 +7,9 @@
 // workspace with the centre they were computed at; a sphere that has not moved (base plate, a
 // frozen skeleton, a settled grain at rest) is skipped. The moved spheres are grouped by their
 // split mask and split batch by batch (the split has no branches but the one on the mask, so a
-// batch runs without mispredictions). Pieces are computed in parallel into per-particle slots
-// and summed per cell serially in particle order, so the result does not depend on the thread
-// count.
+// batch runs without mispredictions). All of it runs per fixed chunk of particles, in parallel,
+// and the chunks' per-cell sums are added in chunk order (pore_workspace.h), so the result does
+// not depend on the thread count.
 #include <cmath>
 #include <numbers>
 
@@ -76,22 +76,25 @@ void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& 
 
 // The water's boundary moves with the side and plate elements (boundary.h): each adds its
 // pass-on area times its outward travel to its cells, shared by its volume pieces. Serial, in
-// particle order (only boundary elements do anything).
+// particle order, over the elements the chunks listed (only boundary elements do anything).
 void addMovedBoundaryVolume(const Model& model, State& state, const FluidWorkspace& fw) {
   const BoundaryModel& b = model.boundary;
   std::vector<double>& pv = state.fluid.pore_volume;
-  for (std::size_t i = 0; i < state.size(); ++i) {
-    const PassOn p = pressurePassOn(b, state.type[i], state.radius[i]);
-    if (p.area == 0.0) continue;
-    const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
-    const SpherePieces& sp = fw.pieces[i];
-    double v = 0.0;
-    for (int m = 0; m < 8; ++m) {
-      if (!(m & ~sp.mask)) v += sp.volume[m];
-    }
-    for (int m = 0; m < 8; ++m) {
-      if (m & ~sp.mask) continue;
-      pv[sp.cell[m]] += dv * (sp.volume[m] / v);
+  for (int k = 0; k < kSumChunks; ++k) {
+    const std::int32_t* listed = fw.passing_on.data() + chunkBegin(state.size(), k);
+    for (std::int32_t j = 0; j < fw.n_passing_on[k]; ++j) {
+      const std::size_t i = static_cast<std::size_t>(listed[j]);
+      const PassOn p = pressurePassOn(b, state.type[i], state.radius[i]);
+      const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
+      const SpherePieces& sp = fw.pieces[i];
+      double v = 0.0;
+      for (int m = 0; m < 8; ++m) {
+        if (!(m & ~sp.mask)) v += sp.volume[m];
+      }
+      for (int m = 0; m < 8; ++m) {
+        if (m & ~sp.mask) continue;
+        pv[sp.cell[m]] += dv * (sp.volume[m] / v);
+      }
     }
   }
 }
@@ -109,55 +112,85 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   FluidWorkspace& fw = ws.fluid;
   const std::size_t n = state.size();
   const CellGrid& g = fm.grid;
+  const int n_cells = g.count();
   const bool centre_rule = fm.centre_rule;
-  // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre rule).
-  fw.split_plane.resize(n);
-  fw.split_mask.resize(n);
-  fw.split_order.resize(n);
-  std::int8_t* const split_mask = fw.split_mask.data();
-  std::int32_t* const order = fw.split_order.data();
+  const bool list_passing_on = model.boundary.moving_water_boundary;
   const Vec3 inv_width = g.width.cwiseInverse();
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
-  for (std::size_t i = 0; i < n; ++i) {
-    SpherePieces& sp = fw.pieces[i];
-    int mask = -1;
-    if (!(sp.x == state.x[i])) {  // unmoved: the cached pieces are exact
-      if (centre_rule) {
-        centreRulePieces(g, state.x[i], state.radius[i], sp);
-      } else {
-        mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
-      }
-    }
-    split_mask[i] = static_cast<std::int8_t>(mask);
-  }
-  // 2. Group them by mask (counting sort, serial): every batch then takes one path through the
-  // split, without mispredicted branches, and consecutive spheres overlap in the pipeline.
-  std::array<std::int32_t, 9> start{};
-  for (std::size_t i = 0; i < n; ++i) ++start[split_mask[i] + 1];
-  const std::int32_t n_split = static_cast<std::int32_t>(n) - start[0];
-  start[0] = 0;
-  for (int m = 0; m < 8; ++m) start[m + 1] += start[m];
-  for (std::size_t i = 0; i < n; ++i) {
-    const int mask = split_mask[i];
-    if (mask >= 0) order[start[mask]++] = static_cast<std::int32_t>(i);
-  }
-  // 3. The splits, each sphere on its own (so neither the grouping nor the thread count
-  // changes a result).
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
-  for (std::int32_t j = 0; j < n_split; ++j) {
-    const std::size_t i = static_cast<std::size_t>(order[j]);
-    SpherePieces& sp = fw.pieces[i];
-    sphereSplitPieces(state.radius[i], fw.split_plane[i], sp.mask, sp.volume, sp.area);
-  }
-  // 4. Per cell, serially in particle order (absent pieces are zeros: adding them changes
-  // nothing, and the loop has no branches).
-  std::fill(fw.solid.begin(), fw.solid.end(), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const SpherePieces& sp = fw.pieces[i];
-    for (int m = 0; m < 8; ++m) fw.solid[sp.cell[m]] += sp.volume[m];
-  }
   const double vc = g.cellVolume();
-  for (std::size_t c = 0; c < fw.solid.size(); ++c) fs.pore_volume[c] = vc - fw.solid[c];
+#pragma omp parallel num_threads(threadCount(model))
+  {
+    // Chunk by chunk (pore_workspace.h): each chunk's pieces stay in cache from locating to
+    // summing. Dealt out as threads come free (a chunk's result does not depend on which thread
+    // computes it), so a thread held up elsewhere does not hold up the rest.
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < kSumChunks; ++k) {
+      const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
+      // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
+      // rule).
+      std::array<std::int32_t, 9> start{};
+      for (std::size_t i = begin; i < end; ++i) {
+        SpherePieces& sp = fw.pieces[i];
+        int mask = -1;
+        if (!(sp.x == state.x[i])) {  // unmoved: the cached pieces are exact
+          if (centre_rule) {
+            centreRulePieces(g, state.x[i], state.radius[i], sp);
+          } else {
+            mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
+          }
+        }
+        fw.split_mask[i] = static_cast<std::int8_t>(mask);
+        ++start[mask + 1];
+      }
+      // 2. Group them by mask (counting sort): every batch then takes one path through the
+      // split, without mispredicted branches, and consecutive spheres overlap in the pipeline.
+      std::int32_t* const order = fw.split_order.data() + begin;
+      const std::int32_t n_split = static_cast<std::int32_t>(end - begin) - start[0];
+      start[0] = 0;
+      for (int m = 0; m < 8; ++m) start[m + 1] += start[m];
+      for (std::size_t i = begin; i < end; ++i) {
+        const int mask = fw.split_mask[i];
+        if (mask >= 0) order[start[mask]++] = static_cast<std::int32_t>(i);
+      }
+      // 3. The splits, each sphere on its own (so neither the grouping nor the chunks change
+      // a result).
+      for (std::int32_t j = 0; j < n_split; ++j) {
+        const std::size_t i = static_cast<std::size_t>(order[j]);
+        SpherePieces& sp = fw.pieces[i];
+        sphereSplitPieces(state.radius[i], fw.split_plane[i], sp.mask, sp.volume, sp.area);
+      }
+      // 4. The chunk's solid per cell, in particle order (absent pieces are zeros: adding them
+      // changes nothing, and the loop has no branches).
+      double* const solid = fw.chunk_solid.data() + static_cast<std::size_t>(k) * n_cells;
+      const auto cells = chunkCells(fw.pieces, begin, end);
+      fw.chunk_cells[k] = cells;
+      std::fill(solid + cells[0], solid + cells[1], 0.0);
+      for (std::size_t i = begin; i < end; ++i) {
+        const SpherePieces& sp = fw.pieces[i];
+        for (int m = 0; m < 8; ++m) solid[sp.cell[m]] += sp.volume[m];
+      }
+      // The chunk's water-boundary elements, for addMovedBoundaryVolume (few or none).
+      std::int32_t n_listed = 0;
+      if (list_passing_on) {
+        std::int32_t* const listed = fw.passing_on.data() + begin;
+        for (std::size_t i = begin; i < end; ++i) {
+          if (pressurePassOn(model.boundary, state.type[i], state.radius[i]).area != 0.0) {
+            listed[n_listed++] = static_cast<std::int32_t>(i);
+          }
+        }
+      }
+      fw.n_passing_on[k] = n_listed;
+    }
+    // 5. Per cell, the chunks in order.
+#pragma omp for schedule(static)
+    for (int c = 0; c < n_cells; ++c) {
+      double solid = 0.0;
+      for (int k = 0; k < kSumChunks; ++k) {
+        if (c < fw.chunk_cells[k][0] || c >= fw.chunk_cells[k][1]) continue;
+        solid += fw.chunk_solid[static_cast<std::size_t>(k) * n_cells + c];
+      }
+      fs.pore_volume[c] = vc - solid;
+    }
+  }
   if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, state, fw);
 }
 

@@ -2,10 +2,19 @@
 // they were computed at, so an unmoved sphere costs nothing), the face conductances, the pressure
 // matrix (pattern built once, values rewritten in place each step) and the conjugate-gradient
 // vectors. A default-constructed FluidWorkspace is valid: the first stage call builds it.
+//
+// Sums over particles into cells (solid volumes, cut-face forces) are scattered chunk by chunk:
+// the particles are cut into kSumChunks fixed index ranges, each scattered in particle order into
+// its own per-cell partial, and each cell adds the partials in chunk order. The chunks run in
+// parallel, yet the bits depend neither on the thread count nor on the schedule. The particles
+// are sorted spatially, so a chunk touches a short range of cells: only that range of its
+// partial is cleared and added (the zeros beyond it would change no sum).
 #pragma once
 
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -13,6 +22,29 @@
 #include "core/vec.h"
 
 namespace qs::core {
+
+// Fixed number of particle chunks of the per-cell sums (the most threads they keep busy).
+// Changing it changes the bits of every fluid run.
+constexpr int kSumChunks = 32;
+
+// First particle of chunk k of n (chunk kSumChunks: n).
+inline std::size_t chunkBegin(std::size_t n, int k) {
+  return n * static_cast<std::size_t>(k) / kSumChunks;
+}
+
+// The range of cells [lo, hi) that the pieces of particles [begin, end) lie in.
+template <class Pieces>
+inline std::array<std::int32_t, 2> chunkCells(const Pieces& pieces, std::size_t begin,
+                                             std::size_t end) {
+  std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    for (std::int32_t c : pieces[i].cell) {
+      lo = std::min(lo, c);
+      hi = std::max(hi, c + 1);
+    }
+  }
+  return {std::min(lo, hi), hi};
+}
 
 // The cells a sphere overlaps and its volume in each (at most 2 per axis: cells are at least a
 // diameter wide), indexed by m: bit a set for the upper cell along a split axis a. Also, per
@@ -44,8 +76,12 @@ struct FluidWorkspace {
   std::vector<SpherePieces> pieces;  // per particle
   std::vector<Vec3> split_plane;          // per particle: plane offsets of this step's split, m
   std::vector<std::int8_t> split_mask;    // per particle: its split mask this step, -1: none
-  std::vector<std::int32_t> split_order;  // the particles to split, grouped by split mask
-  std::vector<double> solid;         // per cell: solid volume, m^3
+  std::vector<std::int32_t> split_order;  // per chunk's range: its particles to split, by mask
+  std::vector<std::int32_t> passing_on;   // per chunk's range: its water-boundary elements
+  std::array<std::int32_t, kSumChunks> n_passing_on{};  // per chunk: how many
+  std::array<std::array<std::int32_t, 2>, kSumChunks> chunk_cells{};  // per chunk: cells [lo, hi)
+  std::vector<double> chunk_solid;     // per chunk per cell: solid volume, m^3
+  std::vector<Vec3> chunk_cut_force;   // per chunk per cell: cut-face forces counted to it, N
 
   std::vector<CellFace> faces;              // internal faces (periodic wrap included)
   std::vector<double> face_conductance;     // per face: A / dx (times K/gamma_w: m^3/(s Pa)), m
@@ -55,11 +91,14 @@ struct FluidWorkspace {
 
   Eigen::SparseMatrix<double, Eigen::RowMajor> matrix;  // backward-Euler pressure matrix
   std::vector<std::int32_t> diagonal_at;                 // position of (c, c) in the values
+  std::vector<std::array<std::int32_t, 2>> value_faces;  // per value: the faces in it, -1: none
+  std::vector<std::array<double, 2>> value_steps;   // per value: those faces' h T this step, m^3/Pa
+  std::vector<std::uint8_t> on_region_face;  // per cell: bit f set if it touches region face f
   Eigen::VectorXd rhs, solution, residual, direction, product, preconditioned, inv_diagonal;
+  Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3
 
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
   std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
-  std::vector<Vec3> cell_cut_force;  // per cell: the cut-face forces counted to it, N
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step
   std::int64_t total_iterations = 0;
 };
