@@ -10,6 +10,7 @@
 // batch runs without mispredictions). All of it runs per fixed chunk of particles, in parallel,
 // and the chunks' per-cell sums are added in chunk order (pore_workspace.h), so the result does
 // not depend on the thread count.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -17,6 +18,7 @@
 #include "core/parallel.h"
 #include "core/pore_water.h"
 #include "core/sphere_box.h"
+#include "core/sphere_split_lanes.h"
 
 namespace qs::core {
 
@@ -144,19 +146,37 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       // 2. Group them by mask (counting sort): every batch then takes one path through the
       // split, without mispredicted branches, and consecutive spheres overlap in the pipeline.
       std::int32_t* const order = fw.split_order.data() + begin;
-      const std::int32_t n_split = static_cast<std::int32_t>(end - begin) - start[0];
       start[0] = 0;
       for (int m = 0; m < 8; ++m) start[m + 1] += start[m];
       for (std::size_t i = begin; i < end; ++i) {
         const int mask = fw.split_mask[i];
         if (mask >= 0) order[start[mask]++] = static_cast<std::int32_t>(i);
       }
-      // 3. The splits, each sphere on its own (so neither the grouping nor the chunks change
-      // a result).
-      for (std::int32_t j = 0; j < n_split; ++j) {
-        const std::size_t i = static_cast<std::size_t>(order[j]);
-        SpherePieces& sp = fw.pieces[i];
-        sphereSplitPieces(state.radius[i], fw.split_plane[i], sp.mask, sp.volume, sp.area);
+      // 3. The splits, a batch of one mask at a time in SIMD lanes (sphere_split_lanes.h: the
+      // same bits as one sphere at a time, so neither the grouping nor the chunks change a
+      // result). After the sort, start[m] is where mask m's spheres end.
+      SplitBatch batch;
+      for (int mask = 0; mask < 8; ++mask) {
+        const std::int32_t group_end = start[mask];
+        for (std::int32_t j0 = mask == 0 ? 0 : start[mask - 1]; j0 < group_end;
+             j0 += SplitBatch::kCapacity) {
+          const int count =
+              static_cast<int>(std::min<std::int32_t>(SplitBatch::kCapacity, group_end - j0));
+          for (int k = 0; k < count; ++k) {
+            const std::size_t i = static_cast<std::size_t>(order[j0 + k]);
+            const Vec3& p = fw.split_plane[i];
+            batch.r[k] = state.radius[i];
+            batch.px[k] = p[0], batch.py[k] = p[1], batch.pz[k] = p[2];
+          }
+          sphereSplitLanes(mask, count, batch);
+          for (int k = 0; k < count; ++k) {
+            SpherePieces& sp = fw.pieces[static_cast<std::size_t>(order[j0 + k])];
+            for (int m = 0; m < 8; ++m) sp.volume[m] = batch.volume[m][k];
+            for (int a = 0; a < 3; ++a) {
+              for (int c = 0; c < 4; ++c) sp.area[a][c] = batch.area[a][c][k];
+            }
+          }
+        }
       }
       // 4. The chunk's solid per cell, in particle order (absent pieces are zeros: adding them
       // changes nothing, and the loop has no branches).
