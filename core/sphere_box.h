@@ -66,6 +66,24 @@ inline double smaller(double a, double b) { return a < b ? a : b; }
 #endif
 inline double positivePart(double v) { return larger(v, 0.0); }
 
+// fdlibm's atan about a reduction point with atan = hi + lo: atan(c) + atan(u) (s_atan.c's
+// polynomial and its high/low split), shared by atan2NonNegative and its SIMD-lane twin.
+inline double atanReduced(double u, double hi, double lo) {
+  const double z = u * u, w = z * z;
+  const double s1 =
+      z * (3.33333333333329318027e-01 +
+           w * (1.42857142725034663711e-01 +
+                w * (9.09088713343650656196e-02 +
+                     w * (6.66107313738753120669e-02 +
+                          w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
+  const double s2 =
+      w * (-1.99999999998764832476e-01 +
+           w * (-1.11111104054623557880e-01 +
+                w * (-7.69187620504482999495e-02 +
+                     w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
+  return hi - ((u * (s1 + s2) - lo) - u);
+}
+
 // atan2(y, x) for y, x >= 0 (0 for y = x = 0), within 1 ulp of std::atan2, without branches
 // (so that a batch of splits runs at full speed). fdlibm's s_atan.c: its reduction intervals,
 // coefficients and high/low constants, with one division: t = min/max in [0, 1] and
@@ -84,19 +102,7 @@ inline double atan2NonNegative(double y, double x) {
                  -(den > 0.0 ? 1 : 0);
   const double c = kC[id];
   const double u = (num - c * den) / larger(den + c * num, 4.9406564584124654e-324);  // 0/0: 0
-  const double z = u * u, w = z * z;
-  const double s1 =
-      z * (3.33333333333329318027e-01 +
-           w * (1.42857142725034663711e-01 +
-                w * (9.09088713343650656196e-02 +
-                     w * (6.66107313738753120669e-02 +
-                          w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
-  const double s2 =
-      w * (-1.99999999998764832476e-01 +
-           w * (-1.11111104054623557880e-01 +
-                w * (-7.69187620504482999495e-02 +
-                     w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
-  const double a = kHi[id] - ((u * (s1 + s2) - kLo[id]) - u);
+  const double a = atanReduced(u, kHi[id], kLo[id]);
   return kBase[swap] + kSign[swap] * (a - kBaseLo[swap]);
 }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/sphere_box.h"
+
 namespace qs::core {
 
 namespace {
@@ -15,13 +17,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kHalfPi = 0.5 * kPi;
 
-inline double larger(double a, double b) { return a > b ? a : b; }
-inline double smaller(double a, double b) { return a < b ? a : b; }
-inline double positivePart(double v) { return larger(v, 0.0); }
+// sphere_box.h's larger / smaller / positivePart as plain comparisons (its SSE2 intrinsics
+// would keep the loop scalar); the same results.
+inline double largerLane(double a, double b) { return a > b ? a : b; }
+inline double smallerLane(double a, double b) { return a < b ? a : b; }
+inline double positiveLane(double v) { return largerLane(v, 0.0); }
 
 // atan2NonNegative (sphere_box.h) with its tables as selects.
 inline double atan2Lane(double y, double x) {
-  const double num = smaller(y, x), den = larger(y, x);
+  const double num = smallerLane(y, x), den = largerLane(y, x);
   const bool swap = y > x;
   const bool pos = den > 0.0;
   const bool id2 = pos & (num >= 0.6875 * den);
@@ -29,20 +33,8 @@ inline double atan2Lane(double y, double x) {
   const double c = id2 ? 1.0 : (id1 ? 0.5 : 0.0);
   const double hi = id2 ? 7.85398163397448278999e-01 : (id1 ? 4.63647609000806093515e-01 : 0.0);
   const double lo = id2 ? 3.06161699786838301793e-17 : (id1 ? 2.26987774529616870924e-17 : 0.0);
-  const double u = (num - c * den) / larger(den + c * num, 4.9406564584124654e-324);
-  const double z = u * u, w = z * z;
-  const double s1 =
-      z * (3.33333333333329318027e-01 +
-           w * (1.42857142725034663711e-01 +
-                w * (9.09088713343650656196e-02 +
-                     w * (6.66107313738753120669e-02 +
-                          w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
-  const double s2 =
-      w * (-1.99999999998764832476e-01 +
-           w * (-1.11111104054623557880e-01 +
-                w * (-7.69187620504482999495e-02 +
-                     w * (-5.83357013379057348645e-02 + w * -3.65315727442169155270e-02))));
-  const double a = hi - ((u * (s1 + s2) - lo) - u);
+  const double u = (num - c * den) / largerLane(den + c * num, 4.9406564584124654e-324);
+  const double a = atanReduced(u, hi, lo);
   const double base = swap ? 1.57079632679489655800e+00 : 0.0;
   const double sign = swap ? -1.0 : 1.0;
   const double base_lo = swap ? 6.12323399573676603587e-17 : 0.0;
@@ -58,9 +50,9 @@ inline Axis axisOf(double r, double r2, double p) {
   Axis x;
   x.flip = p < 0.0;
   x.q = std::fabs(p);
-  x.rho2 = positivePart((r - x.q) * (r + x.q));
+  x.rho2 = positiveLane((r - x.q) * (r + x.q));
   x.cf = x.q * (1.0 / 6.0) * (x.rho2 + 2.0 * r2);
-  const double d = positivePart(r - x.q);
+  const double d = positiveLane(r - x.q);
   x.cap = kPi * d * d * (2.0 * r + x.q) * (1.0 / 3.0);
   return x;
 }
@@ -73,13 +65,13 @@ struct FacePieces {
 inline FacePieces face(double rho2, double qb, double qc, double hb, double hc, double angb,
                        double angc, bool triple, bool fb, bool fc) {
   const double w0 = kPi * rho2;
-  const double w1 = positivePart(rho2 * angb - qb * hb);
-  const double w2 = positivePart(rho2 * angc - qc * hc);
-  const double quadrant = positivePart(qb * qc - 0.5 * (qb * hb + qc * hc) +
+  const double w1 = positiveLane(rho2 * angb - qb * hb);
+  const double w2 = positiveLane(rho2 * angc - qc * hc);
+  const double quadrant = positiveLane(qb * qc - 0.5 * (qb * hb + qc * hc) +
                                        0.5 * rho2 * (angb + angc - kHalfPi));
   const double w3 = triple ? quadrant : 0.0;
-  const double W0 = positivePart(w0 - w1 - w2 + w3), W1 = positivePart(w1 - w3);
-  const double W2 = positivePart(w2 - w3);
+  const double W0 = positiveLane(w0 - w1 - w2 + w3), W1 = positiveLane(w1 - w3);
+  const double W2 = positiveLane(w2 - w3);
   return {fc ? (fb ? w3 : W2) : (fb ? W1 : W0), fc ? (fb ? W2 : w3) : (fb ? W0 : W1),
           fc ? (fb ? W1 : W0) : (fb ? w3 : W2), fc ? (fb ? W0 : W1) : (fb ? W2 : w3)};
 }
@@ -101,7 +93,7 @@ template <int kMask>
       // One plane: the cap and the rest; a whole disc.
       constexpr int a = kMask >> 1;
       const double cap = ax[a].cap;
-      const double rest = positivePart(sphere - cap);
+      const double rest = positiveLane(sphere - cap);
       vol[0] = ax[a].flip ? cap : rest;
       vol[kMask] = ax[a].flip ? rest : cap;
       ar[a][0] = kPi * ax[a].rho2;
@@ -111,16 +103,16 @@ template <int kMask>
       constexpr int a = c == 0 ? 1 : 0, bx = c == 2 ? 1 : 2;
       const Axis& A = ax[a];
       const Axis& B = ax[bx];
-      const double h = std::sqrt(positivePart((r - A.q) * (r + A.q) - B.q * B.q));
+      const double h = std::sqrt(positiveLane((r - A.q) * (r + A.q) - B.q * B.q));
       const double ang_ab = atan2Lane(h, B.q), ang_ba = atan2Lane(h, A.q);
       const double t = atan2Lane(h * r, A.q * B.q);
-      const double corner = 2.0 * positivePart(A.q * B.q * h * (1.0 / 3.0) - A.cf * ang_ab -
+      const double corner = 2.0 * positiveLane(A.q * B.q * h * (1.0 / 3.0) - A.cf * ang_ab -
                                                B.cf * ang_ba + r3_3 * t);
-      const double seg_ab = positivePart(A.rho2 * ang_ab - B.q * h);
-      const double seg_ba = positivePart(B.rho2 * ang_ba - A.q * h);
-      const double only_a = positivePart(A.cap - corner);
-      const double only_b = positivePart(B.cap - corner);
-      const double neither = positivePart(sphere - A.cap - B.cap + corner);
+      const double seg_ab = positiveLane(A.rho2 * ang_ab - B.q * h);
+      const double seg_ba = positiveLane(B.rho2 * ang_ba - A.q * h);
+      const double only_a = positiveLane(A.cap - corner);
+      const double only_b = positiveLane(B.cap - corner);
+      const double neither = positiveLane(sphere - A.cap - B.cap + corner);
       // Slot m holds the piece beyond the planes S = m ^ flips.
 #pragma GCC unroll 8
       for (int m = 0; m < 4; ++m) {
@@ -129,8 +121,8 @@ template <int kMask>
             sa ? (sb ? corner : only_a) : (sb ? only_b : neither);
       }
       constexpr int kb = bx < c ? 0 : 1, ka = a < c ? 0 : 1;
-      const double rest_a = positivePart(kPi * A.rho2 - seg_ab);
-      const double rest_b = positivePart(kPi * B.rho2 - seg_ba);
+      const double rest_a = positiveLane(kPi * A.rho2 - seg_ab);
+      const double rest_b = positiveLane(kPi * B.rho2 - seg_ba);
       ar[a][0] = B.flip ? seg_ab : rest_a;  // bit kb clear: beyond b's line iff flipped
       ar[a][1 << kb] = B.flip ? rest_a : seg_ab;
       ar[bx][0] = A.flip ? seg_ba : rest_b;
@@ -138,9 +130,9 @@ template <int kMask>
     } else {
       // Three planes: the three two-plane corners, then the three-plane one.
       const double q0 = ax[0].q, q1 = ax[1].q, q2 = ax[2].q;
-      const double h01 = std::sqrt(positivePart((r - q0) * (r + q0) - q1 * q1));
-      const double h02 = std::sqrt(positivePart((r - q0) * (r + q0) - q2 * q2));
-      const double h12 = std::sqrt(positivePart((r - q1) * (r + q1) - q2 * q2));
+      const double h01 = std::sqrt(positiveLane((r - q0) * (r + q0) - q1 * q1));
+      const double h02 = std::sqrt(positiveLane((r - q0) * (r + q0) - q2 * q2));
+      const double h12 = std::sqrt(positiveLane((r - q1) * (r + q1) - q2 * q2));
       const double a01 = atan2Lane(h01, q1), a10 = atan2Lane(h01, q0);
       const double a02 = atan2Lane(h02, q2), a20 = atan2Lane(h02, q0);
       const double a12 = atan2Lane(h12, q2), a21 = atan2Lane(h12, q1);
@@ -155,23 +147,23 @@ template <int kMask>
       const double hxz = h02, hyz = h12;
       // (r - x)(r + x) - y^2 - z^2 > 0 and every h > 0, as one comparison (no operand is NaN).
       const bool triple =
-          smaller(smaller((r - x) * (r + x) - y * y - z * z, h01), smaller(hxz, hyz)) > 0.0;
+          smallerLane(smallerLane((r - x) * (r + x) - y * y - z * z, h01), smallerLane(hxz, hyz)) > 0.0;
       const double t = atan2Lane(r * z * (x * hyz + y * hxz),
-                                 positivePart(r2 * hxz * hyz - x * y * z * z));
+                                 positiveLane(r2 * hxz * hyz - x * y * z * z));
       const double low = x * y * z - z * (1.0 / 3.0) * (x * hxz + y * hyz) -
                          cf0 * (kHalfPi - a02) - cf1 * (kHalfPi - a12) +
                          cf2 * (a20 + a21 - kHalfPi) + r3_3 * t;
       const double u1 = ax[0].cap, u2 = ax[1].cap, u4 = ax[2].cap;
-      const double u3 = 2.0 * positivePart(g01), u5 = 2.0 * positivePart(g02),
-                   u6 = 2.0 * positivePart(g12);
-      const double u7 = triple ? positivePart(g01 - low) : 0.0;
-      const double v[8] = {positivePart(sphere - u1 - u2 + u3 - u4 + u5 + u6 - u7),
-                           positivePart(u1 - u3 - u5 + u7),
-                           positivePart(u2 - u3 - u6 + u7),
-                           positivePart(u3 - u7),
-                           positivePart(u4 - u5 - u6 + u7),
-                           positivePart(u5 - u7),
-                           positivePart(u6 - u7),
+      const double u3 = 2.0 * positiveLane(g01), u5 = 2.0 * positiveLane(g02),
+                   u6 = 2.0 * positiveLane(g12);
+      const double u7 = triple ? positiveLane(g01 - low) : 0.0;
+      const double v[8] = {positiveLane(sphere - u1 - u2 + u3 - u4 + u5 + u6 - u7),
+                           positiveLane(u1 - u3 - u5 + u7),
+                           positiveLane(u2 - u3 - u6 + u7),
+                           positiveLane(u3 - u7),
+                           positiveLane(u4 - u5 - u6 + u7),
+                           positiveLane(u5 - u7),
+                           positiveLane(u6 - u7),
                            u7};
       const bool f0 = ax[0].flip, f1 = ax[1].flip, f2 = ax[2].flip;
 #pragma GCC unroll 8
