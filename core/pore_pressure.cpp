@@ -17,11 +17,11 @@
 //     u_c' = E_w (W_c' - PV_c)/PV_c   <=>   W_c' = PV_c + (PV_c/E_w) u_c',
 // which is the symmetric positive definite system
 //     (PV_c/E_w) u_c' + h sum T (u_c' - u_d') + h sum 2T u_c' = W_c - PV_c + S_c + h sum 2T u_b,
-// solved by conjugate gradients from the last pressure (symmetric Gauss-Seidel preconditioned,
-// see solvePressure). The flows are then
-// taken from the solution and applied to W face by face (each face adds to one cell what it takes
-// from the other), and u is derived from W again: the solver's tolerance only decides how close
-// that u is to the solver's (to max |residual_c| E_w/PV_c), never whether water is conserved.
+// solved by conjugate gradients from the last pressure (SSOR preconditioned, see solvePressure).
+// The flows are then taken from the solution and applied to W face by face (each face adds to one
+// cell what it takes from the other), and u is derived from W again: the solver's tolerance only
+// decides how close that u is to the solver's (to max |residual_c| E_w/PV_c), never whether water
+// is conserved.
 //
 // The seed's explicit update is the same with u taken at the start of each sub-step; it is stable
 // while h_sub * max_c (2 sum_d T + sum_b 2T)/(PV_c/E_w) <= 2 (Gershgorin), so the step is split
@@ -122,73 +122,173 @@ inline int rowChunkBegin(int n, int k) {
   return static_cast<int>(chunkBegin(static_cast<std::size_t>(n), k));
 }
 
+// SSOR relaxation of the preconditioner (1: symmetric Gauss-Seidel). Measured on the 10k bench
+// bed: 14.8 iterations a step at 1, 13.0 at 1.2, 12.2 at 1.4 to 1.5, 13.0 at 1.6.
+constexpr double kSsorOmega = 1.4;
+
+// The two triangular solves of the preconditioner, over the cells in index order: line after line
+// along x (pore_workspace.h), and in a line first the terms from the neighbour lines (done
+// already, so the line's cells take them independently), then the chain along x. With A = D + L +
+// L^T (L the part below the diagonal, -h T off the diagonal) and T = D/omega + L:
+//   forward,  y = T^-1 s:    y_c = (s_c + sum_{d < c} hT_cd y_d) omega/D_c,
+//   backward, w = T^-T v:    w_c = (v_c + sum_{d > c} hT_cd w_d) omega/D_c.
+// In the chain the coupling to the previous cell is taken over D_c/omega beforehand
+// (chain_lower, chain_upper), so that each cell waits for its predecessor by one product and one
+// sum only. Cells (n_x - 1) and 0 of a line are neighbours across a periodic x.
+//
+// With the iteration's terms (kIteration), forwardSolve takes s = p + (D - 2 D/omega) w, also
+// gives q = A w = p + (D - D/omega) w + L w (as T^T w = p), and returns p.(w + y); without, it
+// takes s = p and returns 0.
+template <bool kIteration>
+double forwardSolve(const FluidWorkspace& fw, const double* p, const double* w, double* y,
+                    double* q) {
+  const int nx = fw.grid_n.x();
+  const int n_lines = static_cast<int>(fw.line_neighbour[0].size());
+  const double* d_all = fw.diagonal.data();
+  const double* dt_all = fw.factor_diagonal.data();
+  double pq = 0.0;
+  for (int line = 0; line < n_lines; ++line) {
+    const int b0 = line * nx;
+    double* yl = y + b0;
+    double* ql = q + b0;
+    const double* pl = p + b0;
+    const double* wl = w + b0;
+    const double* d = d_all + b0;
+    const double* dt = dt_all + b0;
+    for (int i = 0; i < nx; ++i) {
+      if constexpr (kIteration) {
+        yl[i] = pl[i] + (d[i] - 2.0 * dt[i]) * wl[i];
+        ql[i] = 0.0;  // sum_{d < c} hT_cd w_d
+      } else {
+        yl[i] = pl[i];
+      }
+    }
+    for (int k = 0; k < 4; ++k) {
+      const int other = fw.line_neighbour[k][line];
+      if (other < 0 || other > line) continue;
+      const double* t = fw.coupling[2 + k].data() + b0;
+      const double* yo = y + other * nx;
+      for (int i = 0; i < nx; ++i) yl[i] += t[i] * yo[i];
+      if constexpr (kIteration) {
+        const double* wo = w + other * nx;
+        for (int i = 0; i < nx; ++i) ql[i] += t[i] * wo[i];
+      }
+    }
+    const double* idt = fw.inv_factor_diagonal.data() + b0;
+    const double* cl = fw.chain_lower.data() + b0;
+    const double* cu = fw.chain_upper.data() + b0;
+    yl[0] *= idt[0];
+    for (int i = 1; i < nx - 1; ++i) yl[i] = yl[i] * idt[i] + cl[i] * yl[i - 1];
+    if (nx > 1) {
+      const int i = nx - 1;  // its + neighbour across a periodic x is cell 0
+      yl[i] = (yl[i] * idt[i] + cu[i] * yl[0]) + cl[i] * yl[i - 1];
+    }
+    if constexpr (kIteration) {
+      const double* tl = fw.coupling[0].data() + b0;
+      const double* tu = fw.coupling[1].data() + b0;
+      for (int i = 1; i < nx; ++i) ql[i] += tl[i] * wl[i - 1];
+      if (nx > 1) ql[nx - 1] += tu[nx - 1] * wl[0];
+      for (int i = 0; i < nx; ++i) {
+        ql[i] = pl[i] + (d[i] - dt[i]) * wl[i] - ql[i];
+        pq += pl[i] * (wl[i] + yl[i]);
+      }
+    }
+  }
+  return pq;
+}
+
+// w = T^-T v, v = p updated in place first: p_c = (D_c/omega) rho_c + beta p_c, or without the
+// last p on the first iteration (not even as 0 p: what the workspace held must not matter).
+void backwardSolve(const FluidWorkspace& fw, const double* rho, bool first, double beta, double* p,
+                   double* w) {
+  const int nx = fw.grid_n.x();
+  const int n_lines = static_cast<int>(fw.line_neighbour[0].size());
+  for (int line = n_lines - 1; line >= 0; --line) {
+    const int b0 = line * nx;
+    double* wl = w + b0;
+    double* pl = p + b0;
+    const double* dt = fw.factor_diagonal.data() + b0;
+    const double* rl = rho + b0;
+    for (int i = 0; i < nx; ++i) {
+      pl[i] = first ? dt[i] * rl[i] : dt[i] * rl[i] + beta * pl[i];
+      wl[i] = pl[i];
+    }
+    for (int k = 0; k < 4; ++k) {
+      const int other = fw.line_neighbour[k][line];
+      if (other <= line) continue;
+      const double* t = fw.coupling[2 + k].data() + b0;
+      const double* wo = w + other * nx;
+      for (int i = 0; i < nx; ++i) wl[i] += t[i] * wo[i];
+    }
+    const double* idt = fw.inv_factor_diagonal.data() + b0;
+    const double* cl = fw.chain_lower.data() + b0;
+    const double* cu = fw.chain_upper.data() + b0;
+    if (nx == 1) {
+      wl[0] *= idt[0];
+      continue;
+    }
+    wl[nx - 1] *= idt[nx - 1];
+    for (int i = nx - 2; i > 0; --i) wl[i] = wl[i] * idt[i] + cu[i] * wl[i + 1];
+    wl[0] = (wl[0] * idt[0] + cl[0] * wl[nx - 1]) + cu[0] * wl[1];  // - neighbour across periodic x
+  }
+}
+
 // Conjugate gradients for A u = b from the last pressure, in fw.solution; returns the iterations.
 // Serial: an iteration is a few microseconds of work, less than what the barriers between two
-// threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance.
+// threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance, r the residual b - A u.
 //
-// Preconditioner: symmetric Gauss-Seidel, z = (D + L^T)^-1 D (D + L)^-1 r with D, L the diagonal
-// and lower part of A (about 15 iterations a step for the 10k bench bed, against 39 with Jacobi;
-// each costs about two of Jacobi's). (A coarse correction on the layers of cells cut that to 12.5
-// but let a settled column keep rocking: the test of it no longer came to rest.)
+// Preconditioner: symmetric successive over-relaxation (SSOR), M = T (D/omega)^-1 T^T with
+// T = D/omega + L (about 12 iterations a step for the 10k bench bed, against 15 with symmetric
+// Gauss-Seidel and 39 with Jacobi). (A coarse correction on the layers of cells cut that to 12.5
+// but let a settled column keep rocking: the test of it no longer came to rest; incomplete
+// Cholesky took 14, modified incomplete Cholesky 13 to 18.)
+//
+// Eisenstat's trick (Eisenstat 1981, SIAM J. Sci. Stat. Comput. 2:1) saves the product with A:
+// CG runs on T^-1 A T^-T (scaled by D/omega), and since A = T + T^T + (D - 2 D/omega),
+//   T^-1 A T^-T v = w + T^-1 (v + (D - 2 D/omega) w),   w = T^-T v,
+// one backward and one forward solve per iteration. In the original unknowns it is the same
+// preconditioned CG: with rho = T^-1 r, the direction in u is w, r.M^-1 r = sum (D/omega) rho^2,
+// and A w = p + (D - D/omega) w + L w comes from the forward solve; the residual r is updated
+// with it as in plain CG, and the tolerance is checked on r.
 int solvePressure(const FluidModel& fm, FluidWorkspace& fw) {
   const int n = static_cast<int>(fw.rhs.size());
-  const int* outer = fw.matrix.outerIndexPtr();
-  const int* inner = fw.matrix.innerIndexPtr();
-  const double* val = fw.matrix.valuePtr();
-  const std::int32_t* diag_at = fw.diagonal_at.data();
   const double* b = fw.rhs.data();
-  const double* inv_diag = fw.inv_diagonal.data();
+  const double* d = fw.diagonal.data();
+  const double* dt = fw.factor_diagonal.data();
   const double* scale = fw.mismatch_scale.data();
   double* x = fw.solution.data();
   double* r = fw.residual.data();
-  double* z = fw.preconditioned.data();
+  double* rho = fw.solved_residual.data();
   double* p = fw.direction.data();
   double* q = fw.product.data();
+  double* w = fw.back_solved.data();
+  double* y = fw.forward_solved.data();
   double m = 0.0;  // max mismatch of the residual
   for (int c = 0; c < n; ++c) {
-    double ax = 0.0;
-    for (int j = outer[c]; j < outer[c + 1]; ++j) ax += val[j] * x[inner[j]];
+    double ax = d[c] * x[c];
+    for (int k = 0; k < 6; ++k) ax -= fw.coupling[k][c] * x[fw.neighbour[k][c]];
     r[c] = b[c] - ax;
     m = std::max(m, std::fabs(r[c]) * scale[c]);
   }
-  double rz = 0.0;
+  forwardSolve<false>(fw, r, nullptr, rho, nullptr);
+  double rr = 0.0;  // r.M^-1 r
+  for (int c = 0; c < n; ++c) rr += dt[c] * rho[c] * rho[c];
+  double rr_last = 0.0;
   for (int it = 0;; ++it) {
     if (!(m > fm.solver_tolerance) || it >= fm.solver_max_iterations) return it;
-    // z = M^-1 r: forward sweep, then backward sweep (with r.z).
-    for (int c = 0; c < n; ++c) {
-      double s = r[c];
-      for (int j = outer[c]; j < diag_at[c]; ++j) s -= val[j] * z[inner[j]];
-      z[c] = s * inv_diag[c];
-    }
-    double rz_new = 0.0;
-    for (int c = n - 1; c >= 0; --c) {
-      double s = 0.0;
-      for (int j = diag_at[c] + 1; j < outer[c + 1]; ++j) s += val[j] * z[inner[j]];
-      z[c] -= inv_diag[c] * s;
-      rz_new += r[c] * z[c];
-    }
-    const double beta = it == 0 ? 0.0 : rz_new / rz;
-    rz = rz_new;
-    if (it == 0) {
-      for (int c = 0; c < n; ++c) p[c] = z[c];
-    } else {
-      for (int c = 0; c < n; ++c) p[c] = z[c] + beta * p[c];
-    }
-    // q = A p, and the step.
-    double pq = 0.0;
-    for (int c = 0; c < n; ++c) {
-      double s = 0.0;
-      for (int j = outer[c]; j < outer[c + 1]; ++j) s += val[j] * p[inner[j]];
-      q[c] = s;
-      pq += p[c] * s;
-    }
+    backwardSolve(fw, rho, it == 0, it == 0 ? 0.0 : rr / rr_last, p, w);
+    const double pq = forwardSolve<true>(fw, p, w, y, q);
     if (!(pq > 0.0)) return it;
-    const double alpha = rz / pq;
+    const double alpha = rr / pq;
+    rr_last = rr;
+    rr = 0.0;
     m = 0.0;
     for (int c = 0; c < n; ++c) {
-      x[c] += alpha * p[c];
+      x[c] += alpha * w[c];
+      rho[c] -= alpha * (w[c] + y[c]);
       r[c] -= alpha * q[c];
       m = std::max(m, std::fabs(r[c]) * scale[c]);
+      rr += dt[c] * rho[c] * rho[c];
     }
   }
 }
@@ -206,16 +306,14 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
   for (int f = 0; f < 6; ++f) u_face[f] = facePressure(fm.faces[f], t1);
   unsigned open = 0;  // bit f: region face f drained or prescribed
   for (int f = 0; f < 6; ++f) open |= (boundedFaceOpen(fm, f) ? 1u : 0u) << f;
-  const int* outer = fw.matrix.outerIndexPtr();
-  double* val = fw.matrix.valuePtr();
   const double* x = fw.solution.data();
   std::array<double, kSumChunks> part_inflow{};
   int iterations = 0;
 
 #pragma omp parallel num_threads(n_threads)
   {
-    // Matrix values (the pattern never changes) and right-hand side, row by row. A face's h T is
-    // computed alike in both its cells' rows and kept per value for the flows.
+    // Matrix and right-hand side, row by row. A face's h T is computed alike in both its cells'
+    // rows (the same operations on the same numbers), so the matrix is symmetric bit for bit.
 #pragma omp for schedule(static)
     for (int c = 0; c < n; ++c) {
       double diag = fs.pore_volume[c] / fm.bulk_modulus;
@@ -227,21 +325,19 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
         diag += t;
         rhs += t * u_face[f];
       }
-      for (int j = outer[c]; j < outer[c + 1]; ++j) {
-        if (j == fw.diagonal_at[c]) continue;
-        double v = 0.0;
-        for (int s = 0; s < 2; ++s) {
-          const std::int32_t f = fw.value_faces[j][s];
-          if (f < 0) continue;
-          const double t = h * faceConductance(fm, fw, f);
-          fw.value_steps[j][s] = t;
-          v -= t;
-        }
-        val[j] = v;
-        diag -= v;
+      for (int k = 0; k < 6; ++k) {
+        const std::int32_t f = fw.face_of[k][c];
+        const double t = f < 0 ? 0.0 : h * faceConductance(fm, fw, f);
+        fw.coupling[k][c] = t;
+        diag += t;
       }
-      val[fw.diagonal_at[c]] = diag;
-      fw.inv_diagonal[c] = 1.0 / diag;
+      const double dt = diag / kSsorOmega;
+      const double idt = 1.0 / dt;
+      fw.diagonal[c] = diag;
+      fw.factor_diagonal[c] = dt;
+      fw.inv_factor_diagonal[c] = idt;
+      fw.chain_lower[c] = fw.coupling[0][c] * idt;
+      fw.chain_upper[c] = fw.coupling[1][c] * idt;
       fw.mismatch_scale[c] = fm.bulk_modulus / fs.pore_volume[c];
       fw.rhs[c] = rhs;
       fw.solution[c] = fs.pressure[c];
@@ -252,34 +348,27 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
       iterations = solvePressure(fm, fw);
     }
 
-    // The flows from the solution and the new pressures, cell by cell: each face's volume is
-    // computed alike in both its cells' rows, taken from one and given to the other (water is
-    // conserved exactly).
+    // The flows from the solution and the new pressures, cell by cell. A face's volume is
+    // computed in both its cells' rows, from each as h T (u_self - u_other): the two are exact
+    // negatives, taken from one cell and given to the other (water is conserved exactly). A cell
+    // sums its faces' volumes first and adds them to W once: one rounding of W a step, not one
+    // per face.
 #pragma omp for schedule(static)
     for (int k = 0; k < kSumChunks; ++k) {
       double in_k = 0.0;
       for (int c = rowChunkBegin(n, k); c < rowChunkBegin(n, k + 1); ++c) {
-        double w = fs.water_volume[c];
+        double net = 0.0;                   // into c, m^3
         std::array<double, 3> up{}, low{};  // through the + and - faces, m^3
-        for (int j = outer[c]; j < outer[c + 1]; ++j) {
-          for (int s = 0; s < 2; ++s) {
-            const std::int32_t f = fw.value_faces[j][s];
-            if (f < 0) continue;
-            const CellFace& cf = fw.faces[f];
-            const double v = fw.value_steps[j][s] * (x[cf.c] - x[cf.d]);  // from cf.c to cf.d
-            if (cf.c == c) {
-              w -= v;
-              up[cf.axis] += v;
-            } else {
-              w += v;
-            }
-          }
+        for (int dir = 0; dir < 6; ++dir) {
+          const double v = fw.coupling[dir][c] * (x[c] - x[fw.neighbour[dir][c]]);  // out of c
+          net -= v;
+          if (dir & 1) up[dir / 2] = v;
         }
         const unsigned on = fw.on_region_face[c] & open;
         for (int f = 0; f < 6; ++f) {
           if (!((on >> f) & 1u)) continue;
           const double v = h * boundaryConductance(fm, fw, c, f) * (u_face[f] - x[c]);  // into c
-          w += v;
+          net += v;
           in_k += v;
           if (f & 1) {
             up[f / 2] -= v;
@@ -287,6 +376,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
             low[f / 2] += v;
           }
         }
+        const double w = fs.water_volume[c] + net;
         fs.water_volume[c] = w;
         fs.pressure[c] = derivedPressure(fm.bulk_modulus, w, fs.pore_volume[c]);
         for (int a = 0; a < 3; ++a) {
@@ -386,10 +476,15 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.force_factor.assign(n, Vec3::Zero());
   fw.gradient.assign(n, Vec3::Zero());
 
-  // Internal faces: each cell to its + neighbour (wrapping on periodic axes of two or more cells).
-  std::vector<Eigen::Triplet<double>> pattern;
+  // Internal faces: each cell to its + neighbour (wrapping on periodic axes of two or more cells),
+  // and the stencil's neighbours through them.
+  for (int k = 0; k < 6; ++k) {
+    fw.neighbour[k].resize(n);
+    for (int c = 0; c < n; ++c) fw.neighbour[k][c] = c;
+    fw.face_of[k].assign(n, -1);
+    fw.coupling[k].setZero(n);
+  }
   for (int c = 0; c < n; ++c) {
-    pattern.emplace_back(c, c, 1.0);
     const Vec3i p = g.cell(c);
     for (int a = 0; a < 3; ++a) {
       Vec3i q = p;
@@ -402,35 +497,23 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
       cf.c = c;
       cf.d = g.index(q);
       cf.axis = a;
+      const auto f = static_cast<std::int32_t>(fw.faces.size());
       fw.faces.push_back(cf);
       fw.face_conductance.push_back(g.faceArea(a) / g.width[a]);
-      pattern.emplace_back(cf.c, cf.d, 1.0);
-      pattern.emplace_back(cf.d, cf.c, 1.0);
+      fw.neighbour[2 * a + 1][cf.c] = cf.d;
+      fw.face_of[2 * a + 1][cf.c] = f;
+      fw.neighbour[2 * a][cf.d] = cf.c;
+      fw.face_of[2 * a][cf.d] = f;
     }
   }
-  fw.matrix.resize(n, n);
-  fw.matrix.setFromTriplets(pattern.begin(), pattern.end());
-  fw.matrix.makeCompressed();
-  auto position = [&](int row, int col) {
-    const int* inner = fw.matrix.innerIndexPtr();
-    const int* begin = inner + fw.matrix.outerIndexPtr()[row];
-    const int* end = inner + fw.matrix.outerIndexPtr()[row + 1];
-    return static_cast<std::int32_t>(std::lower_bound(begin, end, col) - inner);
-  };
-  fw.diagonal_at.resize(n);
-  for (int c = 0; c < n; ++c) fw.diagonal_at[c] = position(c, c);
-  fw.value_faces.assign(fw.matrix.nonZeros(), {-1, -1});
-  for (std::size_t f = 0; f < fw.faces.size(); ++f) {
-    CellFace& cf = fw.faces[f];
-    cf.at_cd = position(cf.c, cf.d);
-    cf.at_dc = position(cf.d, cf.c);
-    // Two faces share a value only across a periodic axis of two cells.
-    for (std::int32_t at : {cf.at_cd, cf.at_dc}) {
-      auto& slot = fw.value_faces[at];
-      slot[slot[0] < 0 ? 0 : 1] = static_cast<std::int32_t>(f);
+  const int n_lines = g.n.y() * g.n.z();
+  for (int k = 0; k < 4; ++k) {
+    fw.line_neighbour[k].assign(n_lines, -1);
+    for (int line = 0; line < n_lines; ++line) {
+      const int c = line * g.n.x();
+      if (fw.face_of[2 + k][c] >= 0) fw.line_neighbour[k][line] = fw.neighbour[2 + k][c] / g.n.x();
     }
   }
-  fw.value_steps.assign(fw.matrix.nonZeros(), {0.0, 0.0});
   // Drained faces: the face pressure acts half a cell from the centre.
   fw.boundary_conductance.assign(6 * static_cast<std::size_t>(n), 0.0);
   fw.on_region_face.assign(n, 0);
@@ -443,8 +526,10 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
       fw.on_region_face[c] |= static_cast<std::uint8_t>(1u << f);
     }
   }
-  for (Eigen::VectorXd* v : {&fw.rhs, &fw.solution, &fw.residual, &fw.direction, &fw.product,
-                             &fw.preconditioned, &fw.inv_diagonal, &fw.mismatch_scale}) {
+  for (Eigen::VectorXd* v :
+       {&fw.diagonal, &fw.factor_diagonal, &fw.inv_factor_diagonal, &fw.chain_lower,
+        &fw.chain_upper, &fw.rhs, &fw.solution, &fw.residual, &fw.solved_residual, &fw.direction,
+        &fw.product, &fw.back_solved, &fw.forward_solved, &fw.mismatch_scale}) {
     v->setZero(n);
   }
   fw.built = true;

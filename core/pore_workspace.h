@@ -1,7 +1,8 @@
 // Rebuildable scratch of the pore-water stages: the per-particle cell pieces (with the positions
 // they were computed at, so an unmoved sphere costs nothing), the face conductances, the pressure
-// matrix (pattern built once, values rewritten in place each step) and the conjugate-gradient
-// vectors. A default-constructed FluidWorkspace is valid: the first stage call builds it.
+// matrix (a 7-point stencil: neighbours found once, values rewritten in place each step) and the
+// conjugate-gradient vectors. A default-constructed FluidWorkspace is valid: the first stage call
+// builds it.
 //
 // Sums over particles into cells (solid volumes, cut-face forces) are scattered chunk by chunk:
 // the particles are cut into kSumChunks fixed index ranges, each scattered in particle order into
@@ -11,7 +12,7 @@
 // partial is cleared and added (the zeros beyond it would change no sum).
 #pragma once
 
-#include <Eigen/SparseCore>
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -64,7 +65,6 @@ struct alignas(64) SpherePieces {
 struct CellFace {
   std::int32_t c = 0, d = 0;
   std::int32_t axis = 0;
-  std::int32_t at_cd = 0, at_dc = 0;  // positions of (c, d) and (d, c) in the matrix values
 };
 
 struct FluidWorkspace {
@@ -89,12 +89,22 @@ struct FluidWorkspace {
   std::array<double, 3> mobility{};         // K_a / gamma_w this step, m^2/(s Pa)
   std::vector<double> cell_permeability_factor;  // Kozeny-Carman factor per cell, -
 
-  Eigen::SparseMatrix<double, Eigen::RowMajor> matrix;  // backward-Euler pressure matrix
-  std::vector<std::int32_t> diagonal_at;                 // position of (c, c) in the values
-  std::vector<std::array<std::int32_t, 2>> value_faces;  // per value: the faces in it, -1: none
-  std::vector<std::array<double, 2>> value_steps;   // per value: those faces' h T this step, m^3/Pa
+  // Backward-Euler pressure matrix, per cell: the diagonal, and per direction k (2a: -a, 2a + 1:
+  // +a) the neighbour (the cell itself where there is none), the internal face to it (-1: none)
+  // and minus the off-diagonal value, the face's h T (0: none). The cells come in lines along x
+  // (line j + n_y l holds cells (0..n_x - 1, j, l)); per line, its neighbour line across -y, +y,
+  // -z, +z (-1: none).
+  std::array<std::vector<std::int32_t>, 6> neighbour;
+  std::array<std::vector<std::int32_t>, 6> face_of;
+  std::array<std::vector<std::int32_t>, 4> line_neighbour;
+  std::array<Eigen::VectorXd, 6> coupling;  // m^3/Pa
+  Eigen::VectorXd diagonal;                 // m^3/Pa
   std::vector<std::uint8_t> on_region_face;  // per cell: bit f set if it touches region face f
-  Eigen::VectorXd rhs, solution, residual, direction, product, preconditioned, inv_diagonal;
+  // Conjugate gradients (pore_pressure.cpp, solvePressure): the SSOR factor diagonal D/omega, its
+  // inverse, the x-neighbour couplings over it, and the iteration vectors.
+  Eigen::VectorXd factor_diagonal, inv_factor_diagonal, chain_lower, chain_upper;
+  Eigen::VectorXd rhs, solution, residual, solved_residual, direction, product, back_solved,
+      forward_solved;
   Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3
 
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
