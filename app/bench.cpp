@@ -103,6 +103,11 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   out << buf;
   std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(state));
   out << buf;
+  // The same hash for the same bed, steps and build whatever the thread count: a change meant to
+  // keep the bits can be checked against the last build's figure.
+  std::snprintf(buf, sizeof buf, "state hash: 0x%016llx\n",
+                static_cast<unsigned long long>(core::stateHash(state)));
+  out << buf;
   if (opt.fluid) {
     const core::CellGrid& g = model.fluid.grid;
     std::snprintf(buf, sizeof buf,
