@@ -32,12 +32,13 @@ add_library(qs::core ALIAS quicksand_core)
 target_include_directories(quicksand_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(quicksand_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(quicksand_core PUBLIC EIGEN_DONT_PARALLELIZE)
-# The SIMD loops of the pair pass and the sphere splits (contact_force.cpp, sphere_split_lanes.cpp)
-# compute both sides of each choice and keep one;
+# The SIMD loops of the pair pass, the sphere splits and their locating (contact_force.cpp,
+# sphere_split_lanes.cpp, pore_volume.cpp) compute both sides of each choice and keep one;
 # -fno-trapping-math lets the compiler do so in vector lanes. It changes no value: floating-point
 # exceptions are masked, and the unkept side's infinities are never used.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/core/contact_force.cpp
                             ${CMAKE_SOURCE_DIR}/core/sphere_split_lanes.cpp
+                            ${CMAKE_SOURCE_DIR}/core/pore_volume.cpp
                             PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 include(cmake/app.cmake)

@@ -21,11 +21,10 @@ double elementPorePressure(const Model& model, const State& state, const Workspa
   }
   const SpherePieces& sp = pieces[i];
   double sum = 0.0, v = 0.0;
-  for (int m = 0; m < 8; ++m) {
-    if (m & ~sp.mask) continue;
+  forEachPiece(sp, [&](int m) {
     sum += sp.volume[m] * u[sp.cell[m]];
     v += sp.volume[m];
-  }
+  });
   return sum / v;
 }
 

@@ -37,30 +37,6 @@ namespace qs::core {
 
 namespace {
 
-// Calls f(a, m_lo, m_hi, area) for every cell face of axis a that cuts the sphere: area is the
-// sphere's cross-section in that face, m_lo / m_hi the pieces on either side of it. The pieces
-// are dense (pore_volume.cpp: zero areas where no face cuts, every cell index valid), so this
-// visits all twelve (a, k) without a branch; the zero terms change no sum.
-template <class F>
-inline void forEachCutFace(const SpherePieces& sp, F&& f) {
-  constexpr int kLo[3] = {1, 0, 0}, kHi[3] = {2, 2, 1};  // the other two axes of a
-  for (int a = 0; a < 3; ++a) {
-    for (int k = 0; k < 4; ++k) {
-      const int m_lo = ((k & 1) << kLo[a]) | (((k >> 1) & 1) << kHi[a]);
-      f(a, m_lo, m_lo | (1 << a), sp.area[a][k]);
-    }
-  }
-}
-
-// The pressure-difference force of part 1 on one sphere, N.
-inline Vec3 cutFaceForce(const SpherePieces& sp, const std::vector<double>& u) {
-  Vec3 f = Vec3::Zero();
-  forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
-    f[a] -= area * (u[sp.cell[m_hi]] - u[sp.cell[m_lo]]);
-  });
-  return f;
-}
-
 }  // namespace
 
 void addFluidForces(const Model& model, State& state, Workspace& ws) {
@@ -90,72 +66,75 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     }
   }
 
+  if (fw.cut_face_force.size() != n) fw.cut_face_force.assign(n, Vec3::Zero());
   const double solid_min = (1.0 - fm.force_porosity_max) * vc;
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
 #pragma omp parallel num_threads(threadCount(model))
   {
-    // What part 1 gives each cell's grains: half of every cut-face force to each of its cells,
-    // summed chunk by chunk (pore_workspace.h), dealt out as threads come free.
+    // Part 1 on each sphere, and what it gives each cell's grains: half of every cut-face force
+    // to each of its cells, summed chunk by chunk (pore_workspace.h), dealt out as threads come
+    // free. The chunks' cell ranges are those computePoreVolumes found for these pieces.
     if (!centre_rule) {
 #pragma omp for schedule(dynamic, 1)
       for (int k = 0; k < kSumChunks; ++k) {
         Vec3* const cut = fw.chunk_cut_force.data() + static_cast<std::size_t>(k) * n_cells;
         const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
-        const auto cells = chunkCells(fw.pieces, begin, end);
-        fw.chunk_cells[k] = cells;
+        const auto cells = fw.chunk_cells[k];
         std::fill(cut + cells[0], cut + cells[1], Vec3::Zero());
         for (std::size_t i = begin; i < end; ++i) {
           const SpherePieces& sp = fw.pieces[i];
+          Vec3 on_sphere = Vec3::Zero();
           forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
             const double du = fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]];
+            on_sphere[a] -= area * du;
             const double f = -0.5 * area * du;
             cut[sp.cell[m_lo]][a] += f;
             cut[sp.cell[m_hi]][a] += f;
           });
+          fw.cut_face_force[i] = on_sphere;
         }
       }
     }
 
     // Per cell: the face-mean gradient and the drag per unit solid volume.
 #pragma omp for schedule(static)
-    for (int c = 0; c < n_cells; ++c) {
-      const Vec3i p = g.cell(c);
-      const double u = fs.pressure[c];
-      Vec3 grad;
-      for (int a = 0; a < 3; ++a) {
-        const double dx = g.width[a];
-        double up = 0.0, down = 0.0;  // gradients across the + and - faces, Pa/m
-        if (g.n[a] > 1 || !g.periodic[a]) {
-          Vec3i q = p;
-          if (p[a] + 1 < g.n[a] || g.periodic[a]) {
-            q[a] = (p[a] + 1) % g.n[a];
-            up = (fs.pressure[g.index(q)] - u) / dx;
-          } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
-            up = (u_face[2 * a + 1] - u) / (0.5 * dx);
-          }
-          if (p[a] > 0 || g.periodic[a]) {
-            q[a] = (p[a] + g.n[a] - 1) % g.n[a];
-            down = (u - fs.pressure[g.index(q)]) / dx;
-          } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
-            down = (u - u_face[2 * a]) / (0.5 * dx);
-          }
-        }
-        grad[a] = 0.5 * (up + down);
+    for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
+      const int c1 = std::min(n_cells, c0 + kCellBlock);
+      std::array<Vec3, kCellBlock> cut_sum;
+      if (!centre_rule) {
+        cut_sum.fill(Vec3::Zero());
+        addChunkPartials(fw.chunk_cut_force, fw.chunk_cells, n_cells, c0, c1, cut_sum.data());
       }
-      fw.gradient[c] = grad;
-      const double solid = std::max(vc - fs.pore_volume[c], solid_min);
-      Vec3 part1;
-      if (centre_rule) {
-        part1 = -grad * (vc - fs.pore_volume[c]);
-      } else {
-        part1 = Vec3::Zero();
-        for (int k = 0; k < kSumChunks; ++k) {
-          if (c < fw.chunk_cells[k][0] || c >= fw.chunk_cells[k][1]) continue;
-          part1 += fw.chunk_cut_force[static_cast<std::size_t>(k) * n_cells + c];
+      for (int c = c0; c < c1; ++c) {
+        const Vec3i p = g.cell(c);
+        const double u = fs.pressure[c];
+        Vec3 grad;
+        for (int a = 0; a < 3; ++a) {
+          const double dx = g.width[a];
+          double up = 0.0, down = 0.0;  // gradients across the + and - faces, Pa/m
+          if (g.n[a] > 1 || !g.periodic[a]) {
+            Vec3i q = p;
+            if (p[a] + 1 < g.n[a] || g.periodic[a]) {
+              q[a] = (p[a] + 1) % g.n[a];
+              up = (fs.pressure[g.index(q)] - u) / dx;
+            } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
+              up = (u_face[2 * a + 1] - u) / (0.5 * dx);
+            }
+            if (p[a] > 0 || g.periodic[a]) {
+              q[a] = (p[a] + g.n[a] - 1) % g.n[a];
+              down = (u - fs.pressure[g.index(q)]) / dx;
+            } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
+              down = (u - u_face[2 * a]) / (0.5 * dx);
+            }
+          }
+          grad[a] = 0.5 * (up + down);
         }
+        fw.gradient[c] = grad;
+        const double solid = std::max(vc - fs.pore_volume[c], solid_min);
+        const Vec3 part1 = centre_rule ? Vec3(-grad * (vc - fs.pore_volume[c])) : cut_sum[c - c0];
+        fw.force_factor[c] = (-grad * vc - part1) / solid;
       }
-      fw.force_factor[c] = (-grad * vc - part1) / solid;
     }
 
     // Per sphere: part 1, its share of its cells' drag, buoyancy.
@@ -169,8 +148,8 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
           (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
       Vec3 f = Vec3::Zero();
       if (!beyond) {
-        f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : cutFaceForce(sp, fs.pressure);
-        for (int m = 0; m < 8; ++m) f += sp.volume[m] * fw.force_factor[sp.cell[m]];
+        f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : fw.cut_face_force[i];
+        forEachPiece(sp, [&](int m) { f += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
       }
       state.force[i] += f - (rho_w * v) * gravity;
     }

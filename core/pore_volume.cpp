@@ -66,6 +66,65 @@ int locateSphere(const CellGrid& g, const Vec3& inv_width, const Vec3& x, double
   return mask;
 }
 
+// locateSphere for a batch of spheres in SIMD lanes, in two parts: the per-axis arithmetic
+// (cell range, split, plane offset) as one loop over the lanes, then the pieces' cells one
+// sphere at a time. Every value is computed as locateSphere computes it (floorIndex, the clamps
+// and the plane offset term for term), so the results are the same bits. A periodic wrap is one
+// period's add or subtract; a sphere further out (never, for wrapped positions) is `far` and
+// left to locateSphere.
+static_assert(sizeof(SpherePieces) == 256, "computePoreVolumes prefetches a sphere's four lines");
+
+struct LocateBatch {
+  static constexpr int kCapacity = 32;
+  template <class T>
+  using Lane = std::array<T, kCapacity>;
+  alignas(64) std::array<Lane<double>, 3> x;  // in: centres, m
+  alignas(64) Lane<double> r;                 // in: radii, m
+  alignas(64) std::array<Lane<double>, 3> plane;  // out: plane offsets, m
+  alignas(64) std::array<Lane<std::int32_t>, 3> at_lo, at_hi;  // out: cell index terms
+  alignas(64) Lane<std::int32_t> mask, far;
+};
+
+struct LocateAxis {
+  double origin, inv_width, width;
+  std::int32_t n, stride;
+  bool periodic;
+};
+
+[[gnu::target_clones("avx512f", "avx2", "default")]] void locateLanes(
+    const std::array<LocateAxis, 3>& axes, int count, LocateBatch& b) {
+  for (int k = 0; k < count; ++k) b.mask[k] = 0, b.far[k] = 0;
+  for (int a = 0; a < 3; ++a) {
+    const LocateAxis ax = axes[a];
+    const double* const x = b.x[a].data();
+#pragma omp simd
+    for (int k = 0; k < count; ++k) {
+      // floorIndex of both ends (larger/smaller as plain comparisons: the same results).
+      double tl = (x[k] - b.r[k] - ax.origin) * ax.inv_width;
+      double th = (x[k] + b.r[k] - ax.origin) * ax.inv_width;
+      tl = tl > -1.0e9 ? tl : -1.0e9;
+      tl = tl < 1.0e9 ? tl : 1.0e9;
+      th = th > -1.0e9 ? th : -1.0e9;
+      th = th < 1.0e9 ? th : 1.0e9;
+      const std::int32_t il = static_cast<std::int32_t>(tl), ih = static_cast<std::int32_t>(th);
+      std::int32_t lo = il - (tl < il ? 1 : 0);
+      std::int32_t hi = ih - (th < ih ? 1 : 0);
+      if (!ax.periodic) {
+        lo = lo < 0 ? 0 : (lo > ax.n - 1 ? ax.n - 1 : lo);
+        hi = hi < 0 ? 0 : (hi > ax.n - 1 ? ax.n - 1 : hi);
+      }
+      hi = hi < lo + 1 ? hi : lo + 1;
+      b.mask[k] |= (hi > lo ? 1 : 0) << a;
+      b.plane[a][k] = ax.origin + hi * ax.width - x[k];
+      b.far[k] |= (lo < -ax.n) | (lo >= 2 * ax.n) | (hi < -ax.n) | (hi >= 2 * ax.n);
+      const std::int32_t c0 = lo < 0 ? lo + ax.n : (lo >= ax.n ? lo - ax.n : lo);
+      const std::int32_t c1 = hi < 0 ? hi + ax.n : (hi >= ax.n ? hi - ax.n : hi);
+      b.at_lo[a][k] = c0 * ax.stride;
+      b.at_hi[a][k] = c1 * ax.stride;
+    }
+  }
+}
+
 // The centre rule: the whole sphere in its centre's cell (every entry written, as above).
 void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& sp) {
   sp.x = x;
@@ -90,13 +149,8 @@ void addMovedBoundaryVolume(const Model& model, State& state, const FluidWorkspa
       const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
       const SpherePieces& sp = fw.pieces[i];
       double v = 0.0;
-      for (int m = 0; m < 8; ++m) {
-        if (!(m & ~sp.mask)) v += sp.volume[m];
-      }
-      for (int m = 0; m < 8; ++m) {
-        if (m & ~sp.mask) continue;
-        pv[sp.cell[m]] += dv * (sp.volume[m] / v);
-      }
+      forEachPiece(sp, [&](int m) { v += sp.volume[m]; });
+      forEachPiece(sp, [&](int m) { pv[sp.cell[m]] += dv * (sp.volume[m] / v); });
     }
   }
 }
@@ -119,8 +173,14 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   const bool list_passing_on = model.boundary.moving_water_boundary;
   const Vec3 inv_width = g.width.cwiseInverse();
   const double vc = g.cellVolume();
+  const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
+  std::array<LocateAxis, 3> axes;
+  for (int a = 0; a < 3; ++a) {
+    axes[a] = {g.origin[a], inv_width[a], g.width[a], g.n[a], stride[a], g.periodic[a]};
+  }
 #pragma omp parallel num_threads(threadCount(model))
   {
+    LocateBatch locate;
     // Chunk by chunk (pore_workspace.h): each chunk's pieces stay in cache from locating to
     // summing. Dealt out as threads come free (a chunk's result does not depend on which thread
     // computes it), so a thread held up elsewhere does not hold up the rest.
@@ -130,18 +190,51 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
       std::array<std::int32_t, 9> start{};
-      for (std::size_t i = begin; i < end; ++i) {
-        SpherePieces& sp = fw.pieces[i];
-        int mask = -1;
-        if (!(sp.x == state.x[i])) {  // unmoved: the cached pieces are exact
-          if (centre_rule) {
-            centreRulePieces(g, state.x[i], state.radius[i], sp);
-          } else {
-            mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
-          }
+      if (centre_rule) {
+        for (std::size_t i = begin; i < end; ++i) {
+          SpherePieces& sp = fw.pieces[i];
+          if (!(sp.x == state.x[i])) centreRulePieces(g, state.x[i], state.radius[i], sp);
+          fw.split_mask[i] = -1;
         }
-        fw.split_mask[i] = static_cast<std::int8_t>(mask);
-        ++start[mask + 1];
+        start[0] = static_cast<std::int32_t>(end - begin);
+      }
+      for (std::size_t i0 = begin; i0 < end && !centre_rule; i0 += LocateBatch::kCapacity) {
+        const int count = static_cast<int>(std::min<std::size_t>(LocateBatch::kCapacity, end - i0));
+        for (int j = 0; j < count; ++j) {
+          const Vec3& x = state.x[i0 + j];
+          locate.x[0][j] = x[0], locate.x[1][j] = x[1], locate.x[2][j] = x[2];
+          locate.r[j] = state.radius[i0 + j];
+        }
+        locateLanes(axes, count, locate);
+        for (int j = 0; j < count; ++j) {
+          const std::size_t i = i0 + j;
+          SpherePieces& sp = fw.pieces[i];
+          // The split writes the volume and area lines in mask order, not particle order:
+          // fetched now, in order, they are in cache by then.
+          const char* const line = reinterpret_cast<const char*>(&sp);
+          __builtin_prefetch(line + 64, 1);
+          __builtin_prefetch(line + 128, 1);
+          __builtin_prefetch(line + 192, 1);
+          int mask = -1;
+          if (!(sp.x == state.x[i])) {  // unmoved: the cached pieces are exact
+            if (locate.far[j]) {
+              mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
+            } else {
+              mask = locate.mask[j];
+              sp.x = state.x[i];
+              sp.mask = mask;
+              const std::int32_t at[3][2] = {{locate.at_lo[0][j], locate.at_hi[0][j]},
+                                             {locate.at_lo[1][j], locate.at_hi[1][j]},
+                                             {locate.at_lo[2][j], locate.at_hi[2][j]}};
+              for (int m = 0; m < 8; ++m) {
+                sp.cell[m] = at[0][m & 1] + at[1][(m >> 1) & 1] + at[2][(m >> 2) & 1];
+              }
+              fw.split_plane[i] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
+            }
+          }
+          fw.split_mask[i] = static_cast<std::int8_t>(mask);
+          ++start[mask + 1];
+        }
       }
       // 2. Group them by mask (counting sort): every batch then takes one path through the
       // split, without mispredicted branches, and consecutive spheres overlap in the pipeline.
@@ -178,15 +271,14 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           }
         }
       }
-      // 4. The chunk's solid per cell, in particle order (absent pieces are zeros: adding them
-      // changes nothing, and the loop has no branches).
+      // 4. The chunk's solid per cell, in particle order.
       double* const solid = fw.chunk_solid.data() + static_cast<std::size_t>(k) * n_cells;
       const auto cells = chunkCells(fw.pieces, begin, end);
       fw.chunk_cells[k] = cells;
       std::fill(solid + cells[0], solid + cells[1], 0.0);
       for (std::size_t i = begin; i < end; ++i) {
         const SpherePieces& sp = fw.pieces[i];
-        for (int m = 0; m < 8; ++m) solid[sp.cell[m]] += sp.volume[m];
+        forEachPiece(sp, [&](int m) { solid[sp.cell[m]] += sp.volume[m]; });
       }
       // The chunk's water-boundary elements, for addMovedBoundaryVolume (few or none).
       std::int32_t n_listed = 0;
@@ -202,13 +294,11 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
     }
     // 5. Per cell, the chunks in order.
 #pragma omp for schedule(static)
-    for (int c = 0; c < n_cells; ++c) {
-      double solid = 0.0;
-      for (int k = 0; k < kSumChunks; ++k) {
-        if (c < fw.chunk_cells[k][0] || c >= fw.chunk_cells[k][1]) continue;
-        solid += fw.chunk_solid[static_cast<std::size_t>(k) * n_cells + c];
-      }
-      fs.pore_volume[c] = vc - solid;
+    for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
+      const int c1 = std::min(n_cells, c0 + kCellBlock);
+      std::array<double, kCellBlock> solid{};
+      addChunkPartials(fw.chunk_solid, fw.chunk_cells, n_cells, c0, c1, solid.data());
+      for (int c = c0; c < c1; ++c) fs.pore_volume[c] = vc - solid[c - c0];
     }
   }
   if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, state, fw);

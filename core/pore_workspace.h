@@ -34,17 +34,21 @@ inline std::size_t chunkBegin(std::size_t n, int k) {
 }
 
 // The range of cells [lo, hi) that the pieces of particles [begin, end) lie in.
+// (Per piece index m first, so the loop runs as one SIMD min and max a sphere.)
 template <class Pieces>
 inline std::array<std::int32_t, 2> chunkCells(const Pieces& pieces, std::size_t begin,
                                              std::size_t end) {
-  std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = 0;
+  std::array<std::int32_t, 8> lo, hi;
+  lo.fill(std::numeric_limits<std::int32_t>::max());
+  hi.fill(-1);
   for (std::size_t i = begin; i < end; ++i) {
-    for (std::int32_t c : pieces[i].cell) {
-      lo = std::min(lo, c);
-      hi = std::max(hi, c + 1);
+    for (int m = 0; m < 8; ++m) {
+      lo[m] = std::min(lo[m], pieces[i].cell[m]);
+      hi[m] = std::max(hi[m], pieces[i].cell[m]);
     }
   }
-  return {std::min(lo, hi), hi};
+  const std::int32_t top = *std::max_element(hi.begin(), hi.end()) + 1;
+  return {std::min(*std::min_element(lo.begin(), lo.end()), top), top};
 }
 
 // The cells a sphere overlaps and its volume in each (at most 2 per axis: cells are at least a
@@ -60,6 +64,78 @@ struct alignas(64) SpherePieces {
   alignas(64) std::array<double, 8> volume{};   // m^3
   std::array<std::array<double, 4>, 3> area{};  // m^2
 };
+
+// Adds to sum[c - c0], for each cell c in [c0, c1), the chunks' partials part[k n_cells + c] of
+// the chunks whose cell range holds c, in chunk order: each cell's sum is the one a loop over the
+// chunks per cell gives, but only the ranges are visited.
+template <class T>
+inline void addChunkPartials(const std::vector<T>& part,
+                             const std::array<std::array<std::int32_t, 2>, kSumChunks>& ranges,
+                             int n_cells, int c0, int c1, T* sum) {
+  for (int k = 0; k < kSumChunks; ++k) {
+    const int lo = std::max(c0, ranges[k][0]), hi = std::min(c1, ranges[k][1]);
+    const T* const p = part.data() + static_cast<std::size_t>(k) * n_cells;
+    for (int c = lo; c < hi; ++c) sum[c - c0] += p[c];
+  }
+}
+// Cells per block of those sums.
+constexpr int kCellBlock = 64;
+
+// The pieces a sphere has (m a subset of its mask), in ascending m: f(m). The other entries hold
+// zero volume in a cell the sphere does have a piece in, so sums that add all eight are the same
+// bits; but they add to one cell's total up to eight times in a row, each add waiting for the
+// last, and visiting only the real pieces is several times faster.
+template <int kMask, class F>
+[[gnu::always_inline]] inline void forEachPieceOf(F& f) {
+  for (int m = 0; m < 8; ++m) {
+    if (!(m & ~kMask)) f(m);
+  }
+}
+
+template <class F>
+inline void forEachPiece(const SpherePieces& sp, F&& f) {
+  switch (sp.mask) {
+    case 0: return forEachPieceOf<0>(f);
+    case 1: return forEachPieceOf<1>(f);
+    case 2: return forEachPieceOf<2>(f);
+    case 3: return forEachPieceOf<3>(f);
+    case 4: return forEachPieceOf<4>(f);
+    case 5: return forEachPieceOf<5>(f);
+    case 6: return forEachPieceOf<6>(f);
+    default: return forEachPieceOf<7>(f);
+  }
+}
+
+// The cell faces that cut a sphere, in ascending (a, k): f(a, m_lo, m_hi, area), area the
+// sphere's cross-section in a face of axis a (SpherePieces::area[a][k]), m_lo / m_hi the pieces
+// on either side of it. A face exists where a is a split axis and k's bits (the lower-numbered
+// other axis in bit 0, the higher in bit 1) lie on split axes; the other areas are zeros, which
+// would change no sum (as for forEachPiece).
+template <int kMask, class F>
+[[gnu::always_inline]] inline void forEachCutFaceOf(const SpherePieces& sp, F& f) {
+  constexpr int kLo[3] = {1, 0, 0}, kHi[3] = {2, 2, 1};  // the other two axes of a
+  for (int a = 0; a < 3; ++a) {
+    if (!((kMask >> a) & 1)) continue;
+    for (int k = 0; k < 4; ++k) {
+      const int m_lo = ((k & 1) << kLo[a]) | (((k >> 1) & 1) << kHi[a]);
+      if (!(m_lo & ~kMask)) f(a, m_lo, m_lo | (1 << a), sp.area[a][k]);
+    }
+  }
+}
+
+template <class F>
+inline void forEachCutFace(const SpherePieces& sp, F&& f) {
+  switch (sp.mask) {
+    case 0: return;
+    case 1: return forEachCutFaceOf<1>(sp, f);
+    case 2: return forEachCutFaceOf<2>(sp, f);
+    case 3: return forEachCutFaceOf<3>(sp, f);
+    case 4: return forEachCutFaceOf<4>(sp, f);
+    case 5: return forEachCutFaceOf<5>(sp, f);
+    case 6: return forEachCutFaceOf<6>(sp, f);
+    default: return forEachCutFaceOf<7>(sp, f);
+  }
+}
 
 // One internal face between cells c and d = c's + neighbour along `axis`.
 struct CellFace {
@@ -107,6 +183,7 @@ struct FluidWorkspace {
       forward_solved;
   Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3
 
+  std::vector<Vec3> cut_face_force;  // per particle: the pressure difference on it this step, N
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
   std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step
