@@ -12,8 +12,8 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '2'};
-constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '1'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '3'};
+constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '2'};
 
 struct Writer {
   std::string out;
@@ -80,6 +80,7 @@ void putState(Writer& w, const core::State& s) {
   w.vec(s.contacts.offset);
   w.vec(s.contacts.partner);
   w.vec(s.contacts.spring);
+  w.vec(s.contacts.x_ref);
   w.vec(s.wall_spring);
   const core::FluidState& f = s.fluid;
   w.vec(f.pressure);
@@ -112,6 +113,7 @@ void getState(Reader& r, core::State& s) {
   r.vec(s.contacts.offset);
   r.vec(s.contacts.partner);
   r.vec(s.contacts.spring);
+  r.vec(s.contacts.x_ref);
   r.vec(s.wall_spring);
   core::FluidState& f = s.fluid;
   r.vec(f.pressure);
@@ -129,7 +131,8 @@ void getState(Reader& r, core::State& s) {
   in >> s.rng;
   const std::size_t n = s.x.size();
   if (s.radius.size() != n || s.mass.size() != n || s.type.size() != n || s.v.size() != n ||
-      s.travel.size() != n || s.contacts.partner.size() != s.contacts.spring.size()) {
+      s.travel.size() != n || s.contacts.partner.size() != s.contacts.spring.size() ||
+      (!s.contacts.x_ref.empty() && s.contacts.x_ref.size() != n)) {
     throw InputError(r.path + ": checkpoint arrays disagree in length (damaged file)");
   }
 }
@@ -292,6 +295,8 @@ void writeSpecimen(const core::State& state, const std::string& path) {
   putState(w, state);
   writeFileAtomically(path, w.out);
 }
+
+std::string specimenFormat() { return std::string(kMagicSpec, 8); }
 
 core::State readSpecimen(const std::string& path) {
   const std::string bytes = slurp(path);

@@ -21,5 +21,7 @@ void readCheckpoint(Simulation& sim, const std::string& path);
 
 void writeSpecimen(const core::State& state, const std::string& path);  // write-then-rename
 core::State readSpecimen(const std::string& path);                      // InputError if bad
+// The specimen file format's tag: part of the cache key, so a new format never meets an old file.
+std::string specimenFormat();
 
 }  // namespace qs::app

@@ -359,7 +359,7 @@ void controlAfterStep(Simulation& sim) {
 std::string specimenCacheFile(const Scenario& scenario) {
   // Hash the resolved keys that shape the packed specimen.
   const std::string all = resolvedToml(scenario);
-  std::string key;
+  std::string key = specimenFormat() + "\n";
   std::istringstream in(all);
   std::string line, section;
   while (std::getline(in, line)) {

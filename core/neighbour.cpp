@@ -11,16 +11,15 @@
 
 namespace qs::core {
 
-bool needsRebuild(const Model& model, const State& state, const Workspace& ws) {
+bool needsRebuild(const Model& model, const State& state, const Workspace&) {
   const std::size_t n = state.size();
-  if (!ws.neighbours_valid || ws.x_ref.size() != n || state.contacts.offset.size() != n + 1) {
-    return true;
-  }
+  const ContactList& cl = state.contacts;
+  if (cl.x_ref.size() != n || cl.offset.size() != n + 1) return true;
   const double limit2 = 0.25 * model.skin * model.skin;
   int moved = 0;
 #pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(max : moved)
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 d = minimumImage(model.domain, state.x[i] - ws.x_ref[i]);
+    const Vec3 d = minimumImage(model.domain, state.x[i] - cl.x_ref[i]);
     if (d.squaredNorm() > limit2) moved = 1;
   }
   return moved != 0;
@@ -189,9 +188,16 @@ void rebuildNeighbours(const Model& model, State& state, Workspace& ws) {
   state.contacts.offset.swap(ws.new_offset);
   state.contacts.partner.swap(ws.new_partner);
   state.contacts.spring.swap(ws.new_spring);
+  state.contacts.x_ref = state.x;
+  indexPairs(state, ws);
+  ++ws.n_rebuilds;
+}
 
-  // Reverse index: pairs grouped by their second particle, in ascending first particle.
+void indexPairs(const State& state, Workspace& ws) {
+  const std::size_t n = state.size();
   const ContactList& cl = state.contacts;
+  const std::size_t n_pairs = cl.size();
+  // Reverse index: pairs grouped by their second particle, in ascending first particle.
   ws.rev_offset.assign(n + 1, 0);
   for (std::size_t p = 0; p < n_pairs; ++p) ++ws.rev_offset[cl.partner[p] + 1];
   for (std::size_t j = 0; j < n; ++j) ws.rev_offset[j + 1] += ws.rev_offset[j];
@@ -206,17 +212,18 @@ void rebuildNeighbours(const Model& model, State& state, Workspace& ws) {
     }
   }
 
-  ws.pair.resize(n_pairs);
+  ws.pair.assign(n_pairs, PairResult{Vec3::Zero(), Vec3::Zero()});
   // Every pair counts as touching until its first evaluation, so stale springs get cleared.
   ws.pair_touching.assign(n_pairs, 1);
-  ws.x_ref = state.x;
-  ws.max_radius = r_max;
   ws.neighbours_valid = true;
-  ++ws.n_rebuilds;
 }
 
 void updateNeighbours(const Model& model, State& state, Workspace& ws) {
-  if (needsRebuild(model, state, ws)) rebuildNeighbours(model, state, ws);
+  if (needsRebuild(model, state, ws)) {
+    rebuildNeighbours(model, state, ws);
+  } else if (!ws.neighbours_valid) {
+    indexPairs(state, ws);  // a list carried in by the state (a resumed run, a fresh workspace)
+  }
 }
 
 }  // namespace qs::core

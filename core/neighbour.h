@@ -9,7 +9,8 @@
 
 namespace qs::core {
 
-// True when the candidate list must be rebuilt before forces are evaluated.
+// True when the candidate list must be rebuilt before forces are evaluated: there is none for
+// these particles, or one has moved more than half the skin from where the list was built.
 bool needsRebuild(const Model& model, const State& state, const Workspace& ws);
 
 // Rebuilds the candidate list in State::contacts, carrying each surviving pair's spring over,
@@ -17,7 +18,11 @@ bool needsRebuild(const Model& model, const State& state, const Workspace& ws);
 // periodic axis is shorter than two cut-offs (minimum image would be ambiguous).
 void rebuildNeighbours(const Model& model, State& state, Workspace& ws);
 
-// needsRebuild, then rebuildNeighbours when it says so.
+// The workspace's reverse index and per-pair buffers for the list in State::contacts (part of
+// rebuildNeighbours; alone, for a list the state brought to a fresh workspace).
+void indexPairs(const State& state, Workspace& ws);
+
+// needsRebuild, then rebuildNeighbours when it says so (or indexPairs, for a fresh workspace).
 void updateNeighbours(const Model& model, State& state, Workspace& ws);
 
 }  // namespace qs::core

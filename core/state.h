@@ -17,11 +17,13 @@ namespace qs::core {
 // spring displacement xi (m; displacement of j relative to i at the contact, in the contact
 // plane). A pair that is not touching has xi = 0. The list is a superset of the touching pairs;
 // which superset it is never changes a result, because forces are summed per particle in
-// ascending partner order and non-touching pairs contribute nothing.
+// ascending partner order and non-touching pairs contribute nothing. The positions the list was
+// built at are kept with it: a resumed run rebuilds it at the step the unbroken run does.
 struct ContactList {
   std::vector<std::uint32_t> offset;   // n_particles + 1 row starts
   std::vector<std::uint32_t> partner;  // j of each pair
   std::vector<Vec3> spring;            // xi of each pair, m
+  std::vector<Vec3> x_ref;             // positions at the list's build, m
 
   std::size_t size() const { return partner.size(); }
 };

@@ -56,9 +56,7 @@ struct PairBatch {
 };
 
 struct Workspace {
-  bool neighbours_valid = false;    // false: rebuild before the next contact evaluation
-  std::vector<Vec3> x_ref;          // positions at the last rebuild, m
-  double max_radius = 0.0;          // largest radius at the last rebuild, m
+  bool neighbours_valid = false;  // false: index State::contacts before the next evaluation
   CellList cells;
 
   // Rebuild scratch, swapped with State::contacts after the history is carried over.

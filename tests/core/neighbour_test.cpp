@@ -22,7 +22,7 @@ TEST(Neighbours, VerletListGivesTheSameBitsAsRebuildingEveryStep) {
   constexpr int kSteps = 600;
   for (int k = 0; k < kSteps; ++k) {
     step(lazy.model, lazy.state, lazy.ws);
-    eager.ws.neighbours_valid = false;
+    eager.state.contacts.x_ref.clear();
     step(eager.model, eager.state, eager.ws);
   }
   EXPECT_LT(lazy.ws.n_rebuilds, eager.ws.n_rebuilds / 4) << "the skin should save rebuilds";
