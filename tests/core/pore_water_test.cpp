@@ -241,7 +241,9 @@ TEST(PorePressure, StableForRealWaterAtDemSteps) {
         EXPECT_GE(lo, -1e-6 * 1e4) << dt;
         prev_max = hi;
       }
-      if (scheme == FluidModel::Scheme::kExplicit) EXPECT_GT(ws.fluid.last_iterations, 1);
+      if (scheme == FluidModel::Scheme::kExplicit) {
+        EXPECT_GT(ws.fluid.last_iterations, 1);
+      }
     }
   }
 }

@@ -40,7 +40,9 @@ TEST(StressLoveWeber, ColumnLatticeMatchesClosedForm) {
   EXPECT_NEAR(meanStress(s), f / (a * a) / 3.0, 1e-9 * f / (a * a));
   for (int p = 0; p < 3; ++p)
     for (int q = 0; q < 3; ++q)
-      if (p != 2 || q != 2) EXPECT_NEAR(s(p, q), 0.0, 1e-12 * f / (a * a));
+      if (p != 2 || q != 2) {
+        EXPECT_NEAR(s(p, q), 0.0, 1e-12 * f / (a * a));
+      }
   // Half the height holds half the contacts in half the volume: the same stress. The slab is
   // placed between contact layers (contacts sit at z = k*d), so none lies on its faces.
   region.lo.z() = 0.5 * d;
