@@ -84,6 +84,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         std::fill(cut + cells[0], cut + cells[1], Vec3::Zero());
         for (std::size_t i = begin; i < end; ++i) {
           const SpherePieces& sp = fw.pieces[i];
+          prefetchPieces(fw.pieces, i + kPrefetchAhead, true, false, true);
           Vec3 on_sphere = Vec3::Zero();
           forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
             const double du = fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]];
@@ -141,6 +142,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const SpherePieces& sp = fw.pieces[i];
+      prefetchPieces(fw.pieces, i + kPrefetchAhead, true, true, false);
       const double r = state.radius[i];
       const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
       const Vec3& x = state.x[i];

@@ -204,6 +204,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           const Vec3& x = state.x[i0 + j];
           locate.x[0][j] = x[0], locate.x[1][j] = x[1], locate.x[2][j] = x[2];
           locate.r[j] = state.radius[i0 + j];
+          prefetchPieces(fw.pieces, i0 + j, true, false, false);
         }
         locateLanes(axes, count, locate);
         for (int j = 0; j < count; ++j) {

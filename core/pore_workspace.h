@@ -81,6 +81,22 @@ inline void addChunkPartials(const std::vector<T>& part,
 // Cells per block of those sums.
 constexpr int kCellBlock = 64;
 
+// Prefetches the chosen lines of sphere i's pieces (the first: centre, mask, cells; the
+// volumes; the two of areas), for loops that walk the pieces in order and ask for a sphere
+// kPrefetchAhead ahead of the one they work on.
+constexpr std::size_t kPrefetchAhead = 8;
+template <class Pieces>
+inline void prefetchPieces(const Pieces& pieces, std::size_t i, bool cells, bool volumes,
+                           bool areas) {
+  const char* const line = reinterpret_cast<const char*>(&pieces[std::min(i, pieces.size() - 1)]);
+  if (cells) __builtin_prefetch(line);
+  if (volumes) __builtin_prefetch(line + 64);
+  if (areas) {
+    __builtin_prefetch(line + 128);
+    __builtin_prefetch(line + 192);
+  }
+}
+
 // The pieces a sphere has (m a subset of its mask), in ascending m: f(m). The other entries hold
 // zero volume in a cell the sphere does have a piece in, so sums that add all eight are the same
 // bits; but they add to one cell's total up to eight times in a row, each add waiting for the
