@@ -188,21 +188,21 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
     pm[i] = {v[i][0], v[i][1], v[i][2], mass[i], w[i][0], w[i][1], w[i][2], 0.0};
   }
 
-  // Pass 1: every candidate pair (i, j > i) of row i. Each thread takes a contiguous run of
-  // rows and gathers their touching pairs into a batch (PairBatch), in row order; the contact law
-  // then runs over the batch in SIMD lanes (contactLanes) and the results are scattered back:
-  // row i sums what its pairs put on i (ascending j) into State::force/torque, what they put on
-  // j goes to the pair's own slot. The sums keep their order, so the bits do not depend on the
-  // batching or the thread count.
+  // Pass 1: every candidate pair (i, j > i) of row i. Each thread takes blocks of rows (its
+  // own share first, then what the other has not reached: BlockDealer) and gathers their
+  // touching pairs into a batch (PairBatch), in row order; the contact law then runs over the
+  // batch in SIMD lanes (contactLanes) and the results are scattered back: row i sums what its
+  // pairs put on i (ascending j) into State::force/torque, what they put on j goes to the pair's
+  // own slot. The sums keep their order, so the bits do not depend on the batching, the thread
+  // count or which thread ran a block.
   if (ws.pair_batch.size() < static_cast<std::size_t>(nt)) ws.pair_batch.resize(nt);
+  const int n_blocks = particleBlocks(n);
+  BlockDealer rows, gathers;
+  rows.reset(n_blocks);
+  gathers.reset(n_blocks);
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
-    const int nth = omp_get_num_threads();
-    // The rows schedule(static) would give this thread.
-    const std::size_t per = n / nth, extra = n % nth;
-    const std::size_t lo = tid * per + std::min<std::size_t>(tid, extra);
-    const std::size_t hi = lo + per + (static_cast<std::size_t>(tid) < extra ? 1 : 0);
     PairBatch& b = ws.pair_batch[tid];
     // Local copies: the batch stores would otherwise make the compiler reload them.
     const std::uint32_t* const offset = cl.offset.data();
@@ -241,74 +241,84 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       }
       count = 0;
     };
-    for (std::size_t i = lo; i < hi; ++i) {
-      force[i].setZero();
-      torque[i].setZero();
-      const D3 xpos = load(x[i]);
-      const double ri = rad[i];
-      for (std::uint32_t p = offset[i]; p < offset[i + 1]; ++p) {
-        const std::uint32_t j = partner[p];
-        const PackedPosition& pj = pp[j];
-        const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
-        const double rsum = ri + pj.r;
-        const double dist2 = dot(d, d);
-        const int touching = dist2 < rsum * rsum ? 1 : 0;
-        // Written whatever the test says; kept only if touching (no branch to mispredict).
-        b.pair[count] = p, b.row[count] = static_cast<std::uint32_t>(i), b.partner[count] = j;
-        b.dx[count] = d.x, b.dy[count] = d.y, b.dz[count] = d.z, b.dist2[count] = dist2;
-        b.ri[count] = ri, b.rj[count] = pj.r;
-        if (was_touching[p] > touching) {
-          // Came apart: the spring history ends (it is already zero if it was not touching),
-          // and the pair gives the gather zeros. (One rarely taken branch.)
-          spring[p].setZero();
-          was_touching[p] = 0;
-          PairResult& out = result[slot[p]];
-          out.force.setZero();
-          out.torque_j.setZero();
+    rows.run([&](int block) {
+      const std::size_t end = blockBegin(n, n_blocks, block + 1);
+      for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
+        force[i].setZero();
+        torque[i].setZero();
+        const D3 xpos = load(x[i]);
+        const double ri = rad[i];
+        for (std::uint32_t p = offset[i]; p < offset[i + 1]; ++p) {
+          const std::uint32_t j = partner[p];
+          const PackedPosition& pj = pp[j];
+          const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
+          const double rsum = ri + pj.r;
+          const double dist2 = dot(d, d);
+          const int touching = dist2 < rsum * rsum ? 1 : 0;
+          // What the flush will read of j and write of the pair, fetched now (the result slot is
+          // far from the last one: without this the flush waits on it).
+          __builtin_prefetch(&pm[j]);
+          __builtin_prefetch(&result[slot[p]], 1);
+          // Written whatever the test says; kept only if touching (no branch to mispredict).
+          b.pair[count] = p, b.row[count] = static_cast<std::uint32_t>(i), b.partner[count] = j;
+          b.dx[count] = d.x, b.dy[count] = d.y, b.dz[count] = d.z, b.dist2[count] = dist2;
+          b.ri[count] = ri, b.rj[count] = pj.r;
+          if (was_touching[p] > touching) {
+            // Came apart: the spring history ends (it is already zero if it was not touching),
+            // and the pair gives the gather zeros. (One rarely taken branch.)
+            spring[p].setZero();
+            was_touching[p] = 0;
+            PairResult& out = result[slot[p]];
+            out.force.setZero();
+            out.torque_j.setZero();
+          }
+          count += touching;
+          if (count == PairBatch::kCapacity) flush();
         }
-        count += touching;
-        if (count == PairBatch::kCapacity) flush();
       }
-    }
+    });
     flush();
   }
 
   // Pass 2: per particle, add the pairs (j < i, ascending j, at their reverse positions), then
   // the walls. Every sum runs in a fixed order: the same bits for any thread count.
   const std::size_t n_walls = model.walls.size();
-#pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::size_t i = 0; i < n; ++i) {
-    D3 f = load(state.force[i]);
-    D3 t = load(state.torque[i]);
-    // Contiguous: the pairs (j < i) sit at their reverse positions, zero where not touching
-    // (adding an exact zero changes no bit, so this equals skipping them).
-    const PairResult* rp = ws.pair.data();
-    for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
-      f -= load(rp[q].force);
-      t += load(rp[q].torque_j);
-    }
-    for (std::size_t k = 0; k < n_walls; ++k) {
-      const Wall& wall = model.walls[k];
-      Vec3& xi = state.wall_spring[k * n + i];
-      const double s = (x[i] - wall.pointAt(state.time)).dot(wall.normal);
-      if (!wall.active || s >= rad[i]) {
-        if (xi[0] != 0.0 || xi[1] != 0.0 || xi[2] != 0.0) xi.setZero();
-        continue;
+#pragma omp parallel num_threads(nt)
+  gathers.run([&](int block) {
+    const std::size_t end = blockBegin(n, n_blocks, block + 1);
+    for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
+      D3 f = load(state.force[i]);
+      D3 t = load(state.torque[i]);
+      // Contiguous: the pairs (j < i) sit at their reverse positions, zero where not touching
+      // (adding an exact zero changes no bit, so this equals skipping them).
+      const PairResult* rp = ws.pair.data();
+      for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
+        f -= load(rp[q].force);
+        t += load(rp[q].torque_j);
       }
-      const D3 nrm = -load(wall.normal);
-      const double a = s;  // lever arm: centre to the wall plane
-      const D3 vr = load(wall.velocity) - (load(v[i]) + cross(load(w[i]), a * nrm));
-      double k_n, k_t, c_n, c_t;
-      law.eval(2.0 * rad[i], mass[i], k_n, k_t, c_n, c_t);
-      D3 spring = load(xi);
-      const D3 fw = contactForce(nrm, vr, rad[i] - s, k_n, k_t, c_n, c_t, mu_wall, dt, spring);
-      store(xi, spring);
-      f += fw;
-      t += a * cross(nrm, fw);
+      for (std::size_t k = 0; k < n_walls; ++k) {
+        const Wall& wall = model.walls[k];
+        Vec3& xi = state.wall_spring[k * n + i];
+        const double s = (x[i] - wall.pointAt(state.time)).dot(wall.normal);
+        if (!wall.active || s >= rad[i]) {
+          if (xi[0] != 0.0 || xi[1] != 0.0 || xi[2] != 0.0) xi.setZero();
+          continue;
+        }
+        const D3 nrm = -load(wall.normal);
+        const double a = s;  // lever arm: centre to the wall plane
+        const D3 vr = load(wall.velocity) - (load(v[i]) + cross(load(w[i]), a * nrm));
+        double k_n, k_t, c_n, c_t;
+        law.eval(2.0 * rad[i], mass[i], k_n, k_t, c_n, c_t);
+        D3 spring = load(xi);
+        const D3 fw = contactForce(nrm, vr, rad[i] - s, k_n, k_t, c_n, c_t, mu_wall, dt, spring);
+        store(xi, spring);
+        f += fw;
+        t += a * cross(nrm, fw);
+      }
+      store(state.force[i], f);
+      store(state.torque[i], t);
     }
-    store(state.force[i], f);
-    store(state.torque[i], t);
-  }
+  });
 }
 
 }  // namespace
