@@ -60,11 +60,12 @@ class BlockDealer {
   std::array<std::atomic<std::uint8_t>, kMaxBlocks> claimed_{};
 };
 
-// Blocks of about 128 particles, at most BlockDealer::kMaxBlocks: block b is
-// [b n / blocks, (b + 1) n / blocks).
+// Blocks of about 128 particles, a multiple of 8 and at most BlockDealer::kMaxBlocks: block b is
+// [b n / blocks, (b + 1) n / blocks). With 2, 4 or 8 threads the shares then end where
+// schedule(static) ends them, so each thread keeps the same particles in every stage.
 inline int particleBlocks(std::size_t n) {
-  const std::size_t b = (n + 127) / 128;
-  return static_cast<int>(b < 1 ? 1 : (b > BlockDealer::kMaxBlocks ? BlockDealer::kMaxBlocks : b));
+  const std::size_t b = (n / 128 + 7) / 8 * 8;
+  return static_cast<int>(b < 8 ? 8 : (b > BlockDealer::kMaxBlocks ? BlockDealer::kMaxBlocks : b));
 }
 inline std::size_t blockBegin(std::size_t n, int blocks, int b) {
   return n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks);

@@ -70,14 +70,16 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const double solid_min = (1.0 - fm.force_porosity_max) * vc;
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
+  const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
+  BlockDealer chunks;
+  chunks.reset(kSumChunks);
 #pragma omp parallel num_threads(threadCount(model))
   {
     // Part 1 on each sphere, and what it gives each cell's grains: half of every cut-face force
-    // to each of its cells, summed chunk by chunk (pore_workspace.h), dealt out as threads come
-    // free. The chunks' cell ranges are those computePoreVolumes found for these pieces.
+    // to each of its cells, summed chunk by chunk (pore_workspace.h), dealt out as in
+    // computePoreVolumes. The chunks' cell ranges are those it found for these pieces.
     if (!centre_rule) {
-#pragma omp for schedule(dynamic, 1)
-      for (int k = 0; k < kSumChunks; ++k) {
+      chunks.run([&](int k) {
         Vec3* const cut = fw.chunk_cut_force.data() + static_cast<std::size_t>(k) * n_cells;
         const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
         const auto cells = fw.chunk_cells[k];
@@ -95,7 +97,8 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
           });
           fw.cut_face_force[i] = on_sphere;
         }
-      }
+      });
+#pragma omp barrier
     }
 
     // Per cell: the face-mean gradient and the drag per unit solid volume.
@@ -107,29 +110,35 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         cut_sum.fill(Vec3::Zero());
         addChunkPartials(fw.chunk_cut_force, fw.chunk_cells, n_cells, c0, c1, cut_sum.data());
       }
+      Vec3i p = g.cell(c0);  // the cell's (j, k, l), stepped along with c
       for (int c = c0; c < c1; ++c) {
-        const Vec3i p = g.cell(c);
         const double u = fs.pressure[c];
         Vec3 grad;
         for (int a = 0; a < 3; ++a) {
           const double dx = g.width[a];
+          const int wrap = (g.n[a] - 1) * stride[a];  // from the last cell of a line to its first
           double up = 0.0, down = 0.0;  // gradients across the + and - faces, Pa/m
           if (g.n[a] > 1 || !g.periodic[a]) {
-            Vec3i q = p;
-            if (p[a] + 1 < g.n[a] || g.periodic[a]) {
-              q[a] = (p[a] + 1) % g.n[a];
-              up = (fs.pressure[g.index(q)] - u) / dx;
+            if (p[a] + 1 < g.n[a]) {
+              up = (fs.pressure[c + stride[a]] - u) / dx;
+            } else if (g.periodic[a]) {
+              up = (fs.pressure[c - wrap] - u) / dx;
             } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
               up = (u_face[2 * a + 1] - u) / (0.5 * dx);
             }
-            if (p[a] > 0 || g.periodic[a]) {
-              q[a] = (p[a] + g.n[a] - 1) % g.n[a];
-              down = (u - fs.pressure[g.index(q)]) / dx;
+            if (p[a] > 0) {
+              down = (u - fs.pressure[c - stride[a]]) / dx;
+            } else if (g.periodic[a]) {
+              down = (u - fs.pressure[c + wrap]) / dx;
             } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
               down = (u - u_face[2 * a]) / (0.5 * dx);
             }
           }
           grad[a] = 0.5 * (up + down);
+        }
+        if (++p[0] == g.n[0]) {
+          p[0] = 0;
+          if (++p[1] == g.n[1]) p[1] = 0, ++p[2];
         }
         fw.gradient[c] = grad;
         const double solid = std::max(vc - fs.pore_volume[c], solid_min);
