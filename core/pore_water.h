@@ -27,8 +27,8 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws);
 // buoyancy -rho_w V_i g (pore_force.cpp explains the split).
 void addFluidForces(const Model& model, State& state, Workspace& ws);
 
-// Builds the workspace for the grid (faces, conductances, matrix pattern, per-particle pieces);
-// a no-op when it is already built for this grid and particle count.
+// Builds the workspace for the grid (faces, conductances, the pressure stencil, per-particle
+// pieces); a no-op when it is already built for this grid and particle count.
 void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws);
 
 // Darcy conductance factor of each cell (1, or the Kozeny-Carman ratio at its porosity), -.
