@@ -11,7 +11,7 @@
 
 namespace qs::core {
 
-bool needsRebuild(const Model& model, const State& state, const Workspace&) {
+bool needsRebuild(const Model& model, const State& state) {
   const std::size_t n = state.size();
   const ContactList& cl = state.contacts;
   if (cl.x_ref.size() != n || cl.offset.size() != n + 1) return true;
@@ -219,7 +219,7 @@ void indexPairs(const State& state, Workspace& ws) {
 }
 
 void updateNeighbours(const Model& model, State& state, Workspace& ws) {
-  if (needsRebuild(model, state, ws)) {
+  if (needsRebuild(model, state)) {
     rebuildNeighbours(model, state, ws);
   } else if (!ws.neighbours_valid) {
     indexPairs(state, ws);  // a list carried in by the state (a resumed run, a fresh workspace)

@@ -11,7 +11,7 @@ namespace qs::core {
 
 // True when the candidate list must be rebuilt before forces are evaluated: there is none for
 // these particles, or one has moved more than half the skin from where the list was built.
-bool needsRebuild(const Model& model, const State& state, const Workspace& ws);
+bool needsRebuild(const Model& model, const State& state);
 
 // Rebuilds the candidate list in State::contacts, carrying each surviving pair's spring over,
 // and the reverse index and per-pair buffers in the workspace. Throws std::invalid_argument if a

@@ -72,8 +72,6 @@ int locateSphere(const CellGrid& g, const Vec3& inv_width, const Vec3& x, double
 // and the plane offset term for term), so the results are the same bits. A periodic wrap is one
 // period's add or subtract; a sphere further out (never, for wrapped positions) is `far` and
 // left to locateSphere.
-static_assert(sizeof(SpherePieces) == 256, "computePoreVolumes prefetches a sphere's four lines");
-
 struct LocateBatch {
   static constexpr int kCapacity = 32;
   template <class T>
@@ -212,10 +210,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           SpherePieces& sp = fw.pieces[i];
           // The split writes the volume and area lines in mask order, not particle order:
           // fetched now, in order, they are in cache by then.
-          const char* const line = reinterpret_cast<const char*>(&sp);
-          __builtin_prefetch(line + 64, 1);
-          __builtin_prefetch(line + 128, 1);
-          __builtin_prefetch(line + 192, 1);
+          prefetchPieces(fw.pieces, i, false, true, true);
           int mask = -1;
           if (!(sp.x == state.x[i])) {  // unmoved: the cached pieces are exact
             if (locate.far[j]) {

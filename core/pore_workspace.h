@@ -64,6 +64,7 @@ struct alignas(64) SpherePieces {
   alignas(64) std::array<double, 8> volume{};   // m^3
   std::array<std::array<double, 4>, 3> area{};  // m^2
 };
+static_assert(sizeof(SpherePieces) == 256, "prefetchPieces takes a sphere's pieces as four lines");
 
 // Adds to sum[c - c0], for each cell c in [c0, c1), the chunks' partials part[k n_cells + c] of
 // the chunks whose cell range holds c, in chunk order: each cell's sum is the one a loop over the

@@ -40,13 +40,13 @@ TEST(Neighbours, RebuildAfterHalfTheSkin) {
   addParticle(s.state, Vec3(0.01, 0.01, 0.01), 1.0e-3, test::kQuartzDensity);
   addParticle(s.state, Vec3(0.005, 0.005, 0.005), 1.0e-3, test::kQuartzDensity);
   prepareState(s.state, 0);
-  EXPECT_TRUE(needsRebuild(s.model, s.state, s.ws)) << "a fresh workspace has no list";
+  EXPECT_TRUE(needsRebuild(s.model, s.state)) << "a fresh state has no list";
   rebuildNeighbours(s.model, s.state, s.ws);
-  EXPECT_FALSE(needsRebuild(s.model, s.state, s.ws));
+  EXPECT_FALSE(needsRebuild(s.model, s.state));
   s.state.x[1].x() += 0.49 * s.model.skin;
-  EXPECT_FALSE(needsRebuild(s.model, s.state, s.ws));
+  EXPECT_FALSE(needsRebuild(s.model, s.state));
   s.state.x[1].x() += 0.02 * s.model.skin;
-  EXPECT_TRUE(needsRebuild(s.model, s.state, s.ws));
+  EXPECT_TRUE(needsRebuild(s.model, s.state));
 }
 
 TEST(Neighbours, RefusesAPeriodicAxisShorterThanTwoCutOffs) {
