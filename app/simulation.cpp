@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/checkpoint.h"
+#include "engine_hash.h"
 #include "app/error.h"
 #include "core/contact_law.h"
 #include "core/measure.h"
@@ -357,9 +358,10 @@ void controlAfterStep(Simulation& sim) {
 }  // namespace
 
 std::string specimenCacheFile(const Scenario& scenario) {
-  // Hash the resolved keys that shape the packed specimen.
+  // Hash the resolved keys that shape the packed specimen, with the file format and the
+  // engine's source hash: a cached packing is only reused by the engine that packed it.
   const std::string all = resolvedToml(scenario);
-  std::string key = specimenFormat() + "\n";
+  std::string key = specimenFormat() + "\n" + QS_ENGINE_HASH + "\n";
   std::istringstream in(all);
   std::string line, section;
   while (std::getline(in, line)) {

@@ -15,6 +15,17 @@ if(NOT QS_WITH_VTK)
 endif()
 add_library(quicksand_app STATIC ${QS_APP_SOURCES})
 add_library(qs::app ALIAS quicksand_app)
+# The engine's source hash, for the packed-specimen cache key (cmake/engine_hash.cmake).
+file(GLOB QS_ENGINE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp ${CMAKE_SOURCE_DIR}/core/*.h)
+set(QS_ENGINE_HASH_H ${CMAKE_BINARY_DIR}/generated/engine_hash.h)
+add_custom_command(OUTPUT ${QS_ENGINE_HASH_H} ${CMAKE_BINARY_DIR}/generated/engine_hash.stamp
+                   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/core -DOUT=${QS_ENGINE_HASH_H}
+                           -P ${CMAKE_SOURCE_DIR}/cmake/engine_hash.cmake
+                   COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/generated/engine_hash.stamp
+                   DEPENDS ${QS_ENGINE_FILES} ${CMAKE_SOURCE_DIR}/cmake/engine_hash.cmake)
+add_custom_target(quicksand_engine_hash DEPENDS ${CMAKE_BINARY_DIR}/generated/engine_hash.stamp)
+add_dependencies(quicksand_app quicksand_engine_hash)
+target_include_directories(quicksand_app PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(quicksand_app PUBLIC qs::core CLI11::CLI11 tomlplusplus::tomlplusplus)
 target_compile_definitions(quicksand_app PRIVATE QS_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 if(QS_WITH_VTK)
