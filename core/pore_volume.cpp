@@ -12,6 +12,7 @@
 // not depend on the thread count.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/boundary.h"
@@ -81,6 +82,7 @@ struct LocateBatch {
   alignas(64) std::array<Lane<double>, 3> plane;  // out: plane offsets, m
   alignas(64) std::array<Lane<std::int32_t>, 3> at_lo, at_hi;  // out: cell index terms
   alignas(64) Lane<std::int32_t> mask, far;
+  alignas(64) Lane<std::int32_t> cell_min, cell_max;  // out: the least and greatest cell index
 };
 
 struct LocateAxis {
@@ -91,7 +93,7 @@ struct LocateAxis {
 
 [[gnu::target_clones("avx512f", "avx2", "default")]] void locateLanes(
     const std::array<LocateAxis, 3>& axes, int count, LocateBatch& b) {
-  for (int k = 0; k < count; ++k) b.mask[k] = 0, b.far[k] = 0;
+  for (int k = 0; k < count; ++k) b.mask[k] = 0, b.far[k] = 0, b.cell_min[k] = 0, b.cell_max[k] = 0;
   for (int a = 0; a < 3; ++a) {
     const LocateAxis ax = axes[a];
     const double* const x = b.x[a].data();
@@ -119,6 +121,10 @@ struct LocateAxis {
       const std::int32_t c1 = hi < 0 ? hi + ax.n : (hi >= ax.n ? hi - ax.n : hi);
       b.at_lo[a][k] = c0 * ax.stride;
       b.at_hi[a][k] = c1 * ax.stride;
+      // A piece's cell is a sum of one term per axis: the least and greatest are the sums of
+      // each axis's least and greatest.
+      b.cell_min[k] += (c0 < c1 ? c0 : c1) * ax.stride;
+      b.cell_max[k] += (c0 < c1 ? c1 : c0) * ax.stride;
     }
   }
 }
@@ -188,11 +194,17 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
       std::array<std::int32_t, 9> start{};
+      // The cells the chunk's pieces lie in, [cell_lo, cell_hi + 1).
+      std::int32_t cell_lo = std::numeric_limits<std::int32_t>::max(), cell_hi = -1;
+      const auto cover = [&](const SpherePieces& sp) {
+        for (std::int32_t c : sp.cell) cell_lo = std::min(cell_lo, c), cell_hi = std::max(cell_hi, c);
+      };
       if (centre_rule) {
         for (std::size_t i = begin; i < end; ++i) {
           SpherePieces& sp = fw.pieces[i];
           if (!(sp.x == state.x[i])) centreRulePieces(g, state.x[i], state.radius[i], sp);
           fw.split_mask[i] = -1;
+          cover(sp);
         }
         start[0] = static_cast<std::int32_t>(end - begin);
       }
@@ -212,21 +224,26 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           // fetched now, in order, they are in cache by then.
           prefetchPieces(fw.pieces, i, false, true, true);
           int mask = -1;
-          if (!(sp.x == state.x[i])) {  // unmoved: the cached pieces are exact
-            if (locate.far[j]) {
+          if (sp.x == state.x[i] || locate.far[j]) {
+            // Unmoved (the cached pieces are exact), or beyond one period (never, for wrapped
+            // positions): located one at a time.
+            if (!(sp.x == state.x[i])) {
               mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
-            } else {
-              mask = locate.mask[j];
-              sp.x = state.x[i];
-              sp.mask = mask;
-              const std::int32_t at[3][2] = {{locate.at_lo[0][j], locate.at_hi[0][j]},
-                                             {locate.at_lo[1][j], locate.at_hi[1][j]},
-                                             {locate.at_lo[2][j], locate.at_hi[2][j]}};
-              for (int m = 0; m < 8; ++m) {
-                sp.cell[m] = at[0][m & 1] + at[1][(m >> 1) & 1] + at[2][(m >> 2) & 1];
-              }
-              fw.split_plane[i] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
             }
+            cover(sp);
+          } else {
+            mask = locate.mask[j];
+            sp.x = state.x[i];
+            sp.mask = mask;
+            const std::int32_t at[3][2] = {{locate.at_lo[0][j], locate.at_hi[0][j]},
+                                           {locate.at_lo[1][j], locate.at_hi[1][j]},
+                                           {locate.at_lo[2][j], locate.at_hi[2][j]}};
+            for (int m = 0; m < 8; ++m) {
+              sp.cell[m] = at[0][m & 1] + at[1][(m >> 1) & 1] + at[2][(m >> 2) & 1];
+            }
+            fw.split_plane[i] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
+            cell_lo = std::min(cell_lo, locate.cell_min[j]);
+            cell_hi = std::max(cell_hi, locate.cell_max[j]);
           }
           fw.split_mask[i] = static_cast<std::int8_t>(mask);
           ++start[mask + 1];
@@ -269,7 +286,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       }
       // 4. The chunk's solid per cell, in particle order.
       double* const solid = fw.chunk_solid.data() + static_cast<std::size_t>(k) * n_cells;
-      const auto cells = chunkCells(fw.pieces, begin, end);
+      const std::array<std::int32_t, 2> cells = {std::min(cell_lo, cell_hi + 1), cell_hi + 1};
       fw.chunk_cells[k] = cells;
       std::fill(solid + cells[0], solid + cells[1], 0.0);
       for (std::size_t i = begin; i < end; ++i) {

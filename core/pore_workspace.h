@@ -33,24 +33,6 @@ inline std::size_t chunkBegin(std::size_t n, int k) {
   return n * static_cast<std::size_t>(k) / kSumChunks;
 }
 
-// The range of cells [lo, hi) that the pieces of particles [begin, end) lie in.
-// (Per piece index m first, so the loop runs as one SIMD min and max a sphere.)
-template <class Pieces>
-inline std::array<std::int32_t, 2> chunkCells(const Pieces& pieces, std::size_t begin,
-                                             std::size_t end) {
-  std::array<std::int32_t, 8> lo, hi;
-  lo.fill(std::numeric_limits<std::int32_t>::max());
-  hi.fill(-1);
-  for (std::size_t i = begin; i < end; ++i) {
-    for (int m = 0; m < 8; ++m) {
-      lo[m] = std::min(lo[m], pieces[i].cell[m]);
-      hi[m] = std::max(hi[m], pieces[i].cell[m]);
-    }
-  }
-  const std::int32_t top = *std::max_element(hi.begin(), hi.end()) + 1;
-  return {std::min(*std::min_element(lo.begin(), lo.end()), top), top};
-}
-
 // The cells a sphere overlaps and its volume in each (at most 2 per axis: cells are at least a
 // diameter wide), indexed by m: bit a set for the upper cell along a split axis a. Also, per
 // split axis a, its cross-section in that axis's cell face, split among the cells by the other
