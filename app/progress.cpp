@@ -24,11 +24,15 @@ std::string formatDuration(double s) {
 
 void Progress::update(double t, std::int64_t steps, const std::string& caption, bool force) {
   const auto now = std::chrono::steady_clock::now();
-  if (steps0_ < 0) {
+  // The rates count from the first report, and again from where the clock goes back (a test
+  // starts from the packed specimen at t = 0): the packing's wall time would otherwise make the
+  // test's ETA many times too long.
+  if (steps0_ < 0 || t < last_t_) {
     steps0_ = steps;
     sim0_ = t;
     t0_ = now;
   }
+  last_t_ = t;
   if (!force && std::chrono::duration<double>(now - last_).count() < min_interval_) return;
   last_ = now;
   const double wall = std::chrono::duration<double>(now - t0_).count();

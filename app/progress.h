@@ -23,6 +23,7 @@ class Progress {
   std::chrono::steady_clock::time_point t0_, last_;
   std::int64_t steps0_ = -1;
   double sim0_ = 0.0;
+  double last_t_ = 0.0;  // simulated time of the last report, s
   bool drawn_ = false;
 };
 
