@@ -182,14 +182,17 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   for (int a = 0; a < 3; ++a) {
     axes[a] = {g.origin[a], inv_width[a], g.width[a], g.n[a], stride[a], g.periodic[a]};
   }
+  BlockDealer chunks;
+  chunks.reset(kSumChunks);
 #pragma omp parallel num_threads(threadCount(model))
   {
     LocateBatch locate;
     // Chunk by chunk (pore_workspace.h): each chunk's pieces stay in cache from locating to
-    // summing. Dealt out as threads come free (a chunk's result does not depend on which thread
-    // computes it), so a thread held up elsewhere does not hold up the rest.
-#pragma omp for schedule(dynamic, 1)
-    for (int k = 0; k < kSumChunks; ++k) {
+    // summing. Each thread takes its own share of the chunks, the same share (and particles) in
+    // every stage, so the pieces stay in its cache from step to step; a thread held up elsewhere
+    // has its last chunks taken by the other (BlockDealer: a chunk's result does not depend on
+    // which thread computes it).
+    chunks.run([&](int k) {
       const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
@@ -304,7 +307,8 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         }
       }
       fw.n_passing_on[k] = n_listed;
-    }
+    });
+#pragma omp barrier
     // 5. Per cell, the chunks in order.
 #pragma omp for schedule(static)
     for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
