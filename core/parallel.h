@@ -31,7 +31,6 @@ class BlockDealer {
     n_blocks_ = n_blocks;
     for (int b = 0; b < n_blocks; ++b) claimed_[b].store(0, std::memory_order_relaxed);
   }
-  int blocks() const { return n_blocks_; }
 
   // Inside the region, by every thread: f(block) for each block it wins.
   template <class F>

@@ -66,7 +66,6 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     }
   }
 
-  if (fw.cut_face_force.size() != n) fw.cut_face_force.assign(n, Vec3::Zero());
   const double solid_min = (1.0 - fm.force_porosity_max) * vc;
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;

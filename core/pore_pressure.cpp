@@ -466,6 +466,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.centre_rule = fm.centre_rule;
   const int n = g.count();
   fw.pieces.assign(state.size(), SpherePieces{});
+  fw.cut_face_force.assign(state.size(), Vec3::Zero());
   fw.split_plane.assign(state.size(), Vec3::Zero());
   fw.split_mask.assign(state.size(), -1);
   fw.split_order.assign(state.size(), 0);
