@@ -39,7 +39,7 @@ void setUpBed(const std::string& path, int threads, core::Model& model, core::St
   model.walls = {floor};
   state = core::State{};
   core::addPacking(state, data.packing);
-  core::sortSpatially(state, model.domain.lo, 2.0 * data.packing.radius.front());
+  core::sortIntoSlabs(state, model.domain, 2.0 * data.packing.radius.front(), core::kOrderSlabs);
   core::prepareState(state, model.walls.size());
 }
 

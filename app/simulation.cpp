@@ -358,10 +358,12 @@ void controlAfterStep(Simulation& sim) {
 }  // namespace
 
 std::string specimenCacheFile(const Scenario& scenario) {
-  // Hash the resolved keys that shape the packed specimen, with the file format and the
-  // engine's source hash: a cached packing is only reused by the engine that packed it.
+  // Hash the resolved keys that shape the packed specimen, with the file format, the engine's
+  // source hash and the particle order it packs in: a cached packing is only reused by the
+  // engine that packed it, from the same start.
   const std::string all = resolvedToml(scenario);
-  std::string key = specimenFormat() + "\n" + QS_ENGINE_HASH + "\n";
+  std::string key = specimenFormat() + "\n" + QS_ENGINE_HASH + "\norder: slabs " +
+                    std::to_string(core::kOrderSlabs) + "\n";
   std::istringstream in(all);
   std::string line, section;
   while (std::getline(in, line)) {
@@ -516,11 +518,13 @@ Simulation makeSimulation(const Scenario& scenario) {
   } catch (const std::invalid_argument& e) {
     throw InputError(scenario.source + ": [specimen]: " + e.what());
   }
-  core::sortSpatially(sim.state, Vec3::Zero(), 2.0 * scenario.radius_mean);
   core::prepareState(sim.state, 3);
   (void)b;
   sim.control.phase = Phase::kPacking;
   configureModel(sim);
+  // Near particles near in memory, and the threads' shares (by index) meeting across few planes.
+  core::sortIntoSlabs(sim.state, sim.model.domain, 2.0 * scenario.radius_mean,
+                      core::kOrderSlabs);
   if (scenario.procedure != Procedure::kPacking) {
     // The packed specimen, if an earlier run of the same packing keys cached it.
     const std::string cache = specimenCacheFile(scenario);

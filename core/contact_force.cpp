@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/d3.h"
+#include "core/integrate.h"
 #include "core/parallel.h"
 
 namespace qs::core {
@@ -177,16 +178,22 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   const PeriodicImage box(model.domain);
 
   // Pack what the pair pass reads of partner j into two cache-friendly records.
-  ws.packed_position.resize(n);
-  ws.packed_motion.resize(n);
-  PackedPosition* pp = ws.packed_position.data();
-  PackedMotion* pm = ws.packed_motion.data();
-  const std::uint32_t* slot = ws.pair_slot.data();
+  // (The drift has done it when it ran just before: kickDrift with the workspace.)
+  if (!ws.partners_packed) {
+    ws.packed_position.resize(n);
+    ws.packed_motion.resize(n);
+    PackedPosition* pp = ws.packed_position.data();
+    PackedMotion* pm = ws.packed_motion.data();
 #pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::size_t i = 0; i < n; ++i) {
-    pp[i] = {x[i][0], x[i][1], x[i][2], rad[i]};
-    pm[i] = {v[i][0], v[i][1], v[i][2], mass[i], w[i][0], w[i][1], w[i][2], 0.0};
+    for (std::size_t i = 0; i < n; ++i) {
+      pp[i] = {x[i][0], x[i][1], x[i][2], rad[i]};
+      pm[i] = {v[i][0], v[i][1], v[i][2], mass[i], w[i][0], w[i][1], w[i][2], 0.0};
+    }
   }
+  ws.partners_packed = false;
+  const PackedPosition* pp = ws.packed_position.data();
+  const PackedMotion* pm = ws.packed_motion.data();
+  const std::uint32_t* slot = ws.pair_slot.data();
 
   // Pass 1: every candidate pair (i, j > i) of row i. Each thread takes blocks of rows (its
   // own share first, then what the other has not reached: BlockDealer) and gathers their
@@ -197,7 +204,8 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   // count or which thread ran a block.
   if (ws.pair_batch.size() < static_cast<std::size_t>(nt)) ws.pair_batch.resize(nt);
   const int n_blocks = particleBlocks(n);
-  BlockDealer rows, gathers;
+  BlockDealer& rows = ws.pair_rows;
+  BlockDealer& gathers = ws.pair_gathers;
   rows.reset(n_blocks);
   gathers.reset(n_blocks);
 #pragma omp parallel num_threads(nt)
@@ -283,6 +291,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
   // Pass 2: per particle, add the pairs (j < i, ascending j, at their reverse positions), then
   // the walls. Every sum runs in a fixed order: the same bits for any thread count.
   const std::size_t n_walls = model.walls.size();
+  const bool finish = ws.finish_elements && !model.fluid.enabled;
 #pragma omp parallel num_threads(nt)
   gathers.run([&](int block) {
     const std::size_t end = blockBegin(n, n_blocks, block + 1);
@@ -318,7 +327,10 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
       store(state.force[i], f);
       store(state.torque[i], t);
     }
+    // The contacts are the last force (no water): the block's elements end their step here.
+    if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), end);
   });
+  ws.elements_finished = finish;
 }
 
 }  // namespace

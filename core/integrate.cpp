@@ -1,6 +1,7 @@
 #include "core/integrate.h"
 
 #include "core/parallel.h"
+#include "core/workspace.h"
 
 namespace qs::core {
 
@@ -38,28 +39,65 @@ inline void halfKick(const Model& model, State& state, std::size_t i, double h, 
   holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
 }
 
-}  // namespace
-
-void kickDrift(const Model& model, State& state) {
+// The drift of every element, and (with `prepare`) what the force stages would otherwise read
+// the particles again for, element by element while its new position and velocity are at hand:
+// the pair pass's partner records and whether it has moved half the skin since the candidate
+// list was built (as needsRebuild decides it).
+template <bool kPrepare>
+void driftElements(const Model& model, State& state, Workspace* ws) {
   const double h = 0.5 * model.dt;
   const double dt = model.dt;
   const std::size_t n = state.size();
   Vec3 v_plate = Vec3::Zero();
   const bool rigid = rigidPlateVelocity(model, state, h, v_plate);
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
+  const ContactList& cl = state.contacts;
+  const bool listed = cl.x_ref.size() == n && cl.offset.size() == n + 1;
+  const double limit2 = 0.25 * model.skin * model.skin;
+  const PeriodicImage box(model.domain);
+  PackedPosition* pp = nullptr;
+  PackedMotion* pm = nullptr;
+  if constexpr (kPrepare) {
+    ws->packed_position.resize(n);
+    ws->packed_motion.resize(n);
+    pp = ws->packed_position.data();
+    pm = ws->packed_motion.data();
+  }
+  int moved = 0;
+#pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(max : moved)
   for (std::size_t i = 0; i < n; ++i) {
     if (isFixed(model, state.type[i])) {
       state.v[i].setZero();
       state.w[i].setZero();
-      continue;
+    } else {
+      halfKick(model, state, i, h, rigid, v_plate);
+      const Vec3 dx = dt * state.v[i];
+      state.x[i] += dx;
+      state.travel[i] += dx;
+      wrapPosition(model.domain, state.x[i]);
     }
-    halfKick(model, state, i, h, rigid, v_plate);
-    const Vec3 dx = dt * state.v[i];
-    state.x[i] += dx;
-    state.travel[i] += dx;
-    wrapPosition(model.domain, state.x[i]);
+    if constexpr (kPrepare) {
+      const Vec3& x = state.x[i];
+      const Vec3& v = state.v[i];
+      const Vec3& w = state.w[i];
+      pp[i] = {x[0], x[1], x[2], state.radius[i]};
+      pm[i] = {v[0], v[1], v[2], state.mass[i], w[0], w[1], w[2], 0.0};
+      if (listed && box.image(x - cl.x_ref[i]).squaredNorm() > limit2) moved = 1;
+    }
   }
   state.time = static_cast<double>(state.step + 1) * dt;
+  if constexpr (kPrepare) {
+    ws->partners_packed = true;
+    ws->skin_checked = true;
+    ws->skin_exceeded = !listed || moved != 0;
+  }
+}
+
+}  // namespace
+
+void kickDrift(const Model& model, State& state) { driftElements<false>(model, state, nullptr); }
+
+void kickDrift(const Model& model, State& state, Workspace& ws) {
+  driftElements<true>(model, state, &ws);
 }
 
 void kick(const Model& model, State& state) {
@@ -73,6 +111,21 @@ void kick(const Model& model, State& state) {
     halfKick(model, state, i, h, rigid, v_plate);
   }
   ++state.step;
+}
+
+bool canFinishElementwise(const Model& model) {
+  const BoundaryModel& b = model.boundary;
+  return !b.plate_rigid && !b.side_pressure && !b.plate_uplift;
+}
+
+void finishElements(const Model& model, State& state, std::size_t begin, std::size_t end) {
+  const double h = 0.5 * model.dt;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double factor = model.boundary.weight_factor[static_cast<int>(state.type[i])];
+    state.force[i] += (state.mass[i] * factor) * model.gravity;
+    if (isFixed(model, state.type[i])) continue;
+    halfKick(model, state, i, h, false, Vec3::Zero());
+  }
 }
 
 void addGravity(const Model& model, State& state) {

@@ -5,16 +5,29 @@
 
 #include "core/model.h"
 #include "core/state.h"
+#include "core/workspace.h"
 
 namespace qs::core {
 
 // v += dt/2 * F/m, w += dt/2 * T/I; x += dt * v (wrapped into the periodic box); time += dt.
 void kickDrift(const Model& model, State& state);
+// kickDrift, and in the same pass over the elements what the force stages would read them again
+// for: the pair pass's partner records (Workspace::packed_*) and whether any element has moved
+// half the skin since the candidate list was built (Workspace::skin_exceeded, as needsRebuild).
+void kickDrift(const Model& model, State& state, Workspace& ws);
 
 // v += dt/2 * F/m, w += dt/2 * T/I with this step's forces; step += 1.
 void kick(const Model& model, State& state);
 
 // Adds gravity (scaled per element type) to State::force.
 void addGravity(const Model& model, State& state);
+
+// Whether step() may end each element's step in the last force stage's pass over the elements
+// (finishElements) instead of in passes of their own: no boundary loads (they come after
+// gravity) and no rigid plate (its kick needs every plate element's force first).
+bool canFinishElementwise(const Model& model);
+// addGravity and kick (but not step += 1) for elements [begin, end), whose other forces are
+// complete: the same operations in the same order, so the same bits.
+void finishElements(const Model& model, State& state, std::size_t begin, std::size_t end);
 
 }  // namespace qs::core

@@ -219,7 +219,9 @@ void indexPairs(const State& state, Workspace& ws) {
 }
 
 void updateNeighbours(const Model& model, State& state, Workspace& ws) {
-  if (needsRebuild(model, state)) {
+  const bool rebuild = ws.skin_checked ? ws.skin_exceeded : needsRebuild(model, state);
+  ws.skin_checked = false;
+  if (rebuild) {
     rebuildNeighbours(model, state, ws);
   } else if (!ws.neighbours_valid) {
     indexPairs(state, ws);  // a list carried in by the state (a resumed run, a fresh workspace)

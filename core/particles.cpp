@@ -6,6 +6,7 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 namespace qs::core {
 
@@ -85,10 +86,12 @@ void permute(std::vector<T>& a, const std::vector<std::size_t>& order) {
 }
 }  // namespace
 
-void sortSpatially(State& state, const Vec3& lo, double spacing) {
-  const std::size_t n = state.size();
-  std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
+namespace {
+
+// The Morton key of each particle's cell in a grid of the given spacing from lo.
+std::vector<std::uint64_t> mortonKeys(const State& state, const Vec3& lo, double spacing) {
+  std::vector<std::uint64_t> key(state.size());
+  for (std::size_t i = 0; i < state.size(); ++i) {
     std::uint64_t c[3];
     for (int a = 0; a < 3; ++a) {
       const double q = std::floor((state.x[i][a] - lo[a]) / spacing);
@@ -96,6 +99,13 @@ void sortSpatially(State& state, const Vec3& lo, double spacing) {
     }
     key[i] = spreadBits(c[0]) | spreadBits(c[1]) << 1 | spreadBits(c[2]) << 2;
   }
+  return key;
+}
+
+// Renumbers the particles in ascending key (ties keep their order).
+template <class Key>
+void applyOrder(State& state, const std::vector<Key>& key) {
+  const std::size_t n = state.size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -113,6 +123,49 @@ void sortSpatially(State& state, const Vec3& lo, double spacing) {
   state.contacts = ContactList{};
   const std::size_t n_walls = n > 0 ? state.wall_spring.size() / n : 0;
   state.wall_spring.assign(n_walls * n, Vec3::Zero());
+}
+
+}  // namespace
+
+void sortSpatially(State& state, const Vec3& lo, double spacing) {
+  applyOrder(state, mortonKeys(state, lo, spacing));
+}
+
+void sortIntoSlabs(State& state, const Domain& domain, double spacing, int slabs) {
+  const std::size_t n = state.size();
+  const std::vector<std::uint64_t> morton = mortonKeys(state, domain.lo, spacing);
+  std::vector<std::pair<std::size_t, std::uint64_t>> key(n);  // (slab, Morton key)
+  for (std::size_t i = 0; i < n; ++i) key[i] = {0, morton[i]};
+  if (slabs > 1 && n > 0) {
+    // The slab axis: the one where halving the particles (two threads' shares) cuts the least
+    // area, the particles' extent across it (the period on a periodic axis, which is cut at its
+    // seam as well).
+    Vec3 x_min = state.x[0], x_max = state.x[0];
+    for (const Vec3& x : state.x) x_min = x_min.cwiseMin(x), x_max = x_max.cwiseMax(x);
+    Vec3 extent = x_max - x_min;
+    for (int a = 0; a < 3; ++a) {
+      if (domain.periodic[a]) extent[a] = domain.hi[a] - domain.lo[a];
+    }
+    int axis = 0;
+    double least = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const int cuts = domain.periodic[a] ? 2 : 1;
+      const double area = cuts * extent[(a + 1) % 3] * extent[(a + 2) % 3];
+      if (area < least) least = area, axis = a;
+    }
+    // Slab s: the particles of rank [s n / slabs, (s + 1) n / slabs) along the axis (rounded
+    // down, as the loops' shares are: blockBegin).
+    std::vector<std::size_t> by_axis(n);
+    std::iota(by_axis.begin(), by_axis.end(), 0);
+    std::stable_sort(by_axis.begin(), by_axis.end(), [&](std::size_t a, std::size_t b) {
+      return state.x[a][axis] < state.x[b][axis];
+    });
+    const std::size_t k = static_cast<std::size_t>(slabs);
+    for (std::size_t s = 0; s < k; ++s) {
+      for (std::size_t r = n * s / k; r < n * (s + 1) / k; ++r) key[by_axis[r]].first = s;
+    }
+  }
+  applyOrder(state, key);
 }
 
 }  // namespace qs::core

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "core/domain.h"
 #include "core/state.h"
 #include "core/vec.h"
 
@@ -37,5 +38,15 @@ void addPacking(State& state, const Packing& packing);
 // near particles are near in memory. Only for states with no contact history (before the first
 // step): it renumbers particles.
 void sortSpatially(State& state, const Vec3& lo, double spacing);
+
+// As sortSpatially within each of `slabs` slabs of equal particle count, slab after slab, cut
+// across the axis where halving the particles cuts the least area (a periodic axis is cut at its
+// seam too).
+// With one slab per thread, the particles a thread owns (the loops share them out by index)
+// have fewer partners owned by another: fewer cache lines pass between the cores each step.
+void sortIntoSlabs(State& state, const Domain& domain, double spacing, int slabs);
+// The slabs the programs order by: the shares of 1, 2, 4 or 8 threads are whole slabs, and the
+// order (so every bit of a run) does not depend on the thread count.
+constexpr int kOrderSlabs = 8;
 
 }  // namespace qs::core

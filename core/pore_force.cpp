@@ -17,19 +17,21 @@
 // 2. Drag: in steady Darcy flow the pore water is in equilibrium, so what the pressure field
 //    puts on the cell's water, -grad u V_cell minus what part 1 already gave the grains, is
 //    passed to the skeleton by viscous drag (about -grad u n V_cell). Each cut-face force counts
-//    half to each of its two cells; the rest is shared among the cell's grains by their volume
-//    in it. Each cell's skeleton thus carries exactly -grad u_c V_cell, and the whole skeleton
-//    i gamma_w V_total in steady seepage. In water-only cells (above the bed) the sharing volume
-//    is floored at (1 - force_porosity_max) V_cell so a lone grain does not take a whole cell's
-//    drag. The cell gradient is the mean of the gradients across its two faces per axis
-//    (those the Darcy flow uses): to the neighbour's centre, to a drained face's pressure half a
-//    cell away, and zero at a closed face.
+//    half to each of its two cells (summed per face: the face's solid area, from the pore-volume
+//    stage, times the pressure difference across it); the rest is shared among the cell's
+//    grains by their volume in it. Each cell's skeleton thus carries exactly -grad u_c V_cell,
+//    and the whole skeleton i gamma_w V_total in steady seepage. In water-only cells (above the
+//    bed) the sharing volume is floored at (1 - force_porosity_max) V_cell so a lone grain does
+//    not take a whole cell's drag. The cell gradient is the mean of the gradients across its
+//    two faces per axis (those the Darcy flow uses): to the neighbour's centre, to a drained
+//    face's pressure half a cell away, and zero at a closed face.
 //
 // With the centre rule (no cut areas) the pressure difference is spread instead: -grad u_c V_i.
 #include <algorithm>
 #include <limits>
 #include <numbers>
 
+#include "core/integrate.h"
 #include "core/parallel.h"
 #include "core/pore_water.h"
 
@@ -70,70 +72,44 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
-  BlockDealer chunks;
-  chunks.reset(kSumChunks);
+  const int n_blocks = particleBlocks(n);
+  const bool finish = ws.finish_elements;
 #pragma omp parallel num_threads(threadCount(model))
   {
-    // Part 1 on each sphere, and what it gives each cell's grains: half of every cut-face force
-    // to each of its cells, summed chunk by chunk (pore_workspace.h), dealt out as in
-    // computePoreVolumes. The chunks' cell ranges are those it found for these pieces.
-    if (!centre_rule) {
-      chunks.run([&](int k) {
-        Vec3* const cut = fw.chunk_cut_force.data() + static_cast<std::size_t>(k) * n_cells;
-        const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
-        const auto cells = fw.chunk_cells[k];
-        std::fill(cut + cells[0], cut + cells[1], Vec3::Zero());
-        for (std::size_t i = begin; i < end; ++i) {
-          const SpherePieces& sp = fw.pieces[i];
-          prefetchPieces(fw.pieces, i + kPrefetchAhead, true, false, true);
-          Vec3 on_sphere = Vec3::Zero();
-          forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
-            const double du = fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]];
-            on_sphere[a] -= area * du;
-            const double f = -0.5 * area * du;
-            cut[sp.cell[m_lo]][a] += f;
-            cut[sp.cell[m_hi]][a] += f;
-          });
-          fw.cut_face_force[i] = on_sphere;
-        }
-      });
-#pragma omp barrier
-    }
-
-    // Per cell: the face-mean gradient and the drag per unit solid volume.
+    // Per cell: the face-mean gradient, part 1's share of the cell's grains, and the drag per
+    // unit solid volume. Part 1 gives the cell half of every cut-face force on either side of
+    // each of its faces: across a face of solid area S (the spheres' cross-sections in it,
+    // summed by computePoreVolumes) that is -S du / 2.
 #pragma omp for schedule(static)
     for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
       const int c1 = std::min(n_cells, c0 + kCellBlock);
-      std::array<Vec3, kCellBlock> cut_sum;
-      if (!centre_rule) {
-        cut_sum.fill(Vec3::Zero());
-        addChunkPartials(fw.chunk_cut_force, fw.chunk_cells, n_cells, c0, c1, cut_sum.data());
-      }
       Vec3i p = g.cell(c0);  // the cell's (j, k, l), stepped along with c
       for (int c = c0; c < c1; ++c) {
         const double u = fs.pressure[c];
-        Vec3 grad;
+        Vec3 grad, part1;
         for (int a = 0; a < 3; ++a) {
           const double dx = g.width[a];
           const int wrap = (g.n[a] - 1) * stride[a];  // from the last cell of a line to its first
           double up = 0.0, down = 0.0;  // gradients across the + and - faces, Pa/m
+          double cut_up = 0.0, cut_down = 0.0;  // the cut-face forces across them, N
           if (g.n[a] > 1 || !g.periodic[a]) {
-            if (p[a] + 1 < g.n[a]) {
-              up = (fs.pressure[c + stride[a]] - u) / dx;
-            } else if (g.periodic[a]) {
-              up = (fs.pressure[c - wrap] - u) / dx;
+            if (p[a] + 1 < g.n[a] || g.periodic[a]) {
+              const int d = p[a] + 1 < g.n[a] ? c + stride[a] : c - wrap;
+              up = (fs.pressure[d] - u) / dx;
+              cut_up = -0.5 * fw.face_solid_area[c][a] * (fs.pressure[d] - u);
             } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
               up = (u_face[2 * a + 1] - u) / (0.5 * dx);
             }
-            if (p[a] > 0) {
-              down = (u - fs.pressure[c - stride[a]]) / dx;
-            } else if (g.periodic[a]) {
-              down = (u - fs.pressure[c + wrap]) / dx;
+            if (p[a] > 0 || g.periodic[a]) {
+              const int d = p[a] > 0 ? c - stride[a] : c + wrap;
+              down = (u - fs.pressure[d]) / dx;
+              cut_down = -0.5 * fw.face_solid_area[d][a] * (u - fs.pressure[d]);
             } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
               down = (u - u_face[2 * a]) / (0.5 * dx);
             }
           }
           grad[a] = 0.5 * (up + down);
+          part1[a] = cut_down + cut_up;
         }
         if (++p[0] == g.n[0]) {
           p[0] = 0;
@@ -141,29 +117,42 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         }
         fw.gradient[c] = grad;
         const double solid = std::max(vc - fs.pore_volume[c], solid_min);
-        const Vec3 part1 = centre_rule ? Vec3(-grad * (vc - fs.pore_volume[c])) : cut_sum[c - c0];
+        if (centre_rule) part1 = -grad * (vc - fs.pore_volume[c]);
         fw.force_factor[c] = (-grad * vc - part1) / solid;
       }
     }
 
-    // Per sphere: part 1, its share of its cells' drag, buoyancy.
+    // Per sphere: part 1 (its cut faces' pressure differences), its share of its cells' drag,
+    // buoyancy; then, when step() asks, the end of its step (the water's forces are the last:
+    // finishElements), block by block.
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const SpherePieces& sp = fw.pieces[i];
-      prefetchPieces(fw.pieces, i + kPrefetchAhead, true, true, false);
-      const double r = state.radius[i];
-      const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-      const Vec3& x = state.x[i];
-      const bool beyond =
-          (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
-      Vec3 f = Vec3::Zero();
-      if (!beyond) {
-        f = centre_rule ? Vec3(-v * fw.gradient[sp.cell[0]]) : fw.cut_face_force[i];
-        forEachPiece(sp, [&](int m) { f += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
+    for (int block = 0; block < n_blocks; ++block) {
+      const std::size_t block_end = blockBegin(n, n_blocks, block + 1);
+      for (std::size_t i = blockBegin(n, n_blocks, block); i < block_end; ++i) {
+        const SpherePieces& sp = fw.pieces[i];
+        prefetchPieces(fw.pieces, i + kPrefetchAhead, true, true, !centre_rule);
+        const double r = state.radius[i];
+        const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+        const Vec3& x = state.x[i];
+        const bool beyond =
+            (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
+        Vec3 f = Vec3::Zero();
+        if (!beyond) {
+          if (centre_rule) {
+            f = -v * fw.gradient[sp.cell[0]];
+          } else {
+            forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+              f[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
+            });
+          }
+          forEachPiece(sp, [&](int m) { f += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
+        }
+        state.force[i] += f - (rho_w * v) * gravity;
       }
-      state.force[i] += f - (rho_w * v) * gravity;
+      if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), block_end);
     }
   }
+  ws.elements_finished = finish;
 }
 
 }  // namespace qs::core

@@ -466,13 +466,13 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.centre_rule = fm.centre_rule;
   const int n = g.count();
   fw.pieces.assign(state.size(), SpherePieces{});
-  fw.cut_face_force.assign(state.size(), Vec3::Zero());
   fw.split_plane.assign(state.size(), Vec3::Zero());
   fw.split_mask.assign(state.size(), -1);
   fw.split_order.assign(state.size(), 0);
   fw.passing_on.assign(state.size(), 0);
   fw.chunk_solid.assign(static_cast<std::size_t>(kSumChunks) * n, 0.0);
-  fw.chunk_cut_force.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
+  fw.chunk_face_area.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
+  fw.face_solid_area.assign(n, Vec3::Zero());
   fw.cell_permeability_factor.assign(n, 1.0);
   fw.force_factor.assign(n, Vec3::Zero());
   fw.gradient.assign(n, Vec3::Zero());

@@ -182,7 +182,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   for (int a = 0; a < 3; ++a) {
     axes[a] = {g.origin[a], inv_width[a], g.width[a], g.n[a], stride[a], g.periodic[a]};
   }
-  BlockDealer chunks;
+  BlockDealer& chunks = fw.chunks;
   chunks.reset(kSumChunks);
 #pragma omp parallel num_threads(threadCount(model))
   {
@@ -287,14 +287,20 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           }
         }
       }
-      // 4. The chunk's solid per cell, in particle order.
+      // 4. The chunk's solid per cell, and its solid area in each cell's + faces (for the
+      // water's forces: pore_force.cpp), in particle order.
       double* const solid = fw.chunk_solid.data() + static_cast<std::size_t>(k) * n_cells;
+      Vec3* const face = fw.chunk_face_area.data() + static_cast<std::size_t>(k) * n_cells;
       const std::array<std::int32_t, 2> cells = {std::min(cell_lo, cell_hi + 1), cell_hi + 1};
       fw.chunk_cells[k] = cells;
       std::fill(solid + cells[0], solid + cells[1], 0.0);
+      std::fill(face + cells[0], face + cells[1], Vec3::Zero());
       for (std::size_t i = begin; i < end; ++i) {
         const SpherePieces& sp = fw.pieces[i];
         forEachPiece(sp, [&](int m) { solid[sp.cell[m]] += sp.volume[m]; });
+        forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
+          face[sp.cell[m_lo]][a] += area;
+        });
       }
       // The chunk's water-boundary elements, for addMovedBoundaryVolume (few or none).
       std::int32_t n_listed = 0;
@@ -316,6 +322,9 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       std::array<double, kCellBlock> solid{};
       addChunkPartials(fw.chunk_solid, fw.chunk_cells, n_cells, c0, c1, solid.data());
       for (int c = c0; c < c1; ++c) fs.pore_volume[c] = vc - solid[c - c0];
+      std::fill(fw.face_solid_area.begin() + c0, fw.face_solid_area.begin() + c1, Vec3::Zero());
+      addChunkPartials(fw.chunk_face_area, fw.chunk_cells, n_cells, c0, c1,
+                       fw.face_solid_area.data() + c0);
     }
   }
   if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, state, fw);

@@ -4,12 +4,12 @@
 // conjugate-gradient vectors. A default-constructed FluidWorkspace is valid: the first stage call
 // builds it.
 //
-// Sums over particles into cells (solid volumes, cut-face forces) are scattered chunk by chunk:
-// the particles are cut into kSumChunks fixed index ranges, each scattered in particle order into
-// its own per-cell partial, and each cell adds the partials in chunk order. The chunks run in
-// parallel, yet the bits depend neither on the thread count nor on the schedule. The particles
-// are sorted spatially, so a chunk touches a short range of cells: only that range of its
-// partial is cleared and added (the zeros beyond it would change no sum).
+// Sums over particles into cells (solid volumes, solid areas in the faces) are scattered chunk by
+// chunk: the particles are cut into kSumChunks fixed index ranges, each scattered in particle
+// order into its own per-cell partial, and each cell adds the partials in chunk order. The
+// chunks run in parallel, yet the bits depend neither on the thread count nor on the schedule.
+// The particles are sorted spatially, so a chunk touches a short range of cells: only that
+// range of its partial is cleared and added (the zeros beyond it would change no sum).
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +20,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/block_dealer.h"
 #include "core/vec.h"
 
 namespace qs::core {
@@ -156,7 +157,8 @@ struct FluidWorkspace {
   std::array<std::int32_t, kSumChunks> n_passing_on{};  // per chunk: how many
   std::array<std::array<std::int32_t, 2>, kSumChunks> chunk_cells{};  // per chunk: cells [lo, hi)
   std::vector<double> chunk_solid;     // per chunk per cell: solid volume, m^3
-  std::vector<Vec3> chunk_cut_force;   // per chunk per cell: cut-face forces counted to it, N
+  std::vector<Vec3> chunk_face_area;   // per chunk per cell: solid area in its + faces, m^2
+  BlockDealer chunks;                  // the chunks, dealt to the threads (pore volume)
 
   std::vector<CellFace> faces;              // internal faces (periodic wrap included)
   std::vector<double> face_conductance;     // per face: A / dx (times K/gamma_w: m^3/(s Pa)), m
@@ -182,7 +184,7 @@ struct FluidWorkspace {
       forward_solved;
   Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3
 
-  std::vector<Vec3> cut_face_force;  // per particle: the pressure difference on it this step, N
+  std::vector<Vec3> face_solid_area;  // per cell, per axis a: the spheres' area in its +a face, m^2
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
   std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step

@@ -1,5 +1,8 @@
 // The stages of one step, in the order step() runs them. The enum names the stage timers
-// (Workspace::stage_seconds) that `quicksand bench` prints.
+// (Workspace::stage_seconds) that `quicksand bench` prints. Where step() folds passes together
+// (step.cpp), a stage's timer holds the folded work: the drift packs the pair pass's records and
+// checks the skin (kIntegrate), and without boundary loads the last force stage (kContacts, or
+// kFluidForces with water) adds gravity and the second half kick.
 #pragma once
 
 #include <array>

@@ -61,7 +61,7 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
       addFluidForces(model, state, ws);
     }
   }
-  {
+  if (!ws.elements_finished) {
     // Gravity (weight per element type) and prescribed boundary loads.
     StageTimer t(ws, Stage::kBoundaries);
     addGravity(model, state);
@@ -73,10 +73,21 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
 
 void step(const Model& model, State& state, Workspace& ws) {
   {
+    // The drift also packs what the pair pass reads and checks the skin (integrate.h).
     StageTimer t(ws, Stage::kIntegrate);
-    kickDrift(model, state);
+    kickDrift(model, state, ws);
   }
+  // Where the model allows, the last force stage ends each element's step in its own pass
+  // (gravity, second half kick: finishElements), so the elements are not read twice more.
+  ws.finish_elements = canFinishElementwise(model);
+  ws.elements_finished = false;
   forceStages(model, state, ws);
+  ws.finish_elements = false;
+  if (ws.elements_finished) {
+    ws.elements_finished = false;
+    ++state.step;
+    return;
+  }
   {
     StageTimer t(ws, Stage::kIntegrate);
     kick(model, state);
@@ -88,7 +99,12 @@ void advance(const Model& model, State& state, Workspace& ws, std::int64_t n) {
 }
 
 void evaluateForces(const Model& model, State& state, Workspace& ws) {
+  ws.partners_packed = false;  // no drift ran for these positions
+  ws.skin_checked = false;
+  ws.finish_elements = false;
+  ws.elements_finished = false;
   forceStages(model, state, ws);
+  ws.elements_finished = false;
 }
 
 }  // namespace qs::core

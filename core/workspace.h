@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/block_dealer.h"
 #include "core/pore_model.h"
 #include "core/stage.h"
 #include "core/vec.h"
@@ -78,6 +79,16 @@ struct Workspace {
   std::vector<PackedMotion> packed_motion;
   std::vector<std::uint8_t> pair_touching;  // 1 if the pair was in contact at the last evaluation
   std::vector<PairBatch> pair_batch;        // one per thread
+  BlockDealer pair_rows, pair_gathers;      // the pair pass's and the gather's blocks
+
+  // Handed from the drift to this step's force stages (step.cpp), each cleared by its reader:
+  bool partners_packed = false;  // packed_* hold the drifted positions and velocities
+  bool skin_checked = false;     // skin_exceeded says whether the list needs rebuilding
+  bool skin_exceeded = false;
+  // Set by step() when the last force stage's pass over the elements is to end their step
+  // (finishElements: gravity and the second half kick); that stage sets elements_finished.
+  bool finish_elements = false;
+  bool elements_finished = false;
 
   FluidWorkspace fluid;
 

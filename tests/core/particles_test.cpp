@@ -148,5 +148,62 @@ TEST(Particles, SortSpatiallyPermutesEveryArrayTogether) {
   EXPECT_EQ(state.wall_spring.size(), 200u);
 }
 
+TEST(Particles, SortIntoSlabsCutsTheThinWayAndSortsEachSlabSpatially) {
+  // A region 60 x 20 x 40 mm, periodic in x: halving across z cuts 60 x 20 mm^2, across y
+  // 60 x 40, across x twice 20 x 40 (the seam too). So the slabs lie along z.
+  Domain domain;
+  domain.hi = Vec3(0.06, 0.02, 0.04);
+  domain.periodic = {true, false, false};
+  State state;
+  Rng rng(11);
+  for (int i = 0; i < 1001; ++i) {
+    const Vec3 x(uniform(rng, 0, 0.06), uniform(rng, 0, 0.02), uniform(rng, 0, 0.04));
+    addParticle(state, x, uniform(rng, 0.5e-3, 1.5e-3), test::kQuartzDensity);
+    state.v.back() = 10.0 * x;  // a tag tying each velocity to its position
+  }
+  prepareState(state, 2);
+  const State before = state;
+  const int slabs = 4;
+  sortIntoSlabs(state, domain, 2.0e-3, slabs);
+  const std::size_t n = state.size();
+  ASSERT_EQ(n, 1001u);
+  EXPECT_EQ(state.wall_spring.size(), 2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(state.v[i], 10.0 * state.x[i]);
+    EXPECT_NEAR(state.mass[i], test::sphereMass(state.radius[i], test::kQuartzDensity),
+                1e-14 * state.mass[i]);
+  }
+  for (int s = 0; s < slabs; ++s) {
+    const std::size_t begin = n * s / slabs, end = n * (s + 1) / slabs;
+    // Each slab is a whole layer: below every particle of the next.
+    if (s + 1 < slabs) {
+      double top = -1.0, next_bottom = 1.0;
+      for (std::size_t i = begin; i < end; ++i) top = std::max(top, state.x[i].z());
+      for (std::size_t i = end; i < n * (s + 2) / slabs; ++i) {
+        next_bottom = std::min(next_bottom, state.x[i].z());
+      }
+      EXPECT_LE(top, next_bottom) << "slab " << s;
+    }
+    // Within it, the order sortSpatially gives its particles (taken in their old order).
+    State layer;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto in = std::find(state.x.begin() + begin, state.x.begin() + end, before.x[i]);
+      if (in != state.x.begin() + end) {
+        addParticle(layer, before.x[i], before.radius[i], test::kQuartzDensity);
+      }
+    }
+    prepareState(layer, 2);
+    sortSpatially(layer, domain.lo, 2.0e-3);
+    ASSERT_EQ(layer.size(), end - begin);
+    for (std::size_t k = 0; k < layer.size(); ++k) EXPECT_EQ(layer.x[k], state.x[begin + k]);
+  }
+  // One slab: sortSpatially's order.
+  State one = before;
+  sortIntoSlabs(one, domain, 2.0e-3, 1);
+  State morton = before;
+  sortSpatially(morton, domain.lo, 2.0e-3);
+  EXPECT_EQ(one.x, morton.x);
+}
+
 }  // namespace
 }  // namespace qs::core
