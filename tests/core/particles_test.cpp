@@ -127,15 +127,22 @@ TEST(Particles, PackingIsImportedAsGiven) {
   EXPECT_THROW(addPacking(state, p), std::invalid_argument);
 }
 
-TEST(Particles, SortSpatiallyPermutesEveryArrayTogether) {
+// n spheres placed at random in [0, size), each velocity a tag tying it to its position
+// (v = 10 x), so a reordering that moved one array without the others shows.
+State taggedSpheres(int n, const Vec3& size, std::uint64_t seed, int n_walls) {
   State state;
-  Rng rng(5);
-  for (int i = 0; i < 200; ++i) {
-    const Vec3 x(uniform(rng, 0, 0.05), uniform(rng, 0, 0.05), uniform(rng, 0, 0.05));
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 x(uniform(rng, 0, size.x()), uniform(rng, 0, size.y()), uniform(rng, 0, size.z()));
     addParticle(state, x, uniform(rng, 0.5e-3, 1.5e-3), test::kQuartzDensity);
-    state.v.back() = 10.0 * x;  // a tag tying each velocity to its position
+    state.v.back() = 10.0 * x;
   }
-  prepareState(state, 1);
+  prepareState(state, n_walls);
+  return state;
+}
+
+TEST(Particles, SortSpatiallyPermutesEveryArrayTogether) {
+  State state = taggedSpheres(200, Vec3::Constant(0.05), 5, 1);
   const std::vector<Vec3> x_before = state.x;
   sortSpatially(state, Vec3::Zero(), 2.0e-3);
   ASSERT_EQ(state.size(), 200u);
@@ -154,14 +161,7 @@ TEST(Particles, SortIntoSlabsCutsTheThinWayAndSortsEachSlabSpatially) {
   Domain domain;
   domain.hi = Vec3(0.06, 0.02, 0.04);
   domain.periodic = {true, false, false};
-  State state;
-  Rng rng(11);
-  for (int i = 0; i < 1001; ++i) {
-    const Vec3 x(uniform(rng, 0, 0.06), uniform(rng, 0, 0.02), uniform(rng, 0, 0.04));
-    addParticle(state, x, uniform(rng, 0.5e-3, 1.5e-3), test::kQuartzDensity);
-    state.v.back() = 10.0 * x;  // a tag tying each velocity to its position
-  }
-  prepareState(state, 2);
+  State state = taggedSpheres(1001, domain.hi, 11, 2);
   const State before = state;
   const int slabs = 4;
   sortIntoSlabs(state, domain, 2.0e-3, slabs);
