@@ -1,6 +1,7 @@
 // The window's own time histories, one sample per published snapshot (so the plots move at every
 // speed), kept on the render thread. They restart when the simulation is rebuilt (the snapshot's
-// generation changes) and halve their resolution when full, so memory stays bounded over a long
+// generation changes) or its clock goes back (the test begins after the window packed the
+// specimen), and halve their resolution when full, so memory stays bounded over a long
 // session while the whole run stays visible.
 #pragma once
 
@@ -30,8 +31,8 @@ struct GuiHistory {
 
 inline constexpr std::size_t kGuiHistoryCapacity = 8192;
 
-// Appends the snapshot's sample (restarting on a new generation or a changed probe list; a
-// sample not later than the last is ignored).
+// Appends the snapshot's sample (restarting on a new generation or an earlier time, keeping the
+// probes' past when the probe list changes; a sample at the last one's time is ignored).
 void appendSample(GuiHistory& h, const Snapshot& s);
 
 }  // namespace qs::app
