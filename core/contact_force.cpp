@@ -162,7 +162,8 @@ template <StiffnessRule kStiff, DampingRule kDamp>
 }
 
 template <StiffnessRule kStiff, DampingRule kDamp>
-void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
+void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask side,
+                       void* context) {
   const Constants<kStiff, kDamp> law(model.contact);
   const double mu = model.contact.friction;
   const double mu_wall = model.contact.wall_friction;
@@ -211,6 +212,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
+    if (tid == 0 && side != nullptr) side(context);  // the others deal its share meanwhile
     PairBatch& b = ws.pair_batch[tid];
     // Local copies: the batch stores would otherwise make the compiler reload them.
     const std::uint32_t* const offset = cl.offset.data();
@@ -336,17 +338,25 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws) {
 }  // namespace
 
 void computeContactForces(const Model& model, State& state, Workspace& ws) {
+  computeContactForces(model, state, ws, nullptr, nullptr);
+}
+
+void computeContactForces(const Model& model, State& state, Workspace& ws, SideTask side,
+                          void* context) {
   const ContactLaw& law = model.contact;
   const bool wave = law.stiffness == StiffnessRule::kWave;
   const bool crit = law.damping == DampingRule::kCriticalFraction;
   if (wave && crit) {
-    contactForcesImpl<StiffnessRule::kWave, DampingRule::kCriticalFraction>(model, state, ws);
+    contactForcesImpl<StiffnessRule::kWave, DampingRule::kCriticalFraction>(model, state, ws, side,
+                                                                           context);
   } else if (wave) {
-    contactForcesImpl<StiffnessRule::kWave, DampingRule::kPerMass>(model, state, ws);
+    contactForcesImpl<StiffnessRule::kWave, DampingRule::kPerMass>(model, state, ws, side, context);
   } else if (crit) {
-    contactForcesImpl<StiffnessRule::kDirect, DampingRule::kCriticalFraction>(model, state, ws);
+    contactForcesImpl<StiffnessRule::kDirect, DampingRule::kCriticalFraction>(model, state, ws,
+                                                                             side, context);
   } else {
-    contactForcesImpl<StiffnessRule::kDirect, DampingRule::kPerMass>(model, state, ws);
+    contactForcesImpl<StiffnessRule::kDirect, DampingRule::kPerMass>(model, state, ws, side,
+                                                                    context);
   }
 }
 

@@ -537,6 +537,10 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
 }
 
 void updatePorePressure(const Model& model, State& state, Workspace& ws) {
+  updatePorePressure(model, state, ws, threadCount(model));
+}
+
+void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_threads) {
   const FluidModel& fm = model.fluid;
   FluidState& fs = state.fluid;
   FluidWorkspace& fw = ws.fluid;
@@ -547,7 +551,7 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws) {
     const double gamma_w = waterUnitWeight(model);
     for (int a = 0; a < 3; ++a) fw.mobility[a] = fm.permeability[a] / gamma_w;
     if (fm.kozeny_carman) {
-#pragma omp parallel for schedule(static) num_threads(threadCount(model))
+#pragma omp parallel for schedule(static) num_threads(n_threads)
       for (int c = 0; c < n; ++c) {
         fw.cell_permeability_factor[c] = permeabilityFactor(fm, cellPorosity(fm, fs, c));
       }
@@ -555,7 +559,7 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws) {
     fs.time = t1;
     if (fm.scheme == FluidModel::Scheme::kImplicit) {
       // Writes every face flow, and derives the pressures itself.
-      implicitStep(fm, threadCount(model), fw, fs, t0, t1, &fs.boundary_inflow);
+      implicitStep(fm, n_threads, fw, fs, t0, t1, &fs.boundary_inflow);
       return;
     }
     for (int a = 0; a < 3; ++a) {

@@ -21,6 +21,8 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws);
 // pressure from the water content and the current pore volume (pore_pressure.cpp derives it).
 // Writes pressure, water_volume, face_flow, low_face_flow, the cumulative inflows and time.
 void updatePorePressure(const Model& model, State& state, Workspace& ws);
+// The same on n_threads threads (the same bits for any count).
+void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_threads);
 
 // Seed point 3, eq. 2. Adds to State::force the water's force on every element: the excess
 // pressure gradient carried by the skeleton, -grad u V_i/(1 - n) (gradient-force plus drag), and

@@ -2,7 +2,9 @@
 // (Workspace::stage_seconds) that `quicksand bench` prints. Where step() folds passes together
 // (step.cpp), a stage's timer holds the folded work: the drift packs the pair pass's records and
 // checks the skin (kIntegrate), and without boundary loads the last force stage (kContacts, or
-// kFluidForces with water) adds gravity and the second half kick.
+// kFluidForces with water) adds gravity and the second half kick. With water on two threads
+// or more, the pore volumes come first and the pore pressure runs beside the contacts
+// (kContacts: their wall time less kPorePressure's).
 #pragma once
 
 #include <array>

@@ -4,11 +4,13 @@
 #include "core/step.h"
 
 #include <chrono>
+#include <exception>
 
 #include "core/boundary.h"
 #include "core/contact_force.h"
 #include "core/integrate.h"
 #include "core/neighbour.h"
+#include "core/parallel.h"
 #include "core/pore_water.h"
 
 namespace qs::core {
@@ -32,6 +34,26 @@ class StageTimer {
   std::chrono::steady_clock::time_point t0_;
 };
 
+// The pore-pressure stage as a side task of the contacts (computeContactForces), on one thread.
+struct PressureTask {
+  const Model* model;
+  State* state;
+  Workspace* ws;
+  double seconds = 0.0;       // its wall time
+  std::exception_ptr error;   // what it threw (an exception may not leave the parallel region)
+
+  static void run(void* context) {
+    auto& task = *static_cast<PressureTask*>(context);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      updatePorePressure(*task.model, *task.state, *task.ws, 1);
+    } catch (...) {
+      task.error = std::current_exception();
+    }
+    task.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+};
+
 // Every force on every element for the current positions, velocities and springs.
 void forceStages(const Model& model, State& state, Workspace& ws) {
   {
@@ -39,12 +61,35 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
     StageTimer t(ws, Stage::kNeighbours);
     updateNeighbours(model, state, ws);
   }
-  {
+  // With water on two threads or more, the pore-pressure stage (its solve is serial) runs on
+  // the first thread while the others start the contacts; on one thread the stages run one
+  // after the other, the contacts first (their particles are still in cache from the drift).
+  const bool water = model.fluid.enabled;
+  const bool beside = water && threadCount(model) > 1;
+  if (beside) {
+    // Exact pore volume of every cell from the sphere-box intersections.
+    StageTimer t(ws, Stage::kPoreVolume);
+    computePoreVolumes(model, state, ws);
+  }
+  if (!beside) {
     // Contact forces and moments (overwrite State::force/torque).
     StageTimer t(ws, Stage::kContacts);
     computeContactForces(model, state, ws);
+  } else {
+    // The contacts and, beside them, the excess pore pressure from water content and pore
+    // volume with the Darcy flow between cells. Neither reads what the other writes, and
+    // neither result depends on the threads, so the bits are those of one after the other. The
+    // contacts' timer keeps the stage's wall time less the pressure stage's.
+    PressureTask task{&model, &state, &ws, 0.0, nullptr};
+    {
+      StageTimer t(ws, Stage::kContacts);
+      computeContactForces(model, state, ws, &PressureTask::run, &task);
+    }
+    if (task.error) std::rethrow_exception(task.error);
+    ws.stage_seconds[static_cast<std::size_t>(Stage::kContacts)] -= task.seconds;
+    ws.stage_seconds[static_cast<std::size_t>(Stage::kPorePressure)] += task.seconds;
   }
-  if (model.fluid.enabled) {
+  if (water && !beside) {
     {
       // Exact pore volume of every cell from the sphere-box intersections.
       StageTimer t(ws, Stage::kPoreVolume);
@@ -55,11 +100,11 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
       StageTimer t(ws, Stage::kPorePressure);
       updatePorePressure(model, state, ws);
     }
-    {
-      // Pressure-gradient force, drag and buoyancy on every element.
-      StageTimer t(ws, Stage::kFluidForces);
-      addFluidForces(model, state, ws);
-    }
+  }
+  if (water) {
+    // Pressure-gradient force, drag and buoyancy on every element.
+    StageTimer t(ws, Stage::kFluidForces);
+    addFluidForces(model, state, ws);
   }
   if (!ws.elements_finished) {
     // Gravity (weight per element type) and prescribed boundary loads.

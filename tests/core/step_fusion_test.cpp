@@ -1,7 +1,8 @@
 // step() folds passes over the elements into others (integrate.h): the drift packs what the
 // pair pass reads and checks the skin, and the last force stage adds gravity and the second
-// half kick element by element. These must be pure reorganisations: the same bits as the step
-// done stage by stage, each stage its own pass, for the DEM alone and with the pore water.
+// half kick element by element. With water it also runs the pore-pressure stage on one thread
+// while the others start the contacts. These must be pure reorganisations: the same bits as the
+// step done stage by stage, each stage its own pass, for the DEM alone and with the pore water.
 #include "core/step.h"
 
 #include <gtest/gtest.h>
