@@ -186,10 +186,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     PackedPosition* pp = ws.packed_position.data();
     PackedMotion* pm = ws.packed_motion.data();
 #pragma omp parallel for schedule(static) num_threads(nt)
-    for (std::size_t i = 0; i < n; ++i) {
-      pp[i] = {x[i][0], x[i][1], x[i][2], rad[i]};
-      pm[i] = {v[i][0], v[i][1], v[i][2], mass[i], w[i][0], w[i][1], w[i][2], 0.0};
-    }
+    for (std::size_t i = 0; i < n; ++i) packPartner(pp, pm, i, x[i], rad[i], v[i], mass[i], w[i]);
   }
   ws.partners_packed = false;
   const PackedPosition* pp = ws.packed_position.data();

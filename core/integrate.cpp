@@ -77,10 +77,7 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     }
     if constexpr (kPrepare) {
       const Vec3& x = state.x[i];
-      const Vec3& v = state.v[i];
-      const Vec3& w = state.w[i];
-      pp[i] = {x[0], x[1], x[2], state.radius[i]};
-      pm[i] = {v[0], v[1], v[2], state.mass[i], w[0], w[1], w[2], 0.0};
+      packPartner(pp, pm, i, x, state.radius[i], state.v[i], state.mass[i], state.w[i]);
       if (listed && box.image(x - cl.x_ref[i]).squaredNorm() > limit2) moved = 1;
     }
   }

@@ -66,11 +66,12 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
   // after the other, the contacts first (their particles are still in cache from the drift).
   const bool water = model.fluid.enabled;
   const bool beside = water && threadCount(model) > 1;
-  if (beside) {
+  const auto pore_volumes = [&] {
     // Exact pore volume of every cell from the sphere-box intersections.
     StageTimer t(ws, Stage::kPoreVolume);
     computePoreVolumes(model, state, ws);
-  }
+  };
+  if (beside) pore_volumes();
   if (!beside) {
     // Contact forces and moments (overwrite State::force/torque).
     StageTimer t(ws, Stage::kContacts);
@@ -90,16 +91,10 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
     ws.stage_seconds[static_cast<std::size_t>(Stage::kPorePressure)] += task.seconds;
   }
   if (water && !beside) {
-    {
-      // Exact pore volume of every cell from the sphere-box intersections.
-      StageTimer t(ws, Stage::kPoreVolume);
-      computePoreVolumes(model, state, ws);
-    }
-    {
-      // Excess pore pressure from water content and pore volume; Darcy flow between cells.
-      StageTimer t(ws, Stage::kPorePressure);
-      updatePorePressure(model, state, ws);
-    }
+    pore_volumes();
+    // Excess pore pressure from water content and pore volume; Darcy flow between cells.
+    StageTimer t(ws, Stage::kPorePressure);
+    updatePorePressure(model, state, ws);
   }
   if (water) {
     // Pressure-gradient force, drag and buoyancy on every element.

@@ -39,6 +39,12 @@ struct alignas(64) PackedMotion {
   double vx, vy, vz, m;  // velocity (m/s) and mass (kg)
   double wx, wy, wz, pad;  // angular velocity (rad/s)
 };
+// Particle i's two records, from its centre x, radius r, velocity v, mass m and spin w.
+inline void packPartner(PackedPosition* pp, PackedMotion* pm, std::size_t i, const Vec3& x,
+                        double r, const Vec3& v, double m, const Vec3& w) {
+  pp[i] = {x[0], x[1], x[2], r};
+  pm[i] = {v[0], v[1], v[2], m, w[0], w[1], w[2], 0.0};
+}
 
 // Per-thread scratch of the pair pass: the touching pairs of a run of rows, gathered into
 // structure-of-arrays form so the contact law runs over them in SIMD lanes (contact_force.cpp).
