@@ -223,10 +223,10 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     const auto flush = [&] {
       for (int k = 0; k < count; ++k) {
         const std::uint32_t i = b.row[k], j = b.partner[k];
-        b.mi[k] = mass[i];
+        b.mi[k] = pm[i].m;
         b.mj[k] = pm[j].m;
-        b.vix[k] = v[i][0], b.viy[k] = v[i][1], b.viz[k] = v[i][2];
-        b.wix[k] = w[i][0], b.wiy[k] = w[i][1], b.wiz[k] = w[i][2];
+        b.vix[k] = pm[i].vx, b.viy[k] = pm[i].vy, b.viz[k] = pm[i].vz;
+        b.wix[k] = pm[i].wx, b.wiy[k] = pm[i].wy, b.wiz[k] = pm[i].wz;
         b.vjx[k] = pm[j].vx, b.vjy[k] = pm[j].vy, b.vjz[k] = pm[j].vz;
         b.wjx[k] = pm[j].wx, b.wjy[k] = pm[j].wy, b.wjz[k] = pm[j].wz;
         const Vec3& sp = spring[b.pair[k]];
@@ -253,8 +253,9 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
         force[i].setZero();
         torque[i].setZero();
-        const D3 xpos = load(x[i]);
-        const double ri = rad[i];
+        const PackedPosition& pi = pp[i];
+        const D3 xpos = {pi.x, pi.y, pi.z};
+        const double ri = pi.r;
         for (std::uint32_t p = offset[i]; p < offset[i + 1]; ++p) {
           const std::uint32_t j = partner[p];
           const PackedPosition& pj = pp[j];
