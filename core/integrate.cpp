@@ -1,5 +1,6 @@
 #include "core/integrate.h"
 
+#include "core/neighbour.h"
 #include "core/parallel.h"
 #include "core/workspace.h"
 
@@ -50,10 +51,9 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
   const std::size_t n = state.size();
   Vec3 v_plate = Vec3::Zero();
   const bool rigid = rigidPlateVelocity(model, state, h, v_plate);
-  const ContactList& cl = state.contacts;
-  const bool listed = cl.x_ref.size() == n && cl.offset.size() == n + 1;
-  const double limit2 = 0.25 * model.skin * model.skin;
-  const PeriodicImage box(model.domain);
+  const bool listed = hasCandidateList(state);
+  const std::vector<Vec3>& x_ref = state.contacts.x_ref;
+  const HalfSkin half_skin(model);
   PackedPosition* pp = nullptr;
   PackedMotion* pm = nullptr;
   if constexpr (kPrepare) {
@@ -78,7 +78,7 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     if constexpr (kPrepare) {
       const Vec3& x = state.x[i];
       packPartner(pp, pm, i, x, state.radius[i], state.v[i], state.mass[i], state.w[i]);
-      if (listed && box.image(x - cl.x_ref[i]).squaredNorm() > limit2) moved = 1;
+      if (listed && half_skin.exceeded(x, x_ref[i])) moved = 1;
     }
   }
   state.time = static_cast<double>(state.step + 1) * dt;

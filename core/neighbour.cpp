@@ -12,15 +12,14 @@
 namespace qs::core {
 
 bool needsRebuild(const Model& model, const State& state) {
+  if (!hasCandidateList(state)) return true;
   const std::size_t n = state.size();
-  const ContactList& cl = state.contacts;
-  if (cl.x_ref.size() != n || cl.offset.size() != n + 1) return true;
-  const double limit2 = 0.25 * model.skin * model.skin;
+  const std::vector<Vec3>& x_ref = state.contacts.x_ref;
+  const HalfSkin half_skin(model);
   int moved = 0;
 #pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(max : moved)
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 d = minimumImage(model.domain, state.x[i] - cl.x_ref[i]);
-    if (d.squaredNorm() > limit2) moved = 1;
+    if (half_skin.exceeded(state.x[i], x_ref[i])) moved = 1;
   }
   return moved != 0;
 }

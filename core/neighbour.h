@@ -9,6 +9,24 @@
 
 namespace qs::core {
 
+// The two halves of needsRebuild, for loops that check the skin while passing over the particles
+// for something else (the drift, integrate.h). Whether State::contacts holds a list for these
+// particles:
+inline bool hasCandidateList(const State& state) {
+  return state.contacts.x_ref.size() == state.size() &&
+         state.contacts.offset.size() == state.size() + 1;
+}
+// Whether a particle at x has moved more than half the skin from x_ref, where the list was built.
+struct HalfSkin {
+  PeriodicImage box;
+  double limit2;  // (skin / 2)^2, m^2
+  explicit HalfSkin(const Model& model)
+      : box(model.domain), limit2(0.25 * model.skin * model.skin) {}
+  bool exceeded(const Vec3& x, const Vec3& x_ref) const {
+    return box.image(x - x_ref).squaredNorm() > limit2;
+  }
+};
+
 // True when the candidate list must be rebuilt before forces are evaluated: there is none for
 // these particles, or one has moved more than half the skin from where the list was built.
 bool needsRebuild(const Model& model, const State& state);

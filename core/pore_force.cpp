@@ -37,10 +37,6 @@
 
 namespace qs::core {
 
-namespace {
-
-}  // namespace
-
 void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const FluidModel& fm = model.fluid;
   const CellGrid& g = fm.grid;
