@@ -62,9 +62,7 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     pp = ws->packed_position.data();
     pm = ws->packed_motion.data();
   }
-  int moved = 0;
-#pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(max : moved)
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto drift = [&](std::size_t i, int& moved) {
     if (isFixed(model, state.type[i])) {
       state.v[i].setZero();
       state.w[i].setZero();
@@ -80,6 +78,22 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
       packPartner(pp, pm, i, x, state.radius[i], state.v[i], state.mass[i], state.w[i]);
       if (listed && half_skin.exceeded(x, x_ref[i])) moved = 1;
     }
+  };
+  int moved = 0;
+  if constexpr (kPrepare) {
+    // Dealt in blocks (BlockDealer): a core the machine slows for a while is relieved by the
+    // other instead of holding up the step at the region's end.
+    const int n_blocks = particleBlocks(n);
+    BlockDealer& blocks = ws->drift_blocks;
+    blocks.reset(n_blocks);
+#pragma omp parallel num_threads(threadCount(model)) reduction(max : moved)
+    blocks.run([&](int b) {
+      const std::size_t end = blockBegin(n, n_blocks, b + 1);
+      for (std::size_t i = blockBegin(n, n_blocks, b); i < end; ++i) drift(i, moved);
+    });
+  } else {
+#pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(max : moved)
+    for (std::size_t i = 0; i < n; ++i) drift(i, moved);
   }
   state.time = static_cast<double>(state.step + 1) * dt;
   if constexpr (kPrepare) {

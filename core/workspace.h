@@ -86,6 +86,7 @@ struct Workspace {
   std::vector<std::uint8_t> pair_touching;  // 1 if the pair was in contact at the last evaluation
   std::vector<PairBatch> pair_batch;        // one per thread
   BlockDealer pair_rows, pair_gathers;      // the pair pass's and the gather's blocks
+  BlockDealer drift_blocks;                 // the drift's (kickDrift with the workspace)
 
   // Handed from the drift to this step's force stages (step.cpp), each cleared by its reader:
   bool partners_packed = false;  // packed_* hold the drifted positions and velocities
