@@ -219,6 +219,8 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     PairResult* const result = ws.pair.data();
     Vec3* const force = state.force.data();
     Vec3* const torque = state.torque.data();
+    const std::uint32_t n_pairs = static_cast<std::uint32_t>(cl.size());
+    constexpr std::uint32_t kAhead = 12;
     int count = 0;
     const auto flush = [&] {
       for (int k = 0; k < count; ++k) {
@@ -258,6 +260,9 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
         const double ri = pi.r;
         for (std::uint32_t p = offset[i]; p < offset[i + 1]; ++p) {
           const std::uint32_t j = partner[p];
+          // The overlap test's partner a few pairs on (a miss for a partner the other core
+          // drifted, or one out of cache), fetched now.
+          __builtin_prefetch(&pp[partner[p + kAhead < n_pairs ? p + kAhead : p]]);
           const PackedPosition& pj = pp[j];
           const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
           const double rsum = ri + pj.r;
