@@ -36,6 +36,17 @@ for r in $(seq 1 "$rounds"); do
   for t in 1 2; do
     q=$(qs_rate $t)
     l=$(lammps_rate $t)
-    printf "%-6s %-8s %14s %14s %8.2f\n" "$r" "$t" "$q" "$l" "$(awk -v a="$q" -v b="$l" 'BEGIN {print a / b}')"
+    ratio=$(awk -v a="$q" -v b="$l" 'BEGIN {printf "%.2f", a / b}')
+    printf "%-6s %-8s %14s %14s %8s\n" "$r" "$t" "$q" "$l" "$ratio"
+    echo "$t $ratio" >>"$tmp/ratios"
   done
+done
+# Per thread count: the ratios' range and median, and in how many rounds quicksand was at least
+# as fast as LAMMPS.
+for t in 1 2; do
+  awk -v t=$t '$1 == t {print $2}' "$tmp/ratios" | sort -g | awk -v t=$t '
+    {r[NR] = $1; if ($1 >= 1) k++}
+    END {m = NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2
+         printf "%d thread(s): ratio %.2f-%.2f, median %.2f, at least 1 in %d of %d rounds\n",
+                t, r[1], r[NR], m, k, NR}'
 done
