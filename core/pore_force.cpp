@@ -70,6 +70,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
   const int n_blocks = particleBlocks(n);
   const bool finish = ws.finish_elements;
+  fw.sphere_blocks.reset(n_blocks);
 #pragma omp parallel num_threads(threadCount(model))
   {
     // Per cell: the face-mean gradient, part 1's share of the cell's grains, and the drag per
@@ -121,8 +122,8 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     // Per sphere: part 1 (its cut faces' pressure differences), its share of its cells' drag,
     // buoyancy; then, when step() asks, the end of its step (the water's forces are the last:
     // finishElements), block by block.
-#pragma omp for schedule(static)
-    for (int block = 0; block < n_blocks; ++block) {
+    // Dealt (BlockDealer): a core the machine slows is relieved by the other.
+    fw.sphere_blocks.run([&](int block) {
       const std::size_t block_end = blockBegin(n, n_blocks, block + 1);
       for (std::size_t i = blockBegin(n, n_blocks, block); i < block_end; ++i) {
         const SpherePieces& sp = fw.pieces[i];
@@ -146,7 +147,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         state.force[i] += f - (rho_w * v) * gravity;
       }
       if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), block_end);
-    }
+    });
   }
   ws.elements_finished = finish;
 }

@@ -159,6 +159,7 @@ struct FluidWorkspace {
   std::vector<double> chunk_solid;     // per chunk per cell: solid volume, m^3
   std::vector<Vec3> chunk_face_area;   // per chunk per cell: solid area in its + faces, m^2
   BlockDealer chunks;                  // the chunks, dealt to the threads (pore volume)
+  BlockDealer sphere_blocks;           // the fluid forces' blocks of spheres
 
   std::vector<CellFace> faces;              // internal faces (periodic wrap included)
   std::vector<double> face_conductance;     // per face: A / dx (times K/gamma_w: m^3/(s Pa)), m
