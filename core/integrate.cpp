@@ -62,7 +62,8 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     pp = ws->packed_position.data();
     pm = ws->packed_motion.data();
   }
-  const auto drift = [&](std::size_t i, int& moved) {
+  // Element i's drift; sets `exceeded` (the calling thread's copy) if it left its skin.
+  const auto drift = [&](std::size_t i, int& exceeded) {
     if (isFixed(model, state.type[i])) {
       state.v[i].setZero();
       state.w[i].setZero();
@@ -76,7 +77,7 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     if constexpr (kPrepare) {
       const Vec3& x = state.x[i];
       packPartner(pp, pm, i, x, state.radius[i], state.v[i], state.mass[i], state.w[i]);
-      if (listed && half_skin.exceeded(x, x_ref[i])) moved = 1;
+      if (listed && half_skin.exceeded(x, x_ref[i])) exceeded = 1;
     }
   };
   int moved = 0;
