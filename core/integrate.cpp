@@ -28,6 +28,12 @@ bool rigidPlateVelocity(const Model& model, const State& state, double h, Vec3& 
   return true;
 }
 
+// Element i's weight (gravity scaled for its type), added to its force.
+inline void addWeight(const Model& model, State& state, std::size_t i) {
+  const double factor = model.boundary.weight_factor[static_cast<int>(state.type[i])];
+  state.force[i] += (state.mass[i] * factor) * model.gravity;
+}
+
 // The half kick of element i: its own force, or the plate's velocity for a rigid plate's element.
 inline void halfKick(const Model& model, State& state, std::size_t i, double h, bool rigid,
                      const Vec3& v_plate) {
@@ -133,8 +139,7 @@ bool canFinishElementwise(const Model& model) {
 void finishElements(const Model& model, State& state, std::size_t begin, std::size_t end) {
   const double h = 0.5 * model.dt;
   for (std::size_t i = begin; i < end; ++i) {
-    const double factor = model.boundary.weight_factor[static_cast<int>(state.type[i])];
-    state.force[i] += (state.mass[i] * factor) * model.gravity;
+    addWeight(model, state, i);
     if (isFixed(model, state.type[i])) continue;
     halfKick(model, state, i, h, false, Vec3::Zero());
   }
@@ -143,10 +148,7 @@ void finishElements(const Model& model, State& state, std::size_t begin, std::si
 void addGravity(const Model& model, State& state) {
   const std::size_t n = state.size();
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
-  for (std::size_t i = 0; i < n; ++i) {
-    const double factor = model.boundary.weight_factor[static_cast<int>(state.type[i])];
-    state.force[i] += (state.mass[i] * factor) * model.gravity;
-  }
+  for (std::size_t i = 0; i < n; ++i) addWeight(model, state, i);
 }
 
 }  // namespace qs::core

@@ -71,16 +71,16 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
     StageTimer t(ws, Stage::kPoreVolume);
     computePoreVolumes(model, state, ws);
   };
-  if (beside) pore_volumes();
   if (!beside) {
     // Contact forces and moments (overwrite State::force/torque).
     StageTimer t(ws, Stage::kContacts);
     computeContactForces(model, state, ws);
   } else {
-    // The contacts and, beside them, the excess pore pressure from water content and pore
-    // volume with the Darcy flow between cells. Neither reads what the other writes, and
-    // neither result depends on the threads, so the bits are those of one after the other. The
-    // contacts' timer keeps the stage's wall time less the pressure stage's.
+    // The pore volumes; then the contacts and, beside them, the excess pore pressure from water
+    // content and pore volume with the Darcy flow between cells. Neither reads what the other
+    // writes, and neither result depends on the threads, so the bits are those of one after the
+    // other. The contacts' timer keeps the stage's wall time less the pressure stage's.
+    pore_volumes();
     PressureTask task{&model, &state, &ws, 0.0, nullptr};
     {
       StageTimer t(ws, Stage::kContacts);
