@@ -90,6 +90,7 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
 
   ws.stage_seconds.fill(0.0);
   const auto rebuilds0 = ws.n_rebuilds;
+  const auto near0 = ws.n_near_passes;
   t0 = Clock::now();
   core::advance(model, state, ws, opt.steps);
   const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -100,6 +101,11 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   std::snprintf(buf, sizeof buf, "coordination: %.3f\nneighbour rebuilds: %lld\n",
                 core::coordinationNumber(state, ws),
                 static_cast<long long>(ws.n_rebuilds - rebuilds0));
+  out << buf;
+  std::snprintf(buf, sizeof buf, "near list: %.1f %% of pair passes (kept: %s), gap %.3g mm\n",
+                100.0 * static_cast<double>(ws.n_near_passes - near0) /
+                    static_cast<double>(opt.steps),
+                ws.near_tuner.keeps_near_list() ? "yes" : "no", 1e3 * ws.near_gap);
   out << buf;
   std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(state));
   out << buf;

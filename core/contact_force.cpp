@@ -199,8 +199,45 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
   // batch in SIMD lanes (contactLanes) and the results are scattered back: row i sums what its
   // pairs put on i (ascending j) into State::force/torque, what they put on j goes to the pair's
   // own slot. The sums keep their order, so the bits do not depend on the batching, the thread
-  // count or which thread ran a block.
+  // count or which thread ran a block. Rows visit only their pairs on the near list while it
+  // holds (Workspace::near_pair), and the gather only its listed pairs: every touching pair is
+  // on it, in the same order, so the bits are those of visiting every candidate.
   if (ws.pair_batch.size() < static_cast<std::size_t>(nt)) ws.pair_batch.resize(nt);
+  constexpr std::uint32_t kAhead = 12;
+  // The near list (Workspace::near_pair) when the drift found every particle within its gap;
+  // otherwise every candidate pair, filtering a new near list on the way.
+  const bool near = ws.near_on && ws.near_ready && ws.near_checked && !ws.near_exceeded;
+  const bool filter = ws.near_on && !near && model.skin > 0.0;
+  if (!ws.near_on) ws.near_ready = false;
+  if (near) {
+    ++ws.near_age;
+    ++ws.n_near_passes;
+  } else if (filter) {
+    // The gap adapts to how long the last list lasted: a list that lasts a few steps costs a
+    // full pass each time, one that lasts long could be tighter.
+    const double widest = model.skin, tightest = model.skin / 16.0;
+    if (ws.near_gap <= 0.0) {
+      ws.near_gap = model.skin / 8.0;
+    } else if (ws.near_checked && ws.near_exceeded) {
+      if (ws.near_age < 8) ws.near_gap = std::min(2.0 * ws.near_gap, widest);
+      if (ws.near_age > 64) ws.near_gap = std::max(0.5 * ws.near_gap, tightest);
+    }
+    // Zeros where no pair was filtered yet: the look-ahead reads only pairs of this list.
+    if (ws.near_pair.size() != cl.size() + kAhead) ws.near_pair.assign(cl.size() + kAhead, 0);
+    ws.near_count.resize(n);
+    ws.x_near.resize(n);
+    ws.pair_near.resize(cl.size());
+    ws.rev_near.resize(cl.size());
+    ws.rev_near_count.resize(n);
+    ws.near_age = 0;
+    ++ws.n_near_filters;
+  }
+  ws.near_checked = false;
+  const double near_gap = ws.near_gap;
+  std::uint32_t* const near_pair = ws.near_pair.data();
+  std::uint32_t* const near_count = ws.near_count.data();
+  Vec3* const x_near = ws.x_near.data();
+  std::uint8_t* const pair_near = ws.pair_near.data();
   const int n_blocks = particleBlocks(n);
   BlockDealer& rows = ws.pair_rows;
   BlockDealer& gathers = ws.pair_gathers;
@@ -220,7 +257,6 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     Vec3* const force = state.force.data();
     Vec3* const torque = state.torque.data();
     const std::uint32_t n_pairs = static_cast<std::uint32_t>(cl.size());
-    constexpr std::uint32_t kAhead = 12;
     int count = 0;
     const auto flush = [&] {
       for (int k = 0; k < count; ++k) {
@@ -250,6 +286,37 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       }
       count = 0;
     };
+    // Candidate pair p of row i: the overlap test, the pair into the batch if touching, the end
+    // of its history if it came apart. Returns whether it lies within the near gap.
+    const auto visit = [&](std::uint32_t p, std::size_t i, const D3& xpos, double ri) {
+      const std::uint32_t j = partner[p];
+      const PackedPosition& pj = pp[j];
+      const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
+      const double rsum = ri + pj.r;
+      const double dist2 = dot(d, d);
+      const int touching = dist2 < rsum * rsum ? 1 : 0;
+      // What the flush will read of j and write of the pair, fetched now (the result slot is
+      // far from the last one: without this the flush waits on it).
+      __builtin_prefetch(&pm[j]);
+      __builtin_prefetch(&result[slot[p]], 1);
+      // Written whatever the test says; kept only if touching (no branch to mispredict).
+      b.pair[count] = p, b.row[count] = static_cast<std::uint32_t>(i), b.partner[count] = j;
+      b.dx[count] = d.x, b.dy[count] = d.y, b.dz[count] = d.z, b.dist2[count] = dist2;
+      b.ri[count] = ri, b.rj[count] = pj.r;
+      if (was_touching[p] > touching) {
+        // Came apart: the spring history ends (it is already zero if it was not touching),
+        // and the pair gives the gather zeros. (One rarely taken branch.)
+        spring[p].setZero();
+        was_touching[p] = 0;
+        PairResult& out = result[slot[p]];
+        out.force.setZero();
+        out.torque_j.setZero();
+      }
+      count += touching;
+      if (count == PairBatch::kCapacity) flush();
+      const double reach = rsum + near_gap;
+      return dist2 < reach * reach ? 1u : 0u;
+    };
     rows.run([&](int block) {
       const std::size_t end = blockBegin(n, n_blocks, block + 1);
       for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
@@ -258,35 +325,31 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
         const PackedPosition& pi = pp[i];
         const D3 xpos = {pi.x, pi.y, pi.z};
         const double ri = pi.r;
-        for (std::uint32_t p = offset[i]; p < offset[i + 1]; ++p) {
-          const std::uint32_t j = partner[p];
-          // The overlap test's partner a few pairs on (a miss for a partner the other core
-          // drifted, or one out of cache), fetched now.
-          __builtin_prefetch(&pp[partner[p + kAhead < n_pairs ? p + kAhead : p]]);
-          const PackedPosition& pj = pp[j];
-          const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
-          const double rsum = ri + pj.r;
-          const double dist2 = dot(d, d);
-          const int touching = dist2 < rsum * rsum ? 1 : 0;
-          // What the flush will read of j and write of the pair, fetched now (the result slot is
-          // far from the last one: without this the flush waits on it).
-          __builtin_prefetch(&pm[j]);
-          __builtin_prefetch(&result[slot[p]], 1);
-          // Written whatever the test says; kept only if touching (no branch to mispredict).
-          b.pair[count] = p, b.row[count] = static_cast<std::uint32_t>(i), b.partner[count] = j;
-          b.dx[count] = d.x, b.dy[count] = d.y, b.dz[count] = d.z, b.dist2[count] = dist2;
-          b.ri[count] = ri, b.rj[count] = pj.r;
-          if (was_touching[p] > touching) {
-            // Came apart: the spring history ends (it is already zero if it was not touching),
-            // and the pair gives the gather zeros. (One rarely taken branch.)
-            spring[p].setZero();
-            was_touching[p] = 0;
-            PairResult& out = result[slot[p]];
-            out.force.setZero();
-            out.torque_j.setZero();
+        const std::uint32_t begin = offset[i];
+        if (near) {
+          const std::uint32_t* const np = near_pair + begin;
+          const std::uint32_t m = near_count[i];
+          for (std::uint32_t k = 0; k < m; ++k) {
+            // The overlap test's partner a few pairs on (a miss for a partner the other core
+            // drifted, or one out of cache), fetched now. (near_pair is padded for it.)
+            __builtin_prefetch(&pp[partner[np[k + kAhead]]]);
+            visit(np[k], i, xpos, ri);
           }
-          count += touching;
-          if (count == PairBatch::kCapacity) flush();
+        } else {
+          std::uint32_t m = 0;
+          for (std::uint32_t p = begin; p < offset[i + 1]; ++p) {
+            __builtin_prefetch(&pp[partner[p + kAhead < n_pairs ? p + kAhead : p]]);
+            const std::uint32_t within = visit(p, i, xpos, ri);
+            if (filter) {
+              near_pair[begin + m] = p;  // kept only if within (no branch to mispredict)
+              m += within;
+              pair_near[p] = static_cast<std::uint8_t>(within);
+            }
+          }
+          if (filter) {
+            near_count[i] = m;
+            x_near[i] = Vec3(xpos.x, xpos.y, xpos.z);
+          }
         }
       }
     });
@@ -303,12 +366,28 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
       D3 f = load(state.force[i]);
       D3 t = load(state.torque[i]);
-      // Contiguous: the pairs (j < i) sit at their reverse positions, zero where not touching
-      // (adding an exact zero changes no bit, so this equals skipping them).
+      // Contiguous: the pairs (j < i) sit at their reverse positions, zero where not touching.
+      // Sums that start from +0 never hold -0, so adding an exact zero changes no bit: skipping
+      // the pairs off the near list (none of them touching) equals adding them.
       const PairResult* rp = ws.pair.data();
-      for (std::uint32_t q = ws.rev_offset[i]; q < ws.rev_offset[i + 1]; ++q) {
-        f -= load(rp[q].force);
-        t += load(rp[q].torque_j);
+      const std::uint32_t rev_begin = ws.rev_offset[i];
+      if (near) {
+        const std::uint32_t* const rq = ws.rev_near.data() + rev_begin;
+        for (std::uint32_t k = 0; k < ws.rev_near_count[i]; ++k) {
+          f -= load(rp[rq[k]].force);
+          t += load(rp[rq[k]].torque_j);
+        }
+      } else {
+        std::uint32_t m = 0;
+        for (std::uint32_t q = rev_begin; q < ws.rev_offset[i + 1]; ++q) {
+          f -= load(rp[q].force);
+          t += load(rp[q].torque_j);
+          if (filter) {
+            ws.rev_near[rev_begin + m] = q;  // kept only if listed (no branch)
+            m += ws.pair_near[ws.rev_pair[q]];
+          }
+        }
+        if (filter) ws.rev_near_count[i] = m;
       }
       for (std::size_t k = 0; k < n_walls; ++k) {
         const Wall& wall = model.walls[k];
@@ -336,6 +415,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), end);
   });
   ws.elements_finished = finish;
+  if (filter) ws.near_ready = true;
 }
 
 }  // namespace

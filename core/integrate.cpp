@@ -62,13 +62,20 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
   const HalfSkin half_skin(model);
   PackedPosition* pp = nullptr;
   PackedMotion* pm = nullptr;
+  bool near = false;  // check the near list's gap as well
+  const Vec3* x_near = nullptr;
+  const NearHalfGap near_half(kPrepare ? ws->near_gap : 0.0);
   if constexpr (kPrepare) {
     ws->packed_position.resize(n);
     ws->packed_motion.resize(n);
     pp = ws->packed_position.data();
     pm = ws->packed_motion.data();
+    near = ws->near_on && ws->near_ready && ws->x_near.size() == n;
+    x_near = ws->x_near.data();
   }
-  // Element i's drift; sets `exceeded` (the calling thread's copy) if it left its skin.
+  // Element i's drift; sets bit kSkin of `exceeded` (the calling thread's copy) if it left its
+  // skin, bit kNear if it left its near gap.
+  constexpr int kSkin = 1, kNear = 2;
   const auto drift = [&](std::size_t i, int& exceeded) {
     if (isFixed(model, state.type[i])) {
       state.v[i].setZero();
@@ -83,7 +90,8 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     if constexpr (kPrepare) {
       const Vec3& x = state.x[i];
       packPartner(pp, pm, i, x, state.radius[i], state.v[i], state.mass[i], state.w[i]);
-      if (listed && half_skin.exceeded(x, x_ref[i])) exceeded = 1;
+      if (listed && half_skin.exceeded(x, x_ref[i])) exceeded |= kSkin;
+      if (near && near_half.exceeded(x, x_near[i])) exceeded |= kNear;
     }
   };
   int moved = 0;
@@ -93,20 +101,22 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
     const int n_blocks = particleBlocks(n);
     BlockDealer& blocks = ws->drift_blocks;
     blocks.reset(n_blocks);
-#pragma omp parallel num_threads(threadCount(model)) reduction(max : moved)
+#pragma omp parallel num_threads(threadCount(model)) reduction(| : moved)
     blocks.run([&](int b) {
       const std::size_t end = blockBegin(n, n_blocks, b + 1);
       for (std::size_t i = blockBegin(n, n_blocks, b); i < end; ++i) drift(i, moved);
     });
   } else {
-#pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(max : moved)
+#pragma omp parallel for schedule(static) num_threads(threadCount(model)) reduction(| : moved)
     for (std::size_t i = 0; i < n; ++i) drift(i, moved);
   }
   state.time = static_cast<double>(state.step + 1) * dt;
   if constexpr (kPrepare) {
     ws->partners_packed = true;
     ws->skin_checked = true;
-    ws->skin_exceeded = !listed || moved != 0;
+    ws->skin_exceeded = !listed || (moved & kSkin) != 0;
+    ws->near_checked = near;
+    ws->near_exceeded = (moved & kNear) != 0;
   }
 }
 

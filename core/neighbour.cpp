@@ -214,6 +214,8 @@ void indexPairs(const State& state, Workspace& ws) {
   ws.pair.assign(n_pairs, PairResult{Vec3::Zero(), Vec3::Zero()});
   // Every pair counts as touching until its first evaluation, so stale springs get cleared.
   ws.pair_touching.assign(n_pairs, 1);
+  ws.near_ready = false;  // the next pair pass visits every pair, and filters the near list
+  ws.near_pair.clear();   // which holds only pairs of this list
   ws.neighbours_valid = true;
 }
 

@@ -27,6 +27,18 @@ struct HalfSkin {
   }
 };
 
+// Whether a particle at x has moved more than half the near list's gap from x_near, where the
+// list was filtered (Workspace::near_pair). The limit is 0.45 of the gap, not 0.5: rounding in
+// the distances can then never let a pair left out reach contact unseen. A particle wrapped
+// across a periodic seam since counts as having moved (the list is filtered again).
+struct NearHalfGap {
+  double limit2;  // (0.45 gap)^2, m^2
+  explicit NearHalfGap(double gap) : limit2(0.2025 * gap * gap) {}
+  bool exceeded(const Vec3& x, const Vec3& x_near) const {
+    return (x - x_near).squaredNorm() > limit2;
+  }
+};
+
 // True when the candidate list must be rebuilt before forces are evaluated: there is none for
 // these particles, or one has moved more than half the skin from where the list was built.
 bool needsRebuild(const Model& model, const State& state);

@@ -109,9 +109,8 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
   }
 }
 
-}  // namespace
-
-void step(const Model& model, State& state, Workspace& ws) {
+// One step, stage by stage (step() below times it for the near list's tuner).
+void stepStages(const Model& model, State& state, Workspace& ws) {
   {
     // The drift also packs what the pair pass reads and checks the skin (integrate.h).
     StageTimer t(ws, Stage::kIntegrate);
@@ -134,6 +133,19 @@ void step(const Model& model, State& state, Workspace& ws) {
   }
 }
 
+}  // namespace
+
+void step(const Model& model, State& state, Workspace& ws) {
+  using enum Workspace::NearList;
+  ws.near_on = ws.near_list == kAlways || (ws.near_list == kTuned && ws.near_tuner.wanted());
+  const auto t0 = std::chrono::steady_clock::now();
+  stepStages(model, state, ws);
+  if (ws.near_list == kTuned) {
+    ws.near_tuner.record(
+        ws.near_on, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
 void advance(const Model& model, State& state, Workspace& ws, std::int64_t n) {
   for (std::int64_t k = 0; k < n; ++k) step(model, state, ws);
 }
@@ -141,6 +153,7 @@ void advance(const Model& model, State& state, Workspace& ws, std::int64_t n) {
 void evaluateForces(const Model& model, State& state, Workspace& ws) {
   ws.partners_packed = false;  // no drift ran for these positions
   ws.skin_checked = false;
+  ws.near_checked = false;
   ws.finish_elements = false;
   ws.elements_finished = false;
   forceStages(model, state, ws);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/block_dealer.h"
+#include "core/near_tuner.h"
 #include "core/pore_model.h"
 #include "core/stage.h"
 #include "core/vec.h"
@@ -84,6 +85,30 @@ struct Workspace {
   std::vector<PackedPosition> packed_position;
   std::vector<PackedMotion> packed_motion;
   std::vector<std::uint8_t> pair_touching;  // 1 if the pair was in contact at the last evaluation
+
+  // The near list: the candidate pairs that were closer than near_gap to touching when it was
+  // filtered (a full pass of the pair pass), row i's at near_pair[offset[i] ..) in ascending
+  // order, near_count[i] of them; x_near holds the positions they were filtered at. While no
+  // particle has moved near_gap / 2 (less a margin: NearHalfGap) since, no other pair can touch,
+  // so the pair pass visits only these: the same touching pairs in the same order, the same bits.
+  std::vector<std::uint32_t> near_pair;  // cl.size() + padding for the pass's look-ahead
+  std::vector<std::uint32_t> near_count;
+  std::vector<Vec3> x_near;
+  // The gather's side of it: pair_near[p] says whether pair p is on the list; particle j's
+  // reverse positions of listed pairs are rev_near[rev_offset[j] ..], ascending,
+  // rev_near_count[j] of them (built by the filtering pass's gather).
+  std::vector<std::uint8_t> pair_near;
+  std::vector<std::uint32_t> rev_near;
+  std::vector<std::uint32_t> rev_near_count;
+  // kTuned: step() measures whether the near list pays here (NearListTuner); kAlways, kNever:
+  // fixed, to compare. near_on: whether this step's passes use it (step() sets it).
+  enum class NearList { kTuned, kAlways, kNever } near_list = NearList::kTuned;
+  NearListTuner near_tuner;
+  bool near_on = true;
+  double near_gap = 0.0;                 // m; adapted to how long the lists last
+  bool near_ready = false;               // near_* belong to the current candidate list
+  std::int64_t near_age = 0;             // passes over the near list since it was filtered
+  std::int64_t n_near_passes = 0, n_near_filters = 0;  // since construction, for the bench
   std::vector<PairBatch> pair_batch;        // one per thread
   BlockDealer pair_rows, pair_gathers;      // the pair pass's and the gather's blocks
   BlockDealer drift_blocks;                 // the drift's (kickDrift with the workspace)
@@ -92,6 +117,8 @@ struct Workspace {
   bool partners_packed = false;  // packed_* hold the drifted positions and velocities
   bool skin_checked = false;     // skin_exceeded says whether the list needs rebuilding
   bool skin_exceeded = false;
+  bool near_checked = false;     // near_exceeded says whether a particle left its near gap
+  bool near_exceeded = false;
   // Set by step() when the last force stage's pass over the elements is to end their step
   // (finishElements: gravity and the second half kick); that stage sets elements_finished.
   bool finish_elements = false;
