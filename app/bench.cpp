@@ -1,6 +1,7 @@
 #include "app/bench.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 
@@ -91,9 +92,40 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   ws.stage_seconds.fill(0.0);
   const auto rebuilds0 = ws.n_rebuilds;
   const auto near0 = ws.n_near_passes;
-  t0 = Clock::now();
-  core::advance(model, state, ws, opt.steps);
-  const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  double run_s = 0.0;
+  if (opt.near == "compare") {
+    // Chunks of 100 steps, without and with the near list, the order swapped every round: the
+    // machine's swings hit both alike. (Both ways give the same bits.)
+    std::array<double, 2> seconds{};
+    std::array<std::int64_t, 2> done{};
+    for (std::int64_t k = 0, round = 0; k < opt.steps; ++round) {
+      for (int w = 0; w < 2 && k < opt.steps; ++w) {
+        const int with = static_cast<int>((round + w) % 2);
+        ws.near_list = with ? core::Workspace::NearList::kAlways : core::Workspace::NearList::kNever;
+        const std::int64_t chunk = std::min<std::int64_t>(100, opt.steps - k);
+        const auto c0 = Clock::now();
+        core::advance(model, state, ws, chunk);
+        seconds[with] += std::chrono::duration<double>(Clock::now() - c0).count();
+        done[with] += chunk;
+        k += chunk;
+      }
+    }
+    run_s = seconds[0] + seconds[1];
+    const double n = static_cast<double>(state.size());
+    const double without = n * done[0] / seconds[0], with = n * done[1] / seconds[1];
+    std::snprintf(buf, sizeof buf,
+                  "near list compared: without %.4g, with %.4g particle-steps/s (with/without "
+                  "%.3f)\n",
+                  without, with, with / without);
+    out << buf;
+  } else {
+    ws.near_list = opt.near == "always"  ? core::Workspace::NearList::kAlways
+                   : opt.near == "never" ? core::Workspace::NearList::kNever
+                                         : core::Workspace::NearList::kTuned;
+    t0 = Clock::now();
+    core::advance(model, state, ws, opt.steps);
+    run_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
   const double rate = static_cast<double>(state.size()) * opt.steps / run_s;
   std::snprintf(buf, sizeof buf, "steps: %lld in %.3f s\nparticle-steps/s: %.4g\n",
                 static_cast<long long>(opt.steps), run_s, rate);
@@ -102,10 +134,13 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
                 core::coordinationNumber(state, ws),
                 static_cast<long long>(ws.n_rebuilds - rebuilds0));
   out << buf;
-  std::snprintf(buf, sizeof buf, "near list: %.1f %% of pair passes (kept: %s), gap %.3g mm\n",
+  const std::string kept = opt.near != "tuned"                  ? ""
+                           : ws.near_tuner.keeps_near_list() ? " (the tuner keeps it)"
+                                                             : " (the tuner drops it)";
+  std::snprintf(buf, sizeof buf, "near list: %.1f %% of pair passes%s, gap %.3g mm\n",
                 100.0 * static_cast<double>(ws.n_near_passes - near0) /
                     static_cast<double>(opt.steps),
-                ws.near_tuner.keeps_near_list() ? "yes" : "no", 1e3 * ws.near_gap);
+                kept.c_str(), 1e3 * ws.near_gap);
   out << buf;
   std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(state));
   out << buf;

@@ -17,6 +17,9 @@ struct BedBenchOptions {
   std::int64_t steps = 5000;  // timed steps
   std::int64_t warmup = 1000; // untimed steps first
   bool fluid = false;         // add the pore-water stages
+  // The pair pass's near list (core/workspace.h): "tuned" (as step() runs it), "always",
+  // "never", or "compare": the timed steps in chunks of 100, alternately without and with it.
+  std::string near = "tuned";
 };
 
 // The peers' benchmark set-up for a bed: kn = 634 N/m, gamma_n = 4605 1/s, kt = 2/7 kn,

@@ -22,6 +22,10 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       ->check(CLI::NonNegativeNumber);
   // --fluid on: add the pore-water stages (cells two mean diameters wide, real water).
   cmd->add_option("--fluid", opt->fluid, "pore water on|off (default off)");
+  cmd->add_option("--near", opt->near,
+                  "the pair pass's near list: tuned (default), always, never, or compare "
+                  "(alternately without and with it, every 100 timed steps)")
+      ->check(CLI::IsMember({"tuned", "always", "never", "compare"}));
 #ifdef QS_WITH_RENDER
   // --render: frames/s of the headless renderer instead (app/render_bench.h).
   auto render = std::make_shared<RenderBenchOptions>();

@@ -56,6 +56,41 @@ TEST(Cli, BadInputExitsWithCode2NamingTheKey) {
   }
 }
 
+// `bench --near compare` alternates the pair pass without and with its near list on one run;
+// both ways give the same bits, so the run ends in the state of a run without it.
+TEST(Cli, BenchComparingTheNearListKeepsTheBits) {
+  const std::string dir = scratch("cli-bench-near");
+  {
+    // A small bed in the LAMMPS data format: 6 x 6 x 3 spheres 2.1 mm wide on a 2.2 mm grid.
+    std::ofstream bed(dir + "/bed.data");
+    bed << "small bed\n\n108 atoms\n1 atom types\n\n0 0.0132 xlo xhi\n0 0.0132 ylo yhi\n"
+           "0 0.02 zlo zhi\n\nAtoms\n\n";
+    int id = 1;
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i, ++id)
+          bed << id << " 1 0.0021 2650 " << 1.1e-3 + 2.2e-3 * i << ' ' << 1.1e-3 + 2.2e-3 * j
+              << ' ' << 1.1e-3 + 2.2e-3 * k << '\n';
+  }
+  const auto hash = [&](const std::string& near) {
+    const std::string log = dir + "/" + near + ".txt";
+    EXPECT_EQ(shell(program() + " bench --bed " + dir + "/bed.data --threads 2 --steps 400 " +
+                        "--warmup 50 --near " + near,
+                    log),
+              0);
+    const std::string out = slurp(log);
+    const std::size_t at = out.find("state hash: ");
+    return std::make_pair(at == std::string::npos ? "" : out.substr(at, 30), out);
+  };
+  const auto [compared, out] = hash("compare");
+  EXPECT_NE(out.find("near list compared: without"), std::string::npos) << out;
+  EXPECT_FALSE(compared.empty()) << out;
+  EXPECT_EQ(compared, hash("never").first);
+  EXPECT_EQ(compared, hash("always").first);
+  EXPECT_EQ(shell(program() + " bench --bed " + dir + "/bed.data --near sometimes", dir + "/bad.txt"),
+            2);
+}
+
 TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
   const std::string dir = scratch("cli-demo");
   const std::string log = dir + "/log.txt";
