@@ -1,6 +1,8 @@
 // Neighbour search: a cell list with cells at least one cut-off wide, and a Verlet list of
 // candidate pairs within r_i + r_j + skin, rebuilt only when some particle has moved more than
-// half the skin since the last build (then no pair can have closed the skin unseen).
+// half the skin since the last build (then no pair can have closed the skin unseen). Inside it
+// the pair pass keeps a near list of the candidates close to touching (Workspace::near_pair),
+// filtered again when a particle has moved about half its gap (NearHalfGap).
 #pragma once
 
 #include "core/model.h"
