@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/d3.h"
 #include "core/integrate.h"
@@ -54,6 +55,10 @@ struct Constants {
     }
   }
 };
+
+// How a pair pass visits the pairs: every candidate; every candidate, filtering the near list
+// (Workspace::near_pair) on the way; or only the near list's.
+enum class PassMode { kEvery, kFilter, kNear };
 
 // Shortest periodic image of a separation (see minimumImage in domain.h).
 [[gnu::always_inline]] inline D3 image(const PeriodicImage& box, D3 d) {
@@ -288,7 +293,8 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     };
     // Candidate pair p of row i: the overlap test, the pair into the batch if touching, the end
     // of its history if it came apart. Returns whether it lies within the near gap.
-    const auto visit = [&](std::uint32_t p, std::size_t i, const D3& xpos, double ri) {
+    const auto visit = [&](std::uint32_t p, std::size_t i, const D3& xpos,
+                            double ri) __attribute__((always_inline)) {
       const std::uint32_t j = partner[p];
       const PackedPosition& pj = pp[j];
       const D3 d = image(box, D3{pj.x, pj.y, pj.z} - xpos);
@@ -317,7 +323,10 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       const double reach = rsum + near_gap;
       return dist2 < reach * reach ? 1u : 0u;
     };
-    rows.run([&](int block) {
+    // A block of rows, one loop per way (kMode: every candidate, every one filtering the near
+    // list, or the near list), so each way's loop carries only its own work.
+    const auto rowBlock = [&](int block, auto mode) __attribute__((always_inline)) {
+      constexpr PassMode kMode = decltype(mode)::value;
       const std::size_t end = blockBegin(n, n_blocks, block + 1);
       for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
         force[i].setZero();
@@ -326,7 +335,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
         const D3 xpos = {pi.x, pi.y, pi.z};
         const double ri = pi.r;
         const std::uint32_t begin = offset[i];
-        if (near) {
+        if constexpr (kMode == PassMode::kNear) {
           const std::uint32_t* const np = near_pair + begin;
           const std::uint32_t m = near_count[i];
           for (std::uint32_t k = 0; k < m; ++k) {
@@ -340,17 +349,26 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
           for (std::uint32_t p = begin; p < offset[i + 1]; ++p) {
             __builtin_prefetch(&pp[partner[p + kAhead < n_pairs ? p + kAhead : p]]);
             const std::uint32_t within = visit(p, i, xpos, ri);
-            if (filter) {
+            if constexpr (kMode == PassMode::kFilter) {
               near_pair[begin + m] = p;  // kept only if within (no branch to mispredict)
               m += within;
               pair_near[p] = static_cast<std::uint8_t>(within);
             }
           }
-          if (filter) {
+          if constexpr (kMode == PassMode::kFilter) {
             near_count[i] = m;
             x_near[i] = Vec3(xpos.x, xpos.y, xpos.z);
           }
         }
+      }
+    };
+    rows.run([&](int block) __attribute__((always_inline)) {
+      if (near) {
+        rowBlock(block, std::integral_constant<PassMode, PassMode::kNear>{});
+      } else if (filter) {
+        rowBlock(block, std::integral_constant<PassMode, PassMode::kFilter>{});
+      } else {
+        rowBlock(block, std::integral_constant<PassMode, PassMode::kEvery>{});
       }
     });
     flush();
@@ -360,8 +378,8 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
   // the walls. Every sum runs in a fixed order: the same bits for any thread count.
   const std::size_t n_walls = model.walls.size();
   const bool finish = ws.finish_elements && !model.fluid.enabled;
-#pragma omp parallel num_threads(nt)
-  gathers.run([&](int block) {
+  const auto gatherBlock = [&](int block, auto mode) __attribute__((always_inline)) {
+    constexpr PassMode kMode = decltype(mode)::value;
     const std::size_t end = blockBegin(n, n_blocks, block + 1);
     for (std::size_t i = blockBegin(n, n_blocks, block); i < end; ++i) {
       D3 f = load(state.force[i]);
@@ -371,7 +389,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       // the pairs off the near list (none of them touching) equals adding them.
       const PairResult* rp = ws.pair.data();
       const std::uint32_t rev_begin = ws.rev_offset[i];
-      if (near) {
+      if constexpr (kMode == PassMode::kNear) {
         const std::uint32_t* const rq = ws.rev_near.data() + rev_begin;
         for (std::uint32_t k = 0; k < ws.rev_near_count[i]; ++k) {
           f -= load(rp[rq[k]].force);
@@ -382,12 +400,12 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
         for (std::uint32_t q = rev_begin; q < ws.rev_offset[i + 1]; ++q) {
           f -= load(rp[q].force);
           t += load(rp[q].torque_j);
-          if (filter) {
+          if constexpr (kMode == PassMode::kFilter) {
             ws.rev_near[rev_begin + m] = q;  // kept only if listed (no branch)
             m += ws.pair_near[ws.rev_pair[q]];
           }
         }
-        if (filter) ws.rev_near_count[i] = m;
+        if constexpr (kMode == PassMode::kFilter) ws.rev_near_count[i] = m;
       }
       for (std::size_t k = 0; k < n_walls; ++k) {
         const Wall& wall = model.walls[k];
@@ -413,6 +431,16 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     }
     // The contacts are the last force (no water): the block's elements end their step here.
     if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), end);
+  };
+#pragma omp parallel num_threads(nt)
+  gathers.run([&](int block) __attribute__((always_inline)) {
+    if (near) {
+      gatherBlock(block, std::integral_constant<PassMode, PassMode::kNear>{});
+    } else if (filter) {
+      gatherBlock(block, std::integral_constant<PassMode, PassMode::kFilter>{});
+    } else {
+      gatherBlock(block, std::integral_constant<PassMode, PassMode::kEvery>{});
+    }
   });
   ws.elements_finished = finish;
   if (filter) ws.near_ready = true;
