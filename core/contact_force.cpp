@@ -60,6 +60,19 @@ struct Constants {
 // (Workspace::near_pair) on the way; or only the near list's.
 enum class PassMode { kEvery, kFilter, kNear };
 
+// f(mode) with the pass's way as a compile-time constant (std::integral_constant), so each way
+// compiles to a loop of its own.
+template <class F>
+[[gnu::always_inline]] inline void inMode(bool near, bool filter, F&& f) {
+  if (near) {
+    f(std::integral_constant<PassMode, PassMode::kNear>{});
+  } else if (filter) {
+    f(std::integral_constant<PassMode, PassMode::kFilter>{});
+  } else {
+    f(std::integral_constant<PassMode, PassMode::kEvery>{});
+  }
+}
+
 // Shortest periodic image of a separation (see minimumImage in domain.h).
 [[gnu::always_inline]] inline D3 image(const PeriodicImage& box, D3 d) {
   double* c[3] = {&d.x, &d.y, &d.z};
@@ -363,13 +376,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       }
     };
     rows.run([&](int block) __attribute__((always_inline)) {
-      if (near) {
-        rowBlock(block, std::integral_constant<PassMode, PassMode::kNear>{});
-      } else if (filter) {
-        rowBlock(block, std::integral_constant<PassMode, PassMode::kFilter>{});
-      } else {
-        rowBlock(block, std::integral_constant<PassMode, PassMode::kEvery>{});
-      }
+      inMode(near, filter, [&](auto mode) __attribute__((always_inline)) { rowBlock(block, mode); });
     });
     flush();
   }
@@ -434,13 +441,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
   };
 #pragma omp parallel num_threads(nt)
   gathers.run([&](int block) __attribute__((always_inline)) {
-    if (near) {
-      gatherBlock(block, std::integral_constant<PassMode, PassMode::kNear>{});
-    } else if (filter) {
-      gatherBlock(block, std::integral_constant<PassMode, PassMode::kFilter>{});
-    } else {
-      gatherBlock(block, std::integral_constant<PassMode, PassMode::kEvery>{});
-    }
+    inMode(near, filter, [&](auto mode) __attribute__((always_inline)) { gatherBlock(block, mode); });
   });
   ws.elements_finished = finish;
   if (filter) ws.near_ready = true;
