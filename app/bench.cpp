@@ -101,7 +101,8 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
     for (std::int64_t k = 0, round = 0; k < opt.steps; ++round) {
       for (int w = 0; w < 2 && k < opt.steps; ++w) {
         const int with = static_cast<int>((round + w) % 2);
-        ws.near_list = with ? core::Workspace::NearList::kAlways : core::Workspace::NearList::kNever;
+        ws.near_list =
+            with ? core::Workspace::NearList::kAlways : core::Workspace::NearList::kNever;
         const std::int64_t chunk = std::min<std::int64_t>(100, opt.steps - k);
         const auto c0 = Clock::now();
         core::advance(model, state, ws, chunk);

@@ -376,7 +376,8 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       }
     };
     rows.run([&](int block) __attribute__((always_inline)) {
-      inMode(near, filter, [&](auto mode) __attribute__((always_inline)) { rowBlock(block, mode); });
+      inMode(near, filter,
+             [&](auto mode) __attribute__((always_inline)) { rowBlock(block, mode); });
     });
     flush();
   }
@@ -441,7 +442,8 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
   };
 #pragma omp parallel num_threads(nt)
   gathers.run([&](int block) __attribute__((always_inline)) {
-    inMode(near, filter, [&](auto mode) __attribute__((always_inline)) { gatherBlock(block, mode); });
+    inMode(near, filter,
+           [&](auto mode) __attribute__((always_inline)) { gatherBlock(block, mode); });
   });
   ws.elements_finished = finish;
   if (filter) ws.near_ready = true;

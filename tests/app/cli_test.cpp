@@ -87,8 +87,8 @@ TEST(Cli, BenchComparingTheNearListKeepsTheBits) {
   EXPECT_FALSE(compared.empty()) << out;
   EXPECT_EQ(compared, hash("never").first);
   EXPECT_EQ(compared, hash("always").first);
-  EXPECT_EQ(shell(program() + " bench --bed " + dir + "/bed.data --near sometimes", dir + "/bad.txt"),
-            2);
+  EXPECT_EQ(
+      shell(program() + " bench --bed " + dir + "/bed.data --near sometimes", dir + "/bad.txt"), 2);
 }
 
 TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
