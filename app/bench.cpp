@@ -136,7 +136,7 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
                 static_cast<long long>(ws.n_rebuilds - rebuilds0));
   out << buf;
   const std::string kept = opt.near != "tuned"                  ? ""
-                           : ws.near_tuner.keeps_near_list() ? " (the tuner keeps it)"
+                           : ws.near_tuner.keepsNearList() ? " (the tuner keeps it)"
                                                              : " (the tuner drops it)";
   std::snprintf(buf, sizeof buf, "near list: %.1f %% of pair passes%s, gap %.3g mm\n",
                 100.0 * static_cast<double>(ws.n_near_passes - near0) /

@@ -20,7 +20,7 @@ class NearListTuner {
     if (step_ == kTrialSteps + kKeepSteps) step_ = 0, on_s_ = off_s_ = 0.0;
   }
 
-  bool keeps_near_list() const { return keep_on_; }
+  bool keepsNearList() const { return keep_on_; }
 
  private:
   static constexpr int kWindow = 16;                  // steps of one way in a row

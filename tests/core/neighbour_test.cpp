@@ -126,18 +126,18 @@ TEST(Neighbours, NearListTunerKeepsTheCheaperWay) {
   };
   NearListTuner tuner;
   EXPECT_EQ(run(tuner, 128, 0.9, 1.0), 64) << "the trial tries each way half the time";
-  EXPECT_TRUE(tuner.keeps_near_list());
+  EXPECT_TRUE(tuner.keepsNearList());
   EXPECT_EQ(run(tuner, 4096, 0.9, 1.0), 4096);
   // The next trial finds the near list dearer (a bed that now waits on memory): dropped.
   EXPECT_EQ(run(tuner, 128, 1.1, 1.0), 64);
-  EXPECT_FALSE(tuner.keeps_near_list());
+  EXPECT_FALSE(tuner.keepsNearList());
   EXPECT_EQ(run(tuner, 4096, 1.1, 1.0), 0);
   // Saving less than 2 % is not worth the extra arrays.
   EXPECT_EQ(run(tuner, 128, 0.99, 1.0), 64);
-  EXPECT_FALSE(tuner.keeps_near_list());
+  EXPECT_FALSE(tuner.keepsNearList());
   run(tuner, 4096, 0.99, 1.0);
   run(tuner, 128, 0.97, 1.0);
-  EXPECT_TRUE(tuner.keeps_near_list());
+  EXPECT_TRUE(tuner.keepsNearList());
 }
 
 TEST(Neighbours, RefusesAPeriodicAxisShorterThanTwoCutOffs) {
