@@ -12,7 +12,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '3'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '4'};
 constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '2'};
 
 struct Writer {
@@ -64,67 +64,109 @@ struct Reader {
   }
 };
 
+// Each record's fields, in file order, listed once for both directions: `io` is a Writer (with
+// const records) or a Reader.
+template <class IO, class S>
+void stateFields(IO& io, S& s) {
+  io.pod(s.time);
+  io.pod(s.step);
+  io.vec(s.radius);
+  io.vec(s.mass);
+  io.vec(s.inertia);
+  io.vec(s.type);
+  io.vec(s.x);
+  io.vec(s.v);
+  io.vec(s.w);
+  io.vec(s.force);
+  io.vec(s.torque);
+  io.vec(s.travel);
+  io.vec(s.contacts.offset);
+  io.vec(s.contacts.partner);
+  io.vec(s.contacts.spring);
+  io.vec(s.contacts.x_ref);
+  io.vec(s.wall_spring);
+  auto& f = s.fluid;
+  io.vec(f.pressure);
+  io.vec(f.pore_volume);
+  io.vec(f.water_volume);
+  for (auto& ff : f.face_flow) io.vec(ff);
+  for (auto& ff : f.low_face_flow) io.vec(ff);
+  io.pod(f.boundary_inflow);
+  io.pod(f.source_inflow);
+  io.pod(f.initial_water);
+  io.pod(f.time);
+}
+
+template <class IO, class C>
+void controllerFields(IO& io, C& c) {
+  io.pod(c.phase);
+  io.pod(c.phase_start_step);
+  io.pod(c.shear_phase);
+  io.pod(c.shear_displacement);
+  io.pod(c.u0);
+  io.pod(c.sigma_v0);
+  io.pod(c.sigma_v0_measured);
+  io.pod(c.void_ratio0);
+  io.pod(c.e0_test);
+  io.pod(c.solid_volume0);
+  io.pod(c.specimen_top);
+  io.pod(c.plate_level);
+  io.vec(c.water_boundary_reference);
+  io.pod(c.stress_lo);
+  io.pod(c.stress_hi);
+  io.pod(c.liquefied);
+  io.vec(c.strip);
+  io.vec(c.strip_travel0);
+  io.vec(c.strip_x0);
+}
+
+template <class IO, class P>
+void liveFields(IO& io, P& p) {
+  io.pod(p.amplitude);
+  io.pod(p.period);
+  io.pod(p.confining_pressure);
+  io.pod(p.vertical_stress);
+  io.pod(p.permeability);
+  io.pod(p.bulk_modulus);
+  io.pod(p.friction);
+  io.pod(p.injection_on);
+  io.pod(p.injection_cell);
+}
+
+template <class IO, class R>
+void rowFields(IO& io, R& r) {
+  io.pod(r.time);
+  io.pod(r.phase);
+  io.pod(r.shear_displacement);
+  io.pod(r.shear_stress_base);
+  io.pod(r.sigma_v_eff);
+  io.pod(r.p_eff);
+  io.pod(r.q);
+  io.pod(r.u_mean);
+  io.pod(r.r_u);
+  io.pod(r.sigma_v_eff0);
+  io.pod(r.void_ratio);
+  io.pod(r.settlement);
+  io.pod(r.kinetic_energy);
+  io.pod(r.water_volume);
+  io.pod(r.boundary_inflow);
+  io.pod(r.source_inflow);
+  io.pod(r.water_balance_error);
+  io.pod(r.coordination);
+  io.pod(r.strip_dz_mean);
+  io.vec(r.probe_u);
+  io.vec(r.probe_e);
+}
+
 void putState(Writer& w, const core::State& s) {
-  w.pod(s.time);
-  w.pod(s.step);
-  w.vec(s.radius);
-  w.vec(s.mass);
-  w.vec(s.inertia);
-  w.vec(s.type);
-  w.vec(s.x);
-  w.vec(s.v);
-  w.vec(s.w);
-  w.vec(s.force);
-  w.vec(s.torque);
-  w.vec(s.travel);
-  w.vec(s.contacts.offset);
-  w.vec(s.contacts.partner);
-  w.vec(s.contacts.spring);
-  w.vec(s.contacts.x_ref);
-  w.vec(s.wall_spring);
-  const core::FluidState& f = s.fluid;
-  w.vec(f.pressure);
-  w.vec(f.pore_volume);
-  w.vec(f.water_volume);
-  for (const auto& ff : f.face_flow) w.vec(ff);
-  for (const auto& ff : f.low_face_flow) w.vec(ff);
-  w.pod(f.boundary_inflow);
-  w.pod(f.source_inflow);
-  w.pod(f.initial_water);
-  w.pod(f.time);
+  stateFields(w, s);
   std::ostringstream rng;
   rng << s.rng;
   w.str(rng.str());
 }
 
 void getState(Reader& r, core::State& s) {
-  r.pod(s.time);
-  r.pod(s.step);
-  r.vec(s.radius);
-  r.vec(s.mass);
-  r.vec(s.inertia);
-  r.vec(s.type);
-  r.vec(s.x);
-  r.vec(s.v);
-  r.vec(s.w);
-  r.vec(s.force);
-  r.vec(s.torque);
-  r.vec(s.travel);
-  r.vec(s.contacts.offset);
-  r.vec(s.contacts.partner);
-  r.vec(s.contacts.spring);
-  r.vec(s.contacts.x_ref);
-  r.vec(s.wall_spring);
-  core::FluidState& f = s.fluid;
-  r.vec(f.pressure);
-  r.vec(f.pore_volume);
-  r.vec(f.water_volume);
-  for (auto& ff : f.face_flow) r.vec(ff);
-  for (auto& ff : f.low_face_flow) r.vec(ff);
-  r.pod(f.boundary_inflow);
-  r.pod(f.source_inflow);
-  r.pod(f.initial_water);
-  r.pod(f.time);
+  stateFields(r, s);
   std::string rng;
   r.str(rng);
   std::istringstream in(rng);
@@ -137,50 +179,9 @@ void getState(Reader& r, core::State& s) {
   }
 }
 
-void putLive(Writer& w, const LiveParameters& p) {
-  w.pod(p.amplitude);
-  w.pod(p.period);
-  w.pod(p.confining_pressure);
-  w.pod(p.vertical_stress);
-  w.pod(p.permeability);
-  w.pod(p.bulk_modulus);
-  w.pod(p.friction);
-  w.pod(p.injection_on);
-  w.pod(p.injection_cell);
-}
-
-void getLive(Reader& r, LiveParameters& p) {
-  r.pod(p.amplitude);
-  r.pod(p.period);
-  r.pod(p.confining_pressure);
-  r.pod(p.vertical_stress);
-  r.pod(p.permeability);
-  r.pod(p.bulk_modulus);
-  r.pod(p.friction);
-  r.pod(p.injection_on);
-  r.pod(p.injection_cell);
-}
-
 void putRows(Writer& w, const History& h) {
   w.pod<std::uint64_t>(h.rows.size());
-  for (const HistoryRow& r : h.rows) {
-    w.pod(r.time);
-    w.pod(r.phase);
-    w.pod(r.shear_displacement);
-    w.pod(r.shear_stress_base);
-    w.pod(r.sigma_v_eff);
-    w.pod(r.p_eff);
-    w.pod(r.q);
-    w.pod(r.u_mean);
-    w.pod(r.r_u);
-    w.pod(r.void_ratio);
-    w.pod(r.kinetic_energy);
-    w.pod(r.water_volume);
-    w.pod(r.coordination);
-    w.pod(r.strip_dz_mean);
-    w.vec(r.probe_u);
-    w.vec(r.probe_e);
-  }
+  for (const HistoryRow& r : h.rows) rowFields(w, r);
 }
 
 void getRows(Reader& rd, History& h) {
@@ -188,24 +189,7 @@ void getRows(Reader& rd, History& h) {
   rd.pod(n);
   if (n > rd.in.size()) throw InputError(rd.path + ": checkpoint is truncated or damaged");
   h.rows.resize(n);
-  for (HistoryRow& r : h.rows) {
-    rd.pod(r.time);
-    rd.pod(r.phase);
-    rd.pod(r.shear_displacement);
-    rd.pod(r.shear_stress_base);
-    rd.pod(r.sigma_v_eff);
-    rd.pod(r.p_eff);
-    rd.pod(r.q);
-    rd.pod(r.u_mean);
-    rd.pod(r.r_u);
-    rd.pod(r.void_ratio);
-    rd.pod(r.kinetic_energy);
-    rd.pod(r.water_volume);
-    rd.pod(r.coordination);
-    rd.pod(r.strip_dz_mean);
-    rd.vec(r.probe_u);
-    rd.vec(r.probe_e);
-  }
+  for (HistoryRow& r : h.rows) rowFields(rd, r);
 }
 
 std::string slurp(const std::string& path) {
@@ -231,24 +215,9 @@ void writeCheckpoint(const Simulation& sim, const std::string& path) {
   w.out.append(kMagicSim, 8);
   w.str(resolvedToml(sim.scenario));
   putState(w, sim.state);
-  const Controller& c = sim.control;
-  w.pod(c.phase);
-  w.pod(c.phase_start_step);
-  w.pod(c.shear_phase);
-  w.pod(c.shear_displacement);
-  w.pod(c.sigma_v0);
-  w.pod(c.void_ratio0);
-  w.pod(c.specimen_top);
-  w.pod(c.plate_level);
-  w.pod(c.plate_travel0);
-  w.pod(c.stress_lo);
-  w.pod(c.stress_hi);
-  w.pod(c.liquefied);
-  w.vec(c.strip);
-  w.vec(c.strip_travel0);
-  w.vec(c.strip_x0);
-  putLive(w, sim.live);
-  putLive(w, sim.applied);
+  controllerFields(w, sim.control);
+  liveFields(w, sim.live);
+  liveFields(w, sim.applied);
   putRows(w, sim.history);
   writeFileAtomically(path, w.out);
 }
@@ -264,24 +233,9 @@ void readCheckpoint(Simulation& sim, const std::string& path) {
                             "expected the scenario this run resolves to");
   }
   getState(r, sim.state);
-  Controller& c = sim.control;
-  r.pod(c.phase);
-  r.pod(c.phase_start_step);
-  r.pod(c.shear_phase);
-  r.pod(c.shear_displacement);
-  r.pod(c.sigma_v0);
-  r.pod(c.void_ratio0);
-  r.pod(c.specimen_top);
-  r.pod(c.plate_level);
-  r.pod(c.plate_travel0);
-  r.pod(c.stress_lo);
-  r.pod(c.stress_hi);
-  r.pod(c.liquefied);
-  r.vec(c.strip);
-  r.vec(c.strip_travel0);
-  r.vec(c.strip_x0);
-  getLive(r, sim.live);
-  getLive(r, sim.applied);
+  controllerFields(r, sim.control);
+  liveFields(r, sim.live);
+  liveFields(r, sim.applied);
   getRows(r, sim.history);
   if (r.pos != bytes.size()) throw InputError(path + ": checkpoint has trailing bytes (damaged file)");
   sim.ws = core::Workspace{};

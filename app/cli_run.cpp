@@ -217,7 +217,7 @@ int runScenario(const RunOptions& opt) {
       const CellQuantity q = opt.color_by == "ru"           ? CellQuantity::kRu
                              : opt.color_by == "void_ratio" ? CellQuantity::kVoidRatio
                                                             : CellQuantity::kPressure;
-      field = cellField(sim.model, sim.state, q, sim.control.sigma_v0);
+      field = cellField(sim.model, sim.state, q, sim.control.sigma_v0, sim.control.u0);
     }
     const Field* fp = field.per_cell.empty() ? nullptr : &field;
     rec->capture(sim.model, sim.state, fp);
@@ -321,6 +321,10 @@ int runScenario(const RunOptions& opt) {
     const HistoryRow& r = sim.history.rows.back();
     std::fprintf(stderr, "  finished at t = %.6g s: r_u = %.3f, sigma'_v = %.4g Pa, u_mean = %.4g Pa, e = %.4f\n",
                  r.time, r.r_u, r.sigma_v_eff, r.u_mean, r.void_ratio);
+    std::fprintf(stderr,
+                 "  water: %.6e m^3 in the grid, %+.3e m^3 in through the faces, %+.3e m^3 from "
+                 "sources, balance error %.1e m^3\n",
+                 r.water_volume, r.boundary_inflow, r.source_inflow, r.water_balance_error);
   }
   return kExitOk;
 }

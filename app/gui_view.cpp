@@ -37,7 +37,7 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
   const CellQuantity cq = v.color_by == ViewQuantity::kRu          ? CellQuantity::kRu
                           : v.color_by == ViewQuantity::kVoidRatio ? CellQuantity::kVoidRatio
                                                                    : CellQuantity::kPressure;
-  Field field = cellField(sim.model, sim.state, cq, sim.control.sigma_v0);
+  Field field = cellField(sim.model, sim.state, cq, sim.control.sigma_v0, sim.control.u0);
   switch (v.color_by) {
     case ViewQuantity::kPressure:
     case ViewQuantity::kRu:

@@ -7,7 +7,8 @@ namespace qs::app {
 std::string historyHeader(const History& h) {
   std::string s =
       "time,phase,shear_displacement,shear_stress_base,sigma_v_eff,p_eff,q,u_mean,r_u,"
-      "void_ratio,kinetic_energy,water_volume,coordination,strip_dz_mean";
+      "sigma_v_eff0,void_ratio,settlement,kinetic_energy,water_volume,boundary_inflow,"
+      "source_inflow,water_balance_error,coordination,strip_dz_mean";
   for (const std::string& n : h.probe_names) s += ",u_" + n;
   for (const std::string& n : h.probe_names) s += ",e_" + n;
   return s;
@@ -24,7 +25,9 @@ std::string historyLine(const HistoryRow& r) {
   put(r.time);
   s += "," + std::to_string(r.phase);
   for (double v : {r.shear_displacement, r.shear_stress_base, r.sigma_v_eff, r.p_eff, r.q, r.u_mean, r.r_u,
-                   r.void_ratio, r.kinetic_energy, r.water_volume, r.coordination, r.strip_dz_mean}) {
+                   r.sigma_v_eff0, r.void_ratio, r.settlement, r.kinetic_energy, r.water_volume,
+                   r.boundary_inflow, r.source_inflow, r.water_balance_error, r.coordination,
+                   r.strip_dz_mean}) {
     put(v);
   }
   for (double v : r.probe_u) put(v);

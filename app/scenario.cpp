@@ -25,7 +25,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class Kind { kString, kDouble, kInt, kInt64, kBool, kInt3, kDouble3, kCell, kCells, kProcedure };
+enum class Kind {
+  kString, kDouble, kInt, kInt64, kBool, kInt3, kDouble3, kCell, kCells, kProcedure, kFaces,
+  kSources
+};
 
 struct Key {
   const char* name;   // "section.key"
@@ -72,6 +75,7 @@ const std::vector<Key>& keys() {
       {"water.permeability", Kind::kDouble3, 0, 1e3, false, QS_FIELD(permeability)},
       {"water.kozeny_carman", Kind::kBool, 0, 0, false, QS_FIELD(kozeny_carman)},
       {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
+      {"water.sources", Kind::kSources, -1e3, 1e3, false, QS_FIELD(sources)},
 
       {"packing.water", Kind::kBool, 0, 0, false, QS_FIELD(packing_water)},
       {"packing.friction", Kind::kDouble, 0, 10, false, QS_FIELD(packing_friction)},
@@ -100,6 +104,11 @@ const std::vector<Key>& keys() {
       {"boiling.strip", Kind::kCells, 1, 200, false, QS_FIELD(strip)},
 
       {"output.probes", Kind::kCells, 1, 200, false, QS_FIELD(probes)},
+
+      // A face's pressure history is bounded like the stresses, its inflow history like the
+      // injection rate (the range is that of the values; times are >= 0 and ascending).
+      {"faces.consolidation", Kind::kFaces, -1e9, 1e9, false, QS_FIELD(faces_consolidation)},
+      {"faces.test", Kind::kFaces, -1e9, 1e9, false, QS_FIELD(faces_test)},
   };
   return k;
 }
@@ -140,12 +149,23 @@ std::string nodeText(const toml::node& n) {
   std::ostringstream o;
   if (auto f = n.as_floating_point()) {
     o << brief(f->get());
-  } else if (auto s = n.as_string()) {
-    o << '"' << s->get() << '"';
-  } else {
-    n.visit([&o](auto&& v) { o << v; });
+    return o.str();
   }
-  return o.str();
+  if (auto s = n.as_string()) {
+    o << '"' << s->get() << '"';
+    return o.str();
+  }
+  n.visit([&o](auto&& v) { o << v; });
+  // On one line (toml++ spreads some arrays over several).
+  std::string text;
+  for (char c : o.str()) {
+    if (c == '\n' || c == ' ') {
+      if (!text.empty() && text.back() != ' ') text += ' ';
+    } else {
+      text += c;
+    }
+  }
+  return text;
 }
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const toml::node& n,
@@ -178,6 +198,79 @@ Cell cellOf(const toml::node& n, const Key& k, const std::string& src) {
   int c[3];
   for (int i = 0; i < 3; ++i) c[i] = static_cast<int>(number(*a->get(i), k, src, true));
   return Cell{c[0], c[1], c[2]};
+}
+
+// Largest |rate| of an inflow history or a source, m^3/s (as boiling.injection_rate).
+constexpr double kMaxRate = 1e3;
+
+// A history [[t, v], ...]: at least one point, each two finite numbers, t >= 0 and ascending
+// (equal times make a step), |v| <= bound.
+History2 historyOf(const toml::node& n, const std::string& key, const std::string& src,
+                   double bound, const char* unit) {
+  const toml::array* a = n.as_array();
+  const std::string what = std::string("a history [[t, value], ...] of one or more points, t in s ")
+                           + ">= 0 and ascending, |value| <= " + brief(bound) + " " + unit;
+  if (!a || a->empty()) fail(src, key, n, what);
+  History2 h;
+  for (const toml::node& p : *a) {
+    const toml::array* pt = p.as_array();
+    if (!pt || pt->size() != 2) fail(src, key, n, what);
+    std::array<double, 2> v{};
+    for (int i = 0; i < 2; ++i) {
+      const toml::node& x = *pt->get(i);
+      if (auto f = x.as_floating_point()) v[i] = f->get();
+      else if (auto k = x.as_integer()) v[i] = static_cast<double>(k->get());
+      else fail(src, key, n, what);
+      if (!std::isfinite(v[i])) fail(src, key, n, what);
+    }
+    if (v[0] < 0.0 || v[0] > 1e6 || std::fabs(v[1]) > bound || (!h.empty() && v[0] < h.back()[0])) {
+      fail(src, key, n, what);
+    }
+    h.push_back(v);
+  }
+  return h;
+}
+
+// One face's condition: "closed", "drained", { drained = u }, { pressure = [[t, u], ...] } or
+// { inflow = [[t, q], ...] }.
+FaceSpec faceOf(const toml::node& n, const std::string& key, const std::string& src, double bound) {
+  const std::string what =
+      "\"closed\", \"drained\", { drained = u }, { pressure = [[t, u], ...] } or "
+      "{ inflow = [[t, q], ...] } (u in Pa, q in m^3/s into the specimen)";
+  FaceSpec f;
+  f.given = true;
+  if (auto v = n.as_string()) {
+    if (v->get() == "closed") return f;
+    if (v->get() == "drained") {
+      f.kind = FaceSpec::Kind::kDrained;
+      return f;
+    }
+    fail(src, key, n, what);
+  }
+  const toml::table* t = n.as_table();
+  if (!t || t->size() != 1) fail(src, key, n, what);
+  const auto entry = t->begin();  // kept: its pair refers into the iterator
+  const toml::key& name = entry->first;
+  const toml::node& value = entry->second;
+  const std::string sub = key + "." + std::string(name.str());
+  if (name == "drained") {
+    f.kind = FaceSpec::Kind::kDrained;
+    const auto* x = value.as_floating_point();
+    const auto* i = value.as_integer();
+    f.pressure = x ? x->get() : i ? static_cast<double>(i->get()) : NAN;
+    if (!std::isfinite(f.pressure) || std::fabs(f.pressure) > bound) {
+      fail(src, sub, value, "a pressure in Pa, |u| <= " + brief(bound));
+    }
+  } else if (name == "pressure") {
+    f.kind = FaceSpec::Kind::kPressure;
+    f.history = historyOf(value, sub, src, bound, "Pa");
+  } else if (name == "inflow") {
+    f.kind = FaceSpec::Kind::kInflow;
+    f.history = historyOf(value, sub, src, kMaxRate, "m^3/s");
+  } else {
+    fail(src, key, n, what);
+  }
+  return f;
 }
 
 void assign(Scenario& s, const Key& k, const toml::node& n, const std::string& src) {
@@ -233,6 +326,46 @@ void assign(Scenario& s, const Key& k, const toml::node& n, const std::string& s
       break;
     }
     case Kind::kCell: *static_cast<Cell*>(f) = cellOf(n, k, src); break;
+    case Kind::kFaces: {
+      // Only the faces named change (a --set of one face keeps the others).
+      const toml::table* t = n.as_table();
+      if (!t) {
+        fail(src, k.name, n,
+             "a table of faces { top = ..., base = ..., side_low = ..., side_high = ... }");
+      }
+      FaceSet& faces = *static_cast<FaceSet*>(f);
+      for (const auto& [face, value] : *t) {
+        const std::string key = std::string(k.name) + "." + std::string(face.str());
+        int which = -1;
+        for (int i = 0; i < 4; ++i) {
+          if (face == kFaceNames[i]) which = i;
+        }
+        if (face == "x_low" || face == "x_high") {
+          fail(src, key, value, "no condition: x is periodic (water and grains cross it)");
+        }
+        if (which < 0) fail(src, key, value, "a face: top, base, side_low or side_high");
+        faces[which] = faceOf(value, key, src, k.hi);
+      }
+      break;
+    }
+    case Kind::kSources: {
+      const std::string what =
+          "a list of sources [{ cell = [j, k, l], rate = [[t, q], ...] }, ...]";
+      const toml::array* a = n.as_array();
+      if (!a) fail(src, k.name, n, what);
+      std::vector<SourceSpec> sources;
+      for (const toml::node& e : *a) {
+        const toml::table* t = e.as_table();
+        if (!t || t->size() != 2 || !t->get("cell") || !t->get("rate")) fail(src, k.name, e, what);
+        SourceSpec sp;
+        const Key cell_key{k.name, Kind::kCell, 1, 200, false, nullptr};
+        sp.cell = cellOf(*t->get("cell"), cell_key, src);
+        sp.rate = historyOf(*t->get("rate"), std::string(k.name) + ".rate", src, kMaxRate, "m^3/s");
+        sources.push_back(sp);
+      }
+      *static_cast<std::vector<SourceSpec>*>(f) = sources;
+      break;
+    }
     case Kind::kCells: {
       const toml::array* a = n.as_array();
       if (!a) fail(src, k.name, n, "a list of cells [[j, k, l], ...]");
@@ -242,6 +375,25 @@ void assign(Scenario& s, const Key& k, const toml::node& n, const std::string& s
       break;
     }
   }
+}
+
+std::string historyText(const History2& h) {
+  std::string o = "[";
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    o += (i ? ", [" : "[") + fmt(h[i][0]) + ", " + fmt(h[i][1]) + "]";
+  }
+  return o + "]";
+}
+
+std::string faceText(const FaceSpec& f) {
+  switch (f.kind) {
+    case FaceSpec::Kind::kClosed: return "\"closed\"";
+    case FaceSpec::Kind::kDrained:
+      return f.pressure == 0.0 ? "\"drained\"" : "{ drained = " + fmt(f.pressure) + " }";
+    case FaceSpec::Kind::kPressure: return "{ pressure = " + historyText(f.history) + " }";
+    case FaceSpec::Kind::kInflow: return "{ inflow = " + historyText(f.history) + " }";
+  }
+  return "\"closed\"";
 }
 
 std::string valueText(Scenario& s, const Key& k) {
@@ -272,6 +424,23 @@ std::string valueText(Scenario& s, const Key& k) {
       return "[" + fmt(a[0]) + ", " + fmt(a[1]) + ", " + fmt(a[2]) + "]";
     }
     case Kind::kCell: return cell(*static_cast<Cell*>(f));
+    case Kind::kFaces: {
+      std::string o = "{ ";
+      const FaceSet& faces = *static_cast<FaceSet*>(f);
+      for (int i = 0; i < 4; ++i) {
+        o += (i ? ", " : "") + std::string(kFaceNames[i]) + " = " + faceText(faces[i]);
+      }
+      return o + " }";
+    }
+    case Kind::kSources: {
+      std::string o = "[";
+      const auto& v = *static_cast<std::vector<SourceSpec>*>(f);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        o += (i ? ", " : "") + std::string("{ cell = ") + cell(v[i].cell) + ", rate = " +
+             historyText(v[i].rate) + " }";
+      }
+      return o + "]";
+    }
     case Kind::kCells: {
       std::string o = "[";
       const auto& v = *static_cast<std::vector<Cell>*>(f);
@@ -317,8 +486,11 @@ void applySet(Scenario& s, const std::string& set) {
   if (eq == std::string::npos) throw InputError(src + ": expected key=value");
   const std::string key = set.substr(0, eq);
   const std::string value = set.substr(eq + 1);
-  const auto dot = key.find('.');
-  if (dot == std::string::npos || !findKey(key)) {
+  // A key, or one face of a face table (faces.test.top): the table is the part before the last dot.
+  const auto dot = key.rfind('.');
+  const Key* table = dot == std::string::npos ? nullptr : findKey(key.substr(0, dot));
+  const bool face = table && table->kind == Kind::kFaces;
+  if (dot == std::string::npos || (!findKey(key) && !face) || key.find('.') == 0) {
     throw InputError(src + ": unknown key '" + key + "' = " + value +
                      ": expected one of the keys in docs/scenario.md");
   }
@@ -333,6 +505,21 @@ void applySet(Scenario& s, const std::string& set) {
     t = parseText(head + q.str() + "\n", src);
   }
   applyTable(s, t, src);
+}
+
+// The faces a scenario leaves out: the consolidation (or rest) drains through the top; the
+// test is undrained in cyclic torsion and drains through the top in sand boiling.
+void defaultFaces(Scenario& s) {
+  constexpr int kTop = 3;
+  for (int i = 0; i < 4; ++i) {
+    FaceSpec drained;
+    drained.kind = FaceSpec::Kind::kDrained;
+    FaceSpec& c = s.faces_consolidation[i];
+    FaceSpec& t = s.faces_test[i];
+    if (!c.given) c = i == kTop ? drained : FaceSpec{};
+    if (!t.given) t = i == kTop && s.procedure == Procedure::kSandBoiling ? drained : FaceSpec{};
+    c.given = t.given = true;
+  }
 }
 
 void validate(const Scenario& s, const std::string& src) {
@@ -357,6 +544,7 @@ void validate(const Scenario& s, const std::string& src) {
     }
   };
   for (const Cell& c : s.probes) checkCell("output.probes", c);
+  for (const SourceSpec& sp : s.sources) checkCell("water.sources", sp.cell);
   for (const Cell& c : s.strip) checkCell("boiling.strip", c);
   checkCell("boiling.injection_cell", s.injection);
   if (s.injection_end < s.injection_start) {
@@ -375,7 +563,7 @@ std::string assetsDir() {
 }  // namespace
 
 std::vector<std::string> builtinScenarios() {
-  return {"packing", "cyclic-torsion", "sand-boiling", "demo"};
+  return {"packing", "cyclic-torsion", "cyclic-torsion-drained", "sand-boiling", "demo"};
 }
 
 std::string builtinScenarioPath(const std::string& name) {
@@ -400,6 +588,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   Scenario s;
   applyTable(s, parseText(text, source), source);
   for (const std::string& set : sets) applySet(s, set);
+  defaultFaces(s);
   validate(s, source);
   s.source = source;
   return s;
@@ -411,7 +600,8 @@ Scenario readScenario(const std::string& name_or_path, const std::vector<std::st
   std::ifstream in(path);
   if (!in) {
     throw InputError(path + ": scenario file not found: expected a built-in name (packing, "
-                            "cyclic-torsion, sand-boiling, demo) or a readable .toml file");
+                            "cyclic-torsion, cyclic-torsion-drained, sand-boiling, demo) or a "
+                            "readable .toml file");
   }
   std::stringstream buf;
   buf << in.rdbuf();

@@ -16,6 +16,30 @@ enum class Procedure { kPacking, kCyclicTorsion, kSandBoiling };
 
 struct Cell { int j = 1, k = 1, l = 1; };  // 1-based cell indices, as in the seed paper
 
+// A time history: [t, value] points, t ascending (two equal times make a step), linear between
+// them and held at the end values outside them (core/pore_model.h, historyValue).
+using History2 = std::vector<std::array<double, 2>>;
+
+// The water's condition at one face of the grid during one phase ([faces] in docs/scenario.md).
+struct FaceSpec {
+  enum class Kind { kClosed, kDrained, kPressure, kInflow };
+  Kind kind = Kind::kClosed;
+  double pressure = 0.0;  // kDrained: the face's fixed excess pressure, Pa
+  History2 history;       // kPressure: [t, u] (s, Pa); kInflow: [t, q] into the specimen (s, m^3/s)
+  bool given = false;     // set by the file or --set; else the procedure's default (validate)
+};
+// The faces that take a condition, by name: the y sides (y = 0: side_low, elements of type 3;
+// y = L_y: side_high, type 4), the base (z = 0) and the top. x is periodic.
+inline constexpr std::array<const char*, 4> kFaceNames = {"side_low", "side_high", "base", "top"};
+using FaceSet = std::array<FaceSpec, 4>;  // by kFaceNames
+
+// Water injected into (or, at negative rates, withdrawn from) one cell, at the volume rate of a
+// history [t, q] (s, m^3/s) on the test's clock.
+struct SourceSpec {
+  Cell cell;
+  History2 rate;
+};
+
 struct Scenario {
   // [scenario]
   std::string name = "scenario";      // short name (default output folder out/<name>)
@@ -56,6 +80,12 @@ struct Scenario {
   std::array<double, 3> permeability = {1.0e-4, 1.0e-4, 1.0e-4};  // K_x,K_y,K_z, m/s
   bool kozeny_carman = false;
   bool implicit = true;               // backward Euler (true) or the seed's explicit update
+  std::vector<SourceSpec> sources;    // sources in cells during the test
+
+  // [faces]: the water's conditions at the grid's faces in each phase of the test (the first
+  // phase: cyclic torsion's consolidation, sand boiling's rest; then the loading or injection).
+  FaceSet faces_consolidation;
+  FaceSet faces_test;
 
   // [packing]
   bool packing_water = true;          // false: the elements settle dry (no pore-water stages)

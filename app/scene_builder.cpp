@@ -81,7 +81,8 @@ const char* colorByName(ColorBy by) {
   return "field";
 }
 
-Field cellField(const core::Model& model, const core::State& state, CellQuantity q, double sigma_v0) {
+Field cellField(const core::Model& model, const core::State& state, CellQuantity q, double sigma_v0,
+                double u0) {
   Field f;
   const core::FluidModel& fm = model.fluid;
   const core::FluidState& fs = state.fluid;
@@ -97,7 +98,9 @@ Field cellField(const core::Model& model, const core::State& state, CellQuantity
   for (int c = 0; c < n; ++c) {
     switch (q) {
       case CellQuantity::kPressure: f.per_cell[c] = fs.pressure[c]; break;
-      case CellQuantity::kRu: f.per_cell[c] = sigma_v0 > 0.0 ? fs.pressure[c] / sigma_v0 : 0.0; break;
+      case CellQuantity::kRu:
+        f.per_cell[c] = sigma_v0 > 0.0 ? (fs.pressure[c] - u0) / sigma_v0 : 0.0;
+        break;
       case CellQuantity::kVoidRatio: f.per_cell[c] = core::cellVoidRatio(fm, fs, c); break;
     }
   }

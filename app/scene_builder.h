@@ -51,10 +51,12 @@ struct Field {
 // The pore-water quantities a Field can carry per cell.
 enum class CellQuantity { kPressure, kRu, kVoidRatio };
 
-// Every cell's excess pore pressure (Pa), r_u (u / sigma_v0; 0 while sigma_v0 <= 0) or void ratio
+// Every cell's excess pore pressure (Pa), r_u ((u - u0) / sigma_v0, the history's r_u basis
+// (simulation.h); 0 while sigma_v0 <= 0) or void ratio
 // as a Field, named for the colour bar. Empty (no per_cell values) when the model has no water or
 // the state's fluid arrays do not match its grid.
-Field cellField(const core::Model& model, const core::State& state, CellQuantity q, double sigma_v0);
+Field cellField(const core::Model& model, const core::State& state, CellQuantity q, double sigma_v0,
+                double u0 = 0.0);
 
 struct SceneOptions {
   ColorBy color_by = ColorBy::kType;

@@ -116,6 +116,38 @@ core::CellGrid packingGrid(const Scenario& s) {
 
 bool testPhase(Phase p) { return p != Phase::kPacking; }
 
+// The grid face of each named face (scenario.h, kFaceNames): -y, +y, -z, +z.
+constexpr std::array<int, 4> kFaceIndex = {2, 3, 4, 5};
+
+// The faces of a test phase: the first phase's (consolidation, or the rest before injection),
+// then the test's.
+const FaceSet& phaseFaces(const Scenario& s, Phase p) {
+  return p == Phase::kConsolidating ? s.faces_consolidation : s.faces_test;
+}
+
+core::FaceBoundary coreFace(const FaceSpec& spec) {
+  core::FaceBoundary f;
+  switch (spec.kind) {
+    case FaceSpec::Kind::kClosed: f.condition = core::FaceCondition::kClosed; break;
+    case FaceSpec::Kind::kDrained:
+      f.condition = core::FaceCondition::kDrained;
+      f.values = {spec.pressure};
+      break;
+    case FaceSpec::Kind::kPressure: f.condition = core::FaceCondition::kPressureHistory; break;
+    case FaceSpec::Kind::kInflow: f.condition = core::FaceCondition::kInflowHistory; break;
+  }
+  for (const auto& [t, v] : spec.history) {
+    f.times.push_back(t);
+    f.values.push_back(v);
+  }
+  return f;
+}
+
+// Does the water pass through this face (its pressure is fixed), or does it stop there?
+bool passesWater(const FaceSpec& spec) {
+  return spec.kind == FaceSpec::Kind::kDrained || spec.kind == FaceSpec::Kind::kPressure;
+}
+
 // The rigid loading plate's vertical travel since the test began (that of its first element;
 // they all move together), m. 0 without a plate.
 double plateTravel(const core::State& st) {
@@ -193,18 +225,46 @@ bool specimenCell(const Simulation& sim, int c) {
 
 void beginTest(Simulation& sim);
 
+// From a phase whose faces are `before` to one whose faces are `after`: a boundary whose face
+// stops the water from now on (and let it through before) starts to move the water's boundary
+// from where it is now, so that no cell's pore volume jumps.
+void closeWaterBoundaries(Simulation& sim, const FaceSet& before, const FaceSet& after) {
+  core::State& st = sim.state;
+  std::vector<double>& ref = sim.control.water_boundary_reference;
+  ref.resize(st.size(), 0.0);
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const int f = core::BoundaryModel::kFaceOf[static_cast<int>(st.type[i])];
+    if (f < 0) continue;
+    const int named = f == 5 ? 3 : f - 2;  // kFaceIndex's inverse
+    if (passesWater(before[named]) && !passesWater(after[named])) {
+      ref[i] = st.travel[i][f / 2];
+    }
+  }
+}
+
 void beginLoading(Simulation& sim) {
-  sim.control.phase = Phase::kLoading;
-  sim.control.phase_start_step = sim.state.step;
-  // The top closes and the platen starts to pass u on; from here the water's boundary follows
-  // the plate too (from where it is now, so that no cell's pore volume jumps).
-  sim.control.plate_travel0 = plateTravel(sim.state);
+  Controller& c = sim.control;
+  const Scenario& s = sim.scenario;
+  const Phase before = c.phase;
+  c.phase = Phase::kLoading;
+  c.phase_start_step = sim.state.step;
+  if (before == Phase::kConsolidating) {
+    closeWaterBoundaries(sim, s.faces_consolidation, s.faces_test);
+  }
   configureModel(sim);
+  // r_u's basis: the applied vertical effective stress now (the plate's vertical stress less
+  // the excess pore pressure that consolidation has left), as the laboratory takes it.
   const HistoryRow r = latestHistory(sim);
-  sim.control.sigma_v0 = r.sigma_v_eff;
-  sim.control.void_ratio0 = r.void_ratio;
-  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: undrained cyclic loading begins (sigma'_v0 = " +
-                    std::to_string(r.sigma_v_eff) + " Pa)");
+  c.u0 = r.u_mean;
+  c.sigma_v0 = sim.live.vertical_stress - r.u_mean;
+  c.sigma_v0_measured = r.sigma_v_eff;
+  c.void_ratio0 = r.void_ratio;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "t = %.4f s: cyclic loading begins (applied sigma'_v0 = %.4g kPa, measured %.4g kPa, "
+                "e = %.4f)",
+                sim.state.time, c.sigma_v0 / 1e3, r.sigma_v_eff / 1e3, r.void_ratio);
+  sim.log.push_back(buf);
 }
 
 void finishPacking(Simulation& sim) {
@@ -239,6 +299,8 @@ void beginTest(Simulation& sim) {
   // Displacements count from the packed specimen (the water's boundary follows them, boundary.h).
   std::fill(st.travel.begin(), st.travel.end(), Vec3::Zero());
   c.phase_start_step = 0;
+  c.water_boundary_reference.assign(st.size(), 0.0);
+  c.u0 = c.sigma_v0 = c.sigma_v0_measured = c.void_ratio0 = 0.0;
   if (s.procedure == Procedure::kCyclicTorsion) {
     core::TypeRule rule;
     rule.base_z = 0.0;
@@ -249,8 +311,11 @@ void beginTest(Simulation& sim) {
     rule.y_c = s.side_thickness;
     core::assignElementTypes(st, rule);
     c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
-    c.stress_lo = Vec3(0.0, m, 3.0 * s.radius_mean);
-    c.stress_hi = Vec3(b.lx, b.ly - m, c.plate_level - s.radius_mean);
+    // The whole width: the y sides carry less of the vertical load than the interior (their
+    // elements are held by a force, not by a wall), so only the whole cross-section's average
+    // is the plate's load.
+    c.stress_lo = Vec3(0.0, 0.0, 3.0 * s.radius_mean);
+    c.stress_hi = Vec3(b.lx, b.ly, c.plate_level - s.radius_mean);
   } else {
     std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
     c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
@@ -280,6 +345,19 @@ void beginTest(Simulation& sim) {
   }
   setTimeDependentLoads(sim);
   core::evaluateForces(sim.model, st, sim.ws);
+  // The specimen's void ratio and solid volume now, over its cells (latestHistory follows its
+  // volume from here).
+  {
+    const core::FluidModel& fm = sim.model.fluid;
+    double pv = 0.0, solid = 0.0;
+    for (int cell = 0; cell < fm.grid.count(); ++cell) {
+      if (!specimenCell(sim, cell)) continue;
+      pv += st.fluid.pore_volume[cell];
+      solid += fm.grid.cellVolume() - st.fluid.pore_volume[cell];
+    }
+    c.e0_test = solid > 0.0 ? pv / solid : 0.0;
+    c.solid_volume0 = solid;
+  }
   sim.log.push_back(std::string("test begins from the packed specimen: ") + phaseCaption(sim));
   if (c.phase == Phase::kLoading) beginLoading(sim);
   sim.history.rows.push_back(latestHistory(sim));
@@ -435,29 +513,35 @@ void configureModel(Simulation& sim) {
   f.kozeny_carman = s.kozeny_carman;
   f.scheme = s.implicit ? core::FluidModel::Scheme::kImplicit : core::FluidModel::Scheme::kExplicit;
   for (auto& face : f.faces) face = core::FaceBoundary{};
-  core::FaceBoundary drained;
-  drained.condition = core::FaceCondition::kDrained;
   if (c.phase == Phase::kPacking) {
     f.enabled = s.packing_water;
     f.grid = packingGrid(s);
     f.bulk_modulus = s.packing_bulk_modulus;
     f.permeability = Vec3::Constant(s.packing_permeability);
-    f.faces[5] = drained;
+    f.faces[5].condition = core::FaceCondition::kDrained;
   } else {
     f.grid = testGrid(s, c.specimen_top);
     f.bulk_modulus = sim.live.bulk_modulus;
     f.permeability = sim.live.permeability;
-    // Consolidation drains through the top; the undrained test closes every face; sand boiling
-    // drains through the top throughout.
-    if (s.procedure == Procedure::kSandBoiling || c.phase == Phase::kConsolidating) f.faces[5] = drained;
-    if (s.procedure == Procedure::kSandBoiling && c.phase == Phase::kInjecting && sim.live.injection_on) {
+    // Each face as the scenario gives it for this phase ([faces]).
+    const FaceSet& faces = phaseFaces(s, c.phase);
+    for (int i = 0; i < 4; ++i) f.faces[kFaceIndex[i]] = coreFace(faces[i]);
+    for (const SourceSpec& sp : s.sources) {
       core::WaterSource src;
-      src.cell = core::Vec3i(sim.live.injection_cell[0] - 1, sim.live.injection_cell[1] - 1,
+      src.cell = core::Vec3i(sp.cell.j - 1, sp.cell.k - 1, sp.cell.l - 1);
+      for (const auto& [t, q] : sp.rate) {
+        src.times.push_back(t);
+        src.rates.push_back(q);
+      }
+      f.sources.push_back(src);
+    }
+    const bool injecting = s.procedure == Procedure::kSandBoiling &&
+                           c.phase == Phase::kInjecting && sim.live.injection_on;
+    if (injecting) {
+      const core::Vec3i cell(sim.live.injection_cell[0] - 1, sim.live.injection_cell[1] - 1,
                              sim.live.injection_cell[2] - 1);
-      src.rate = s.injection_rate;
-      src.t_start = s.injection_start;
-      src.t_end = s.injection_end;
-      f.sources = {src};
+      f.sources.push_back(
+          core::windowSource(cell, s.injection_rate, s.injection_start, s.injection_end));
     }
   }
 
@@ -466,18 +550,21 @@ void configureModel(Simulation& sim) {
   if (sides_prescribed) {
     bm.fixed[static_cast<int>(core::ElementType::kBasePlate)] = true;
     bm.side_pressure = true;
-    bm.pass_pore_pressure = true;
     bm.moving_water_boundary = true;
-    // The platen passes u on only while the top is closed: with the top drained the seepage
-    // force of the fluid stage already carries the pressure drop to the drained face onto the
-    // skeleton (its sum over the specimen is u_base * A), and an uplift u * A on top of it
-    // would count the same pressure twice and lift the specimen.
-    bm.plate_uplift = c.phase == Phase::kLoading;
+    // Each boundary passes on the pressure of its face: the cells' at a closed face (the
+    // membrane, the platen), the face's own where the water passes through (boundary.h).
+    for (core::ElementType t : {core::ElementType::kLoadingPlate, core::ElementType::kSideLow,
+                                core::ElementType::kSideHigh}) {
+      const int ti = static_cast<int>(t);
+      bm.water_load[ti] = core::fixesPressure(f.faces[core::BoundaryModel::kFaceOf[ti]])
+                              ? core::BoundaryModel::WaterLoad::kFacePressure
+                              : core::BoundaryModel::WaterLoad::kCellPressure;
+    }
     bm.plate_area = b.lx * b.ly;
     bm.plate_projected_area = core::projectedArea(sim.state, core::ElementType::kLoadingPlate);
     bm.plate_prescribed_x = c.phase == Phase::kLoading;
     bm.plate_rigid = true;
-    bm.plate_travel_reference = c.plate_travel0;
+    bm.water_boundary_reference = c.water_boundary_reference;
     bm.confining_pressure = sim.live.confining_pressure;
   }
   // Keep the per-step control values (set again before every step anyway).
@@ -596,6 +683,9 @@ HistoryRow latestHistory(const Simulation& sim) {
     r.u_mean = n ? u_sum / n : 0.0;
     r.void_ratio = solid > 0.0 ? pv / solid : 0.0;
     r.water_volume = core::totalWaterVolume(fs);
+    r.boundary_inflow = fs.boundary_inflow;
+    r.source_inflow = fs.source_inflow;
+    r.water_balance_error = core::waterBalanceError(fs);
     for (const Cell& p : sim.scenario.probes) {
       double u = 0.0, e = 0.0;
       cellValues(sim, p.j, p.k, p.l, u, e);
@@ -606,7 +696,25 @@ HistoryRow latestHistory(const Simulation& sim) {
     r.probe_u.assign(sim.scenario.probes.size(), 0.0);
     r.probe_e.assign(sim.scenario.probes.size(), 0.0);
   }
-  r.r_u = c.sigma_v0 > 0.0 ? r.u_mean / c.sigma_v0 : 0.0;
+  if (sim.scenario.procedure == Procedure::kCyclicTorsion && testPhase(c.phase)) {
+    // The specimen between the base, the plate and the side membranes, as the laboratory
+    // follows it (by its boundaries' motion, or the water it takes in): its volume changes by
+    // the plate's travel over the plate area and the sides' outward travel over their pass-on
+    // areas (the volume their motion gives the water: boundary.h), from the test's start.
+    // Unlike a fixed set of cells, this does not change when the plate moves into them.
+    const double plate_z = plateTravel(st);
+    double dv = plate_z * (b.lx * b.ly);
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const core::ElementType t = st.type[i];
+      if (t != core::ElementType::kSideLow && t != core::ElementType::kSideHigh) continue;
+      const double out = t == core::ElementType::kSideLow ? -st.travel[i].y() : st.travel[i].y();
+      dv += std::numbers::pi * st.radius[i] * st.radius[i] * out;
+    }
+    r.void_ratio = c.solid_volume0 > 0.0 ? c.e0_test + dv / c.solid_volume0 : r.void_ratio;
+    r.settlement = -plate_z;
+  }
+  r.r_u = c.sigma_v0 > 0.0 ? (r.u_mean - c.u0) / c.sigma_v0 : 0.0;
+  r.sigma_v_eff0 = c.sigma_v0_measured;
   r.kinetic_energy = core::kineticEnergy(st);
   r.coordination = core::coordinationNumber(st, sim.ws);
   if (!c.strip.empty()) {

@@ -55,11 +55,22 @@ struct Controller {
   std::int64_t phase_start_step = 0;  // step the current phase began
   double shear_phase = 0.0;       // accumulated phase of the cyclic displacement, rad
   double shear_displacement = 0.0;  // prescribed x displacement of the loading plate so far, m
-  double sigma_v0 = 0.0;          // vertical effective stress when loading began, Pa (r_u basis)
+  // r_u = (u - u0) / sigma_v0 (the laboratory's convention): u0 the mean excess pore pressure
+  // when loading began, sigma_v0 the applied vertical effective stress then (the plate's
+  // vertical stress less u0), Pa.
+  double u0 = 0.0;
+  double sigma_v0 = 0.0;
+  double sigma_v0_measured = 0.0;  // the Love-Weber sigma'_v when loading began, Pa
   double void_ratio0 = 0.0;       // specimen void ratio when loading began, -
+  // The specimen's void ratio is e0_test + (its volume change) / solid_volume0 (latestHistory):
+  // its void ratio over the specimen cells when the test began, and their solid volume, m^3.
+  double e0_test = 0.0;
+  double solid_volume0 = 0.0;
   double specimen_top = 0.0;      // top of the packed specimen (highest z + r), m
   double plate_level = 0.0;       // z above which centres belong to the loading plate, m
-  double plate_travel0 = 0.0;     // the plate's vertical travel when loading began, m
+  // Per element: its travel along its face's outward axis when that face last closed (from
+  // there it moves the water's boundary: core::BoundaryModel::water_boundary_reference), m.
+  std::vector<double> water_boundary_reference;
   core::Vec3 stress_lo = core::Vec3::Zero();  // Love-Weber averaging region, m
   core::Vec3 stress_hi = core::Vec3::Zero();
   bool liquefied = false;         // r_u has reached the liquefaction threshold

@@ -28,24 +28,44 @@ double elementPorePressure(const Model& model, const State& state, const Workspa
   return sum / v;
 }
 
+
 void addBoundaryLoads(const Model& model, State& state, const Workspace& ws) {
+  using WaterLoad = BoundaryModel::WaterLoad;
   const BoundaryModel& b = model.boundary;
-  if (!b.side_pressure && !b.plate_uplift) return;
+  if (!hasBoundaryLoads(b)) return;
+  const bool water = model.fluid.enabled && !state.fluid.pressure.empty();
+  // The pressure each type's face fixes, at the end of the step (the forces' time).
+  std::array<double, kElementTypeCount> face_u{};
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    const int f = BoundaryModel::kFaceOf[t];
+    if (water && f >= 0 && b.water_load[t] == WaterLoad::kFacePressure) {
+      face_u[t] = facePressure(model.fluid.faces[f], state.time);
+    }
+  }
   const std::size_t n = state.size();
   const double pi = std::numbers::pi;
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     const ElementType t = state.type[i];
+    const int ti = static_cast<int>(t);
     const double r = state.radius[i];
-    if (b.side_pressure && (t == ElementType::kSideLow || t == ElementType::kSideHigh)) {
+    const bool side = t == ElementType::kSideLow || t == ElementType::kSideHigh;
+    const bool plate = t == ElementType::kLoadingPlate && b.plate_projected_area > 0.0;
+    if (!(side && b.side_pressure) && !plate) continue;
+    // The excess pore pressure the face passes on to this element.
+    double u = 0.0;
+    if (water && b.water_load[ti] == WaterLoad::kCellPressure) {
+      u = elementPorePressure(model, state, ws, i);
+    } else if (b.water_load[ti] == WaterLoad::kFacePressure) {
+      u = face_u[ti];
+    }
+    if (side) {
       // Eq. 4 with the membrane passing u on: F_c = (P_c - u) * pi * r^2, pointing inward.
-      const double u = b.pass_pore_pressure ? elementPorePressure(model, state, ws, i) : 0.0;
       const double f = (b.confining_pressure - u) * pi * r * r;
       state.force[i].y() += t == ElementType::kSideLow ? f : -f;
-    } else if (b.plate_uplift && t == ElementType::kLoadingPlate) {
+    } else if (b.water_load[ti] != WaterLoad::kNone) {
       // The platen passes u on: u * A_plate shared by projected area pi r^2 / sum(pi r^2).
-      const PassOn p = pressurePassOn(b, t, r);
-      state.force[i][p.axis] += p.sign * elementPorePressure(model, state, ws, i) * p.area;
+      state.force[i].z() += u * (pi * r * r * (b.plate_area / b.plate_projected_area));
     }
   }
 }

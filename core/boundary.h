@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "core/vec.h"
 
@@ -29,18 +30,25 @@ struct BoundaryModel {
   std::array<bool, kElementTypeCount> fixed = {false, false, false, false, false};
 
   // Prescribed-force sides (seed eq. 4): type 3 elements are pushed in +y and type 4 in -y by
-  // F_c = P_c*pi*r^2. With pass_pore_pressure the closed side face passes the excess pore
-  // pressure u of the element's cell on, like the membrane of the laboratory test:
-  // F_c = (P_c - u)*pi*r^2, so the total stress P_c is shared between skeleton and water.
+  // F_c = P_c*pi*r^2.
   bool side_pressure = false;
   double confining_pressure = 0.0;  // P_c, Pa
-  bool pass_pore_pressure = true;
 
-  // Loading plate (type 2). plate_uplift: the closed top face passes u on as an upward force
-  // u*plate_area, shared among the plate's elements by projected area pi*r_i^2 / plate_projected_area
-  // (u of each element's own cell). plate_prescribed_x: the plate's x velocity is prescribed
-  // (plate_velocity_x, set between steps by the procedure) and its elements do not spin.
-  bool plate_uplift = false;
+  // How the water's face next to each boundary passes its pressure on (water_load, per element
+  // type; the sides 3, 4 and the loading plate 2 use it). A closed face stops the water, not its
+  // pressure: like the membrane and the platen of the laboratory test it passes the excess pore
+  // pressure u of the element's cells on (kCellPressure), so that the total stress is shared
+  // between skeleton and water: a side element feels F_c = (P_c - u)*pi*r^2, the plate an
+  // upward u*plate_area shared among its elements by projected area pi*r_i^2 /
+  // plate_projected_area. A face that fixes the pressure (drained, pressure history) lets the
+  // water through, and its elements feel that face pressure instead (kFacePressure): the
+  // seepage force of the fluid stage already carries the drop from the cells to the face onto
+  // the skeleton, so passing the cells' u on as well would count it twice.
+  enum class WaterLoad : std::uint8_t { kNone, kCellPressure, kFacePressure };
+  std::array<WaterLoad, kElementTypeCount> water_load = {};
+  // The face of the water's grid each boundary type faces (-y, +y, +z: 2, 3, 5), -1: none.
+  static constexpr std::array<int, kElementTypeCount> kFaceOf = {-1, -1, 5, 2, 3};
+
   double plate_area = 0.0;            // L_x * L_y of the plate, m^2
   double plate_projected_area = 0.0;  // sum of pi*r^2 over the type-2 elements, m^2
   bool plate_prescribed_x = false;
@@ -51,42 +59,55 @@ struct BoundaryModel {
   // is a grain of its own and punches down between the grains below.
   bool plate_rigid = false;
 
-  // The closed boundary is made of these elements, so the water's boundary moves with them (as
-  // the membrane and the platen of the laboratory test): each side and loading-plate element
-  // adds to the pore volume of its cells its pass-on area times its outward travel (State::travel,
-  // zeroed when the test begins), shared among the cells by its volume pieces. An undrained
-  // specimen then keeps its volume: a side element pushed out by u > P_c makes room for water and
-  // u falls; the plate pressed down raises u in every cell below it. The pass-on forces are then
-  // exactly -dE/dx of the water's stored energy (dE = -sum_c u_c dPV_c), as the cut-face forces
-  // of pore_force.cpp are, so the coupling cannot pump energy into the boundary. Without it a
-  // side element feels u but its motion changes no cell's water, and one pushed out by u > P_c
-  // leaves the specimen.
+  // A closed boundary (kCellPressure) is made of these elements, so the water's boundary moves
+  // with them (as the membrane and the platen of the laboratory test): each side and
+  // loading-plate element adds to the pore volume of its cells its pass-on area times its
+  // outward travel (State::travel, zeroed when the test begins), shared among the cells by its
+  // volume pieces. An undrained specimen then keeps its volume: a side element pushed out by
+  // u > P_c makes room for water and u falls; the plate pressed down raises u in every cell
+  // below it. The boundary's water forces are then exactly -dE/dx of the water's stored energy
+  // (dE = -sum_c u_c dPV_c), as the cut-face forces of pore_force.cpp are, so the coupling cannot
+  // pump energy into the boundary: the pass-on force along the outward normal, and along every
+  // axis the force of the moved volume carried across cell faces (boundary.cpp,
+  // movedVolumeForce). Without it a side element feels u but its motion changes no cell's water,
+  // and one pushed out by u > P_c leaves the specimen.
   bool moving_water_boundary = false;
-  // The plate's vertical travel at which its share of that volume is zero (where it was when the
-  // top closed and the plate began to pass u on), m.
-  double plate_travel_reference = 0.0;
+  // Per element: its travel along its outward axis at which it displaces no water (where it
+  // was when its face closed), m. Empty: zero for every element.
+  std::vector<double> water_boundary_reference;
 };
 
-// The area over which a boundary element passes the excess pore pressure on, and the axis and
-// sign of its outward normal: type 3 pi r^2 along -y, type 4 pi r^2 along +y (with
-// side_pressure and pass_pore_pressure), type 2 pi r^2 * plate_area / plate_projected_area along
-// +z (with plate_uplift), from the plate's reference travel. Area 0 for every other element.
+// The area over which a boundary element passes the excess pore pressure of its cells on, and
+// the axis and sign of its outward normal: type 3 pi r^2 along -y, type 4 pi r^2 along +y (with
+// side_pressure), type 2 pi r^2 * plate_area / plate_projected_area along +z, from the plate's
+// reference travel; each only where its face is closed (WaterLoad::kCellPressure), from element
+// i's reference travel. Area 0 for every other element.
 struct PassOn {
   double area = 0.0;  // m^2
   int axis = 0;
   double sign = 0.0;  // +1 or -1: the outward direction along axis
   double reference = 0.0;  // travel along axis at which the element displaces no water, m
 };
-inline PassOn pressurePassOn(const BoundaryModel& b, ElementType t, double r) {
+inline PassOn pressurePassOn(const BoundaryModel& b, ElementType t, double r, std::size_t i) {
   const double a = std::numbers::pi * r * r;
-  if (b.side_pressure && b.pass_pore_pressure) {
-    if (t == ElementType::kSideLow) return {a, 1, -1.0};
-    if (t == ElementType::kSideHigh) return {a, 1, 1.0};
+  if (b.water_load[static_cast<int>(t)] != BoundaryModel::WaterLoad::kCellPressure) return {};
+  const double ref = b.water_boundary_reference.empty() ? 0.0 : b.water_boundary_reference[i];
+  if (b.side_pressure) {
+    if (t == ElementType::kSideLow) return {a, 1, -1.0, ref};
+    if (t == ElementType::kSideHigh) return {a, 1, 1.0, ref};
   }
-  if (b.plate_uplift && t == ElementType::kLoadingPlate && b.plate_projected_area > 0.0) {
-    return {a * (b.plate_area / b.plate_projected_area), 2, 1.0, b.plate_travel_reference};
+  if (t == ElementType::kLoadingPlate && b.plate_projected_area > 0.0) {
+    return {a * (b.plate_area / b.plate_projected_area), 2, 1.0, ref};
   }
   return {};
+}
+
+// Whether any boundary element takes a load beyond gravity (eq. 4 or the water's pressure).
+inline bool hasBoundaryLoads(const BoundaryModel& b) {
+  for (BoundaryModel::WaterLoad w : b.water_load) {
+    if (w != BoundaryModel::WaterLoad::kNone) return true;
+  }
+  return b.side_pressure;
 }
 
 // Holds the prescribed parts of an element's motion (loading plate: x velocity, no spin).
@@ -104,9 +125,10 @@ struct State;
 
 struct Workspace;
 
-// Adds the prescribed boundary loads (sides and loading-plate uplift above) to State::force.
-// The u an element feels is that of its cells weighted by its volume pieces in them (the pore-
-// volume stage's, in ws; the centre's cell when there are none), u = 0 without water.
+// Adds the prescribed boundary loads (the sides' eq. 4 and the water's load above) to
+// State::force. The u an element of a closed face feels is that of its cells weighted by its
+// volume pieces in them (the pore-volume stage's, in ws; the centre's cell when there are none),
+// u = 0 without water; at a face that fixes the pressure, the face's pressure at state.time.
 void addBoundaryLoads(const Model& model, State& state, const Workspace& ws);
 
 // The excess pore pressure element i feels, as addBoundaryLoads takes it, Pa.

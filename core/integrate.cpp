@@ -143,7 +143,7 @@ void kick(const Model& model, State& state) {
 
 bool canFinishElementwise(const Model& model) {
   const BoundaryModel& b = model.boundary;
-  return !b.plate_rigid && !b.side_pressure && !b.plate_uplift;
+  return !b.plate_rigid && !hasBoundaryLoads(b);
 }
 
 void finishElements(const Model& model, State& state, std::size_t begin, std::size_t end) {

@@ -24,7 +24,8 @@
 //    bed) the sharing volume is floored at (1 - force_porosity_max) V_cell so a lone grain does
 //    not take a whole cell's drag. The cell gradient is the mean of the gradients across its
 //    two faces per axis (those the Darcy flow uses): to the neighbour's centre, to a drained
-//    face's pressure half a cell away, and zero at a closed face.
+//    face's pressure half a cell away, zero at a closed face, and at an inflow face the
+//    gradient that drives its inflow by Darcy's law.
 //
 // With the centre rule (no cut areas) the pressure difference is spread instead: -grad u_c V_i.
 #include <algorithm>
@@ -56,20 +57,41 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   // keep the top cell's seepage force however far it rose.)
   Vec3 open_lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
   Vec3 open_hi = Vec3::Constant(std::numeric_limits<double>::infinity());
+  // The gradient an inflow face implies (Darcy: the inflow velocity v = q / A through it is
+  // -K/gamma_w du/dx along the inward normal), per face, before the cells' Kozeny-Carman factor:
+  // du/dx = -v/mobility at the - face, +v/mobility at the + face.
+  std::array<double, 6> inflow_gradient{};
   for (int a = 0; a < 3; ++a) {
     if (g.periodic[a]) continue;
-    if (fm.faces[2 * a].condition != FaceCondition::kClosed) open_lo[a] = g.origin[a];
-    if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
-      open_hi[a] = g.origin[a] + g.n[a] * g.width[a];
+    if (fixesPressure(fm.faces[2 * a])) open_lo[a] = g.origin[a];
+    if (fixesPressure(fm.faces[2 * a + 1])) open_hi[a] = g.origin[a] + g.n[a] * g.width[a];
+    for (int side = 0; side < 2; ++side) {
+      const FaceBoundary& face = fm.faces[2 * a + side];
+      if (face.condition != FaceCondition::kInflowHistory || !(fw.mobility[a] > 0.0)) continue;
+      const double area = g.faceArea(a) * (g.count() / g.n[a]);  // the whole face, m^2
+      const double v = historyValue(face.times, face.values, state.time) / area;
+      inflow_gradient[2 * a + side] = (side ? v : -v) / fw.mobility[a];
     }
   }
 
+  const auto beyond = [&](std::size_t i) {
+    const Vec3& x = state.x[i];
+    const double r = state.radius[i];
+    return (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
+  };
+  // The cell's Kozeny-Carman factor (1 without), by which an inflow face's gradient is divided.
+  const auto kc = [&](int c) {
+    return fm.kozeny_carman ? fw.cell_permeability_factor[c] : 1.0;
+  };
   const double solid_min = (1.0 - fm.force_porosity_max) * vc;
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
   const int n_blocks = particleBlocks(n);
-  const bool finish = ws.finish_elements;
+  // Boundary elements carrying water room are corrected after the pass (below), so the pass
+  // may not end their step.
+  const bool moved = model.boundary.moving_water_boundary && !centre_rule;
+  const bool finish = ws.finish_elements && !moved;
   fw.sphere_blocks.reset(n_blocks);
 #pragma omp parallel num_threads(threadCount(model))
   {
@@ -94,15 +116,19 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
               const int d = p[a] + 1 < g.n[a] ? c + stride[a] : c - wrap;
               up = (fs.pressure[d] - u) / dx;
               cut_up = -0.5 * fw.face_solid_area[c][a] * (fs.pressure[d] - u);
-            } else if (fm.faces[2 * a + 1].condition != FaceCondition::kClosed) {
+            } else if (fixesPressure(fm.faces[2 * a + 1])) {
               up = (u_face[2 * a + 1] - u) / (0.5 * dx);
+            } else {
+              up = inflow_gradient[2 * a + 1] / kc(c);
             }
             if (p[a] > 0 || g.periodic[a]) {
               const int d = p[a] > 0 ? c - stride[a] : c + wrap;
               down = (u - fs.pressure[d]) / dx;
               cut_down = -0.5 * fw.face_solid_area[d][a] * (u - fs.pressure[d]);
-            } else if (fm.faces[2 * a].condition != FaceCondition::kClosed) {
+            } else if (fixesPressure(fm.faces[2 * a])) {
               down = (u - u_face[2 * a]) / (0.5 * dx);
+            } else {
+              down = inflow_gradient[2 * a] / kc(c);
             }
           }
           grad[a] = 0.5 * (up + down);
@@ -130,11 +156,8 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         prefetchPieces(fw.pieces, i + kPrefetchAhead, true, true, !centre_rule);
         const double r = state.radius[i];
         const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        const Vec3& x = state.x[i];
-        const bool beyond =
-            (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
         Vec3 f = Vec3::Zero();
-        if (!beyond) {
+        if (!beyond(i)) {
           if (centre_rule) {
             f = -v * fw.gradient[sp.cell[0]];
           } else {
@@ -148,6 +171,33 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
       }
       if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), block_end);
     });
+  }
+  if (moved) {
+    // A boundary element carrying the water room dv moves that room with it (boundary.h), so
+    // for the water it is a body of net volume V - dv: its cut-face forces and its drag share
+    // are (1 - dv/V) of a grain's. The cut-face part is then -dE/dx of the water's energy
+    // along every axis (the room's share of the cells' pore volume, dv V_m / V, moves across the
+    // faces with the pieces); without it an element that bulged out by more than its volume
+    // (dv > V, 4r/3 of outward travel) is pushed towards the lower pressure its own room makes
+    // ahead of it and runs away along the face. The drag share matches the cells' face solid
+    // areas and solid volumes, which count the element at its net volume too, so each cell's
+    // skeleton still carries exactly -grad u V_cell. Serial, in particle order, over the few
+    // elements the pore-volume stage listed.
+    for (int k = 0; k < kSumChunks; ++k) {
+      const std::size_t at = chunkBegin(n, k);
+      for (std::int32_t j = 0; j < fw.n_passing_on[k]; ++j) {
+        const std::size_t i = static_cast<std::size_t>(fw.passing_on[at + j]);
+        const double f = fw.moved_fraction[at + j];
+        if (beyond(i)) continue;
+        const SpherePieces& sp = fw.pieces[i];
+        Vec3 water = Vec3::Zero();  // the grain's cut-face force and drag share
+        forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+          water[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
+        });
+        forEachPiece(sp, [&](int m) { water += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
+        state.force[i] -= f * water;
+      }
+    }
   }
   ws.elements_finished = finish;
 }

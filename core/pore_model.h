@@ -60,30 +60,49 @@ struct CellGrid {
 // least z_top. Periodicity copied from the domain.
 CellGrid coveringGrid(const Domain& domain, double width, double z_top);
 
+// A quantity given at times (ascending; two equal times make a step, the later value applying
+// from that time on), linear between them and held at the end values outside them.
+// historyValue: its value at t; historyIntegral: its exact integral over [t0, t1] (a volume,
+// for a rate in m^3/s), segment by segment, so that a step's water is exactly what the history
+// delivers. An empty history is zero.
+double historyValue(const std::vector<double>& times, const std::vector<double>& values, double t);
+double historyIntegral(const std::vector<double>& times, const std::vector<double>& values,
+                       double t0, double t1);
+
 // Hydraulic condition of one face of the region (ignored on periodic axes).
 enum class FaceCondition {
   kClosed,           // no flow (undrained)
-  kDrained,          // fixed excess pressure pressures[0] (0 Pa if empty) at the face
-  kPressureHistory,  // excess pressure at the face piecewise linear in time through
-                     // (times[i], pressures[i]), held at the end values outside them
+  kDrained,          // fixed excess pressure values[0] (0 Pa if empty) at the face
+  kPressureHistory,  // excess pressure at the face, the history (times, values), Pa
+  kInflowHistory,    // volume rate into the region through the face, the history (times,
+                     // values), m^3/s (negative: out), shared among the face's cells by area
 };
 
 struct FaceBoundary {
   FaceCondition condition = FaceCondition::kClosed;
-  std::vector<double> times;      // s, ascending (kPressureHistory)
-  std::vector<double> pressures;  // excess pore pressure, Pa
+  std::vector<double> times;   // s, ascending (the histories)
+  std::vector<double> values;  // Pa (drained, pressure history) or m^3/s (inflow history)
 };
 
-// Excess pressure the face imposes at time t (s), Pa; 0 for a closed face.
+// Drained and pressure-history faces fix the excess pressure at the face (the water passes
+// through them); closed and inflow faces fix the flow.
+inline bool fixesPressure(const FaceBoundary& face) {
+  return face.condition == FaceCondition::kDrained ||
+         face.condition == FaceCondition::kPressureHistory;
+}
+
+// Excess pressure the face imposes at time t (s), Pa; 0 for a face that fixes the flow.
 double facePressure(const FaceBoundary& face, double t);
 
-// Water injected into one cell at a constant volume rate over [t_start, t_end].
+// Water injected into one cell at the volume rate of a history (times, rates): m^3/s, negative
+// for a withdrawal, held at the end values outside the times (end a finite injection with 0).
 struct WaterSource {
   Vec3i cell = Vec3i::Zero();  // (j, k, l)
-  double rate = 0.0;           // m^3/s (negative: withdrawal)
-  double t_start = 0.0;        // s
-  double t_end = 0.0;          // s
+  std::vector<double> times;   // s, ascending
+  std::vector<double> rates;   // m^3/s
 };
+// A source of constant rate over [t_start, t_end] and none outside it.
+WaterSource windowSource(const Vec3i& cell, double rate, double t_start, double t_end);
 
 struct FluidModel {
   bool enabled = false;       // false: dry DEM, the pore-water stages are skipped

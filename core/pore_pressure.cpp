@@ -36,15 +36,10 @@ namespace qs::core {
 
 namespace {
 
-// Faces of the region: 2a is the - face of axis a, 2a + 1 the + face.
+// Faces of the region: 2a is the - face of axis a, 2a + 1 the + face. A bounded face whose
+// pressure is fixed (drained, pressure history) conducts to its pressure half a cell away.
 inline bool boundedFaceOpen(const FluidModel& fm, int f) {
-  return !fm.grid.periodic[f / 2] && fm.faces[f].condition != FaceCondition::kClosed;
-}
-
-// Volume a source delivers over [t0, t1], m^3.
-inline double sourceVolume(const WaterSource& s, double t0, double t1) {
-  const double a = std::max(t0, s.t_start), b = std::min(t1, s.t_end);
-  return b > a ? s.rate * (b - a) : 0.0;
+  return !fm.grid.periodic[f / 2] && fixesPressure(fm.faces[f]);
 }
 
 inline double derivedPressure(double e_w, double w, double pv) { return e_w * (w - pv) / pv; }
@@ -103,11 +98,47 @@ void applyFlows(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs,
   }
 }
 
-void addSources(const FluidModel& fm, FluidState& fs, double t0, double t1) {
+// The water the sources and the inflow faces deliver into cells over [t0, t1] (fw.inflows). An
+// inflow face's volume is shared equally among the cells of its layer (their faces are equal).
+void collectInflows(const FluidModel& fm, FluidWorkspace& fw, double t0, double t1) {
+  const CellGrid& g = fm.grid;
+  fw.inflows.clear();
   for (const WaterSource& s : fm.sources) {
-    const double v = sourceVolume(s, t0, t1);
-    fs.water_volume[fm.grid.index(s.cell)] += v;
-    fs.source_inflow += v;
+    fw.inflows.push_back({g.index(s.cell), false, historyIntegral(s.times, s.rates, t0, t1)});
+  }
+  for (int f = 0; f < 6; ++f) {
+    const FaceBoundary& face = fm.faces[f];
+    if (g.periodic[f / 2] || face.condition != FaceCondition::kInflowHistory) continue;
+    const int a = f / 2;
+    const double share = historyIntegral(face.times, face.values, t0, t1) / (g.count() / g.n[a]);
+    for (int c = 0; c < g.count(); ++c) {
+      if (onFace(g, g.cell(c), f)) fw.inflows.push_back({c, true, share});
+    }
+  }
+}
+
+// Adds this step's inflows to the cells' water and to the cumulative inflows, and the face
+// inflows to the face-flow records (volume rates over h, positive along +a).
+void addInflows(const FluidModel& fm, const FluidWorkspace& fw, FluidState& fs, double h) {
+  const CellGrid& g = fm.grid;
+  std::size_t k = fm.sources.size();  // the face inflows follow the sources, face by face
+  for (std::size_t i = 0; i < fw.inflows.size(); ++i) {
+    const FluidWorkspace::CellInflow& in = fw.inflows[i];
+    fs.water_volume[in.cell] += in.volume;
+    (in.through_face ? fs.boundary_inflow : fs.source_inflow) += in.volume;
+  }
+  for (int f = 0; f < 6; ++f) {
+    if (g.periodic[f / 2] || fm.faces[f].condition != FaceCondition::kInflowHistory) continue;
+    const int a = f / 2;
+    for (int c = 0; c < g.count(); ++c) {
+      if (!onFace(g, g.cell(c), f)) continue;
+      const double q = fw.inflows[k++].volume / h;  // into c
+      if (f & 1) {
+        fs.face_flow[a][c] -= q;
+      } else {
+        fs.low_face_flow[a][c] += q;
+      }
+    }
   }
 }
 
@@ -344,7 +375,8 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
     }
 #pragma omp single
     {
-      for (const WaterSource& s : fm.sources) fw.rhs[g.index(s.cell)] += sourceVolume(s, t0, t1);
+      collectInflows(fm, fw, t0, t1);
+      for (const FluidWorkspace::CellInflow& in : fw.inflows) fw.rhs[in.cell] += in.volume;
       iterations = solvePressure(fm, fw);
     }
 
@@ -389,9 +421,9 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
 #pragma omp single
     {
       *inflow += chunkSum(part_inflow);
-      addSources(fm, fs, t0, t1);
-      for (const WaterSource& s : fm.sources) {
-        const int c = g.index(s.cell);
+      addInflows(fm, fw, fs, h);
+      for (const FluidWorkspace::CellInflow& in : fw.inflows) {
+        const int c = in.cell;
         fs.pressure[c] = derivedPressure(fm.bulk_modulus, fs.water_volume[c], fs.pore_volume[c]);
       }
     }
@@ -437,7 +469,8 @@ void explicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, doub
     }
     for (int f = 0; f < 6; ++f) u_face[f] = facePressure(fm.faces[f], ta);
     applyFlows(fm, fw, fs, u, u_face, tb - ta, inflow);
-    addSources(fm, fs, ta, tb);
+    collectInflows(fm, fw, ta, tb);
+    addInflows(fm, fw, fs, 1.0);  // face flows as volumes here, turned into rates below
   }
   fw.last_iterations = n_sub;
   fw.total_iterations += n_sub;
@@ -470,6 +503,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.split_mask.assign(state.size(), -1);
   fw.split_order.assign(state.size(), 0);
   fw.passing_on.assign(state.size(), 0);
+  fw.moved_fraction.assign(state.size(), 0.0);
   fw.chunk_solid.assign(static_cast<std::size_t>(kSumChunks) * n, 0.0);
   fw.chunk_face_area.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
   fw.face_solid_area.assign(n, Vec3::Zero());

@@ -140,21 +140,30 @@ void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& 
 }
 
 // The water's boundary moves with the side and plate elements (boundary.h): each adds its
-// pass-on area times its outward travel to its cells, shared by its volume pieces. Serial, in
+// pass-on area times its outward travel, dv, to its cells, shared by its volume pieces. For the
+// water such an element is then a body of net volume V - dv: it takes (1 - dv/V) of its
+// cross-section from the cells' face solid areas too (whose cut-face forces pore_force.cpp
+// scales alike, with the element's drag share; moved_fraction keeps dv/V for it). Serial, in
 // particle order, over the elements the chunks listed (only boundary elements do anything).
-void addMovedBoundaryVolume(const Model& model, State& state, const FluidWorkspace& fw) {
+void addMovedBoundaryVolume(const Model& model, State& state, FluidWorkspace& fw) {
   const BoundaryModel& b = model.boundary;
   std::vector<double>& pv = state.fluid.pore_volume;
   for (int k = 0; k < kSumChunks; ++k) {
-    const std::int32_t* listed = fw.passing_on.data() + chunkBegin(state.size(), k);
+    const std::size_t at = chunkBegin(state.size(), k);
+    const std::int32_t* listed = fw.passing_on.data() + at;
     for (std::int32_t j = 0; j < fw.n_passing_on[k]; ++j) {
       const std::size_t i = static_cast<std::size_t>(listed[j]);
-      const PassOn p = pressurePassOn(b, state.type[i], state.radius[i]);
+      const PassOn p = pressurePassOn(b, state.type[i], state.radius[i], i);
       const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
       const SpherePieces& sp = fw.pieces[i];
       double v = 0.0;
       forEachPiece(sp, [&](int m) { v += sp.volume[m]; });
       forEachPiece(sp, [&](int m) { pv[sp.cell[m]] += dv * (sp.volume[m] / v); });
+      const double f = dv / v;
+      forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
+        fw.face_solid_area[sp.cell[m_lo]][a] -= f * area;
+      });
+      fw.moved_fraction[at + j] = f;
     }
   }
 }
@@ -307,7 +316,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       if (list_passing_on) {
         std::int32_t* const listed = fw.passing_on.data() + begin;
         for (std::size_t i = begin; i < end; ++i) {
-          if (pressurePassOn(model.boundary, state.type[i], state.radius[i]).area != 0.0) {
+          if (pressurePassOn(model.boundary, state.type[i], state.radius[i], i).area != 0.0) {
             listed[n_listed++] = static_cast<std::int32_t>(i);
           }
         }

@@ -30,25 +30,56 @@ CellGrid coveringGrid(const Domain& domain, double width, double z_top) {
   return g;
 }
 
+double historyValue(const std::vector<double>& times, const std::vector<double>& values, double t) {
+  if (values.empty()) return 0.0;
+  if (times.size() != values.size() || !(t >= times.front())) return values.front();
+  // The last point at or before t: from there to the next point (a later time) it is linear.
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+  if (k + 1 == times.size()) return values.back();
+  const double s = (t - times[k]) / (times[k + 1] - times[k]);
+  return values[k] + s * (values[k + 1] - values[k]);
+}
+
+double historyIntegral(const std::vector<double>& times, const std::vector<double>& values,
+                       double t0, double t1) {
+  if (values.empty() || !(t1 > t0)) return 0.0;
+  if (times.size() != values.size()) return values.front() * (t1 - t0);
+  const std::size_t n = times.size();
+  double sum = 0.0;
+  // Held before the first point and after the last.
+  if (t0 < times.front()) sum += values.front() * (std::min(t1, times.front()) - t0);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double a = std::max(t0, times[k]), b = std::min(t1, times[k + 1]);
+    if (!(b > a)) continue;  // outside [t0, t1], or a step (no width)
+    const double slope = (values[k + 1] - values[k]) / (times[k + 1] - times[k]);
+    const double fa = values[k] + (a - times[k]) * slope;
+    const double fb = values[k] + (b - times[k]) * slope;
+    sum += (b - a) * (0.5 * (fa + fb));
+  }
+  if (t1 > times.back()) sum += values.back() * (t1 - std::max(t0, times.back()));
+  return sum;
+}
+
 double facePressure(const FaceBoundary& face, double t) {
   switch (face.condition) {
     case FaceCondition::kClosed:
+    case FaceCondition::kInflowHistory:
       return 0.0;
     case FaceCondition::kDrained:
-      return face.pressures.empty() ? 0.0 : face.pressures.front();
-    case FaceCondition::kPressureHistory: {
-      const auto& ts = face.times;
-      const auto& ps = face.pressures;
-      if (ps.empty()) return 0.0;
-      if (ts.size() != ps.size() || t <= ts.front()) return ps.front();
-      if (t >= ts.back()) return ps.back();
-      const auto it = std::upper_bound(ts.begin(), ts.end(), t);
-      const std::size_t k = static_cast<std::size_t>(it - ts.begin());
-      const double s = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
-      return ps[k - 1] + s * (ps[k] - ps[k - 1]);
-    }
+      return face.values.empty() ? 0.0 : face.values.front();
+    case FaceCondition::kPressureHistory:
+      return historyValue(face.times, face.values, t);
   }
   return 0.0;
+}
+
+WaterSource windowSource(const Vec3i& cell, double rate, double t_start, double t_end) {
+  WaterSource s;
+  s.cell = cell;
+  s.times = {t_start, t_start, t_end, t_end};
+  s.rates = {0.0, rate, rate, 0.0};
+  return s;
 }
 
 double cellPorosity(const FluidModel& fluid, const FluidState& state, int cell) {

@@ -155,6 +155,9 @@ struct FluidWorkspace {
   std::vector<std::int32_t> split_order;  // per chunk's range: its particles to split, by mask
   std::vector<std::int32_t> passing_on;   // per chunk's range: its water-boundary elements
   std::array<std::int32_t, kSumChunks> n_passing_on{};  // per chunk: how many
+  // Per listed element (at its place in passing_on): the water room it carries over its volume,
+  // dv / V (pore_volume.cpp, addMovedBoundaryVolume), -.
+  std::vector<double> moved_fraction;
   std::array<std::array<std::int32_t, 2>, kSumChunks> chunk_cells{};  // per chunk: cells [lo, hi)
   std::vector<double> chunk_solid;     // per chunk per cell: solid volume, m^3
   std::vector<Vec3> chunk_face_area;   // per chunk per cell: solid area in its + faces, m^2
@@ -184,6 +187,16 @@ struct FluidWorkspace {
   Eigen::VectorXd rhs, solution, residual, solved_residual, direction, product, back_solved,
       forward_solved;
   Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3
+
+  // This step's water delivered straight into cells by the sources and the inflow faces, in
+  // that order: cell, volume (m^3) and whether it came through a face (boundary inflow) or from a
+  // source. Rewritten every step (its capacity kept: no allocation in steady state).
+  struct CellInflow {
+    std::int32_t cell = 0;
+    bool through_face = false;
+    double volume = 0.0;
+  };
+  std::vector<CellInflow> inflows;
 
   std::vector<Vec3> face_solid_area;  // per cell, per axis a: the spheres' area in its +a face, m^2
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m

@@ -1,6 +1,36 @@
 #include "core/stress.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace qs::core {
+
+namespace {
+
+// The part (0..1) of the segment x + t d, t in [0, 1], inside the region. A periodic axis the
+// region spans whole holds every segment; on another periodic axis the segment is taken at the
+// image whose midpoint (the contact point, near enough) lies in the domain.
+double insideFraction(const Domain& domain, const StressRegion& region, Vec3 x, const Vec3& d) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    if (domain.periodic[a]) {
+      const double len = domain.hi[a] - domain.lo[a];
+      if (region.lo[a] <= domain.lo[a] && region.hi[a] >= domain.hi[a]) continue;
+      const double mid = x[a] + 0.5 * d[a];
+      x[a] -= len * std::floor((mid - domain.lo[a]) / len);
+    }
+    if (d[a] == 0.0) {
+      if (x[a] < region.lo[a] || x[a] > region.hi[a]) return 0.0;
+      continue;
+    }
+    const double ta = (region.lo[a] - x[a]) / d[a], tb = (region.hi[a] - x[a]) / d[a];
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  return std::max(0.0, t1 - t0);
+}
+
+}  // namespace
 
 Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
                    const StressRegion& region) {
@@ -13,11 +43,8 @@ Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
       if (!ws.pair_touching[p]) continue;
       const std::uint32_t j = cl.partner[p];
       const Vec3 d = box.image(state.x[j] - state.x[i]);
-      // Contact point: on the line of centres, split in proportion to the radii.
-      Vec3 c = state.x[i] + d * (state.radius[i] / (state.radius[i] + state.radius[j]));
-      wrapPosition(model.domain, c);
-      if ((c.array() < region.lo.array()).any() || (c.array() > region.hi.array()).any()) continue;
-      sum -= ws.pair[ws.pair_slot[p]].force * d.transpose();
+      const double part = insideFraction(model.domain, region, state.x[i], d);
+      if (part > 0.0) sum -= part * (ws.pair[ws.pair_slot[p]].force * d.transpose());
     }
   }
   const double v = region.volume();

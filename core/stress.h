@@ -6,9 +6,13 @@
 // the sum over contacts c with the contact force f^c and the branch vector l^c between the two
 // centres. With f = force on i from j and d = x_j - x_i (minimum image) a compressed pair has
 // f = -F n, d = L n, so sigma = -(1/V) sum f (x) d is positive in compression, the soil-mechanics
-// sign used throughout quicksand. A contact counts when its contact point lies in the region;
-// the region should span several grain diameters so that cutting the boundary contacts matters
-// little.
+// sign used throughout quicksand. Each contact counts with the part of its branch vector that
+// lies in the region (the average over planes of the traction across them, so that the region's
+// boundary cuts no contact in or out whole): for a region whose faces cross the specimen, the
+// vertical stress is then exactly what equilibrium across those planes transmits. (Counting a
+// contact whole when its contact point lies in the region read sigma_zz 1-3 % high in the
+// 576-element demo, where a region spans a few grains: a contact near the region's top or
+// bottom face and carrying more than the mean had its whole branch counted.)
 #pragma once
 
 #include <Eigen/Core>
@@ -29,7 +33,8 @@ struct StressRegion {
 };
 
 // Love-Weber stress (Pa, compression positive) from the particle-particle contacts of the last
-// force evaluation (Workspace::pair, pair_touching) whose contact point lies in the region.
+// force evaluation (Workspace::pair, pair_touching), each with the part of its branch vector in
+// the region. On a periodic axis that the region spans whole, every branch lies in it.
 Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
                    const StressRegion& region);
 

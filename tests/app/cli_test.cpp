@@ -24,7 +24,7 @@ TEST(Cli, ScenariosListsTheBuiltins) {
   const std::string dir = scratch("cli-scenarios");
   ASSERT_EQ(shell(program() + " scenarios", dir + "/out.txt"), 0);
   const std::string out = slurp(dir + "/out.txt");
-  for (const char* name : {"packing", "cyclic-torsion", "sand-boiling", "demo"}) {
+  for (const char* name : {"packing", "cyclic-torsion", "cyclic-torsion-drained", "sand-boiling", "demo"}) {
     EXPECT_NE(out.find(name), std::string::npos) << name;
   }
 }
@@ -44,6 +44,11 @@ TEST(Cli, BadInputExitsWithCode2NamingTheKey) {
       {dir + "/missing.toml", "missing.toml"},
       {"demo --set water.bulk_modulus=-3", "water.bulk_modulus"},
       {"demo --set time.dt=1e-3", "time.dt"},
+      {"demo --set faces.test.tops=drained", "faces.test.tops"},
+      {"demo --set faces.test.top=wet", "faces.test.top"},
+      {"demo --set 'faces.test.top={pressure=[[1,0],[0,5]]}'", "faces.test.top.pressure"},
+      {"demo --set faces.consolidation.x_high=closed", "periodic"},
+      {"demo --set 'water.sources=[{cell=[5,1,1],rate=[[0,1e-8]]}]'", "water.sources"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
@@ -101,8 +106,9 @@ TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
       << slurp(log);
   const Csv h = readCsv(dir + "/history.csv");
   for (const char* col : {"time", "shear_displacement", "shear_stress_base", "sigma_v_eff", "p_eff", "u_mean", "r_u",
-                          "void_ratio", "kinetic_energy", "water_volume", "coordination", "u_2_2_2", "e_2_2_2",
-                          "u_2_2_3", "e_2_2_3"}) {
+                          "sigma_v_eff0", "void_ratio", "settlement", "kinetic_energy", "water_volume",
+                          "boundary_inflow", "source_inflow", "water_balance_error", "coordination", "u_2_2_2",
+                          "e_2_2_2", "u_2_2_3", "e_2_2_3"}) {
     EXPECT_GE(h.col(col), 0) << col;
   }
   ASSERT_GE(h.rows.size(), 20u);

@@ -28,7 +28,7 @@ std::string errorOf(const std::string& text, const std::vector<std::string>& set
 }
 
 TEST(Scenario, BuiltinsParse) {
-  ASSERT_EQ(builtinScenarios().size(), 4u);
+  ASSERT_EQ(builtinScenarios().size(), 5u);
   for (const std::string& name : builtinScenarios()) {
     SCOPED_TRACE(name);
     const Scenario s = readScenario(name, {});
@@ -47,10 +47,25 @@ TEST(Scenario, ResolvedTomlRoundTripsEveryKey) {
     // would come back as the default and differ.
     const Scenario s = readScenario(name, {"water.bulk_modulus=1.234567890123e9", "specimen.seed=77",
                                            "water.implicit=false", "boiling.strip=[[1,2,3],[2,2,2]]",
-                                           "water.permeability=[1e-4,2e-4,3.3e-3]", "scenario.description=\"x\""});
+                                           "water.permeability=[1e-4,2e-4,3.3e-3]", "scenario.description=\"x\"",
+                                           "faces.test.top={pressure=[[0,0],[0.1,500.5]]}",
+                                           "faces.test.side_low={drained=250.0}",
+                                           "faces.consolidation.base={inflow=[[0,1e-9],[0.2,1e-9],[0.2,0]]}",
+                                           "water.sources=[{cell=[1,1,1],rate=[[0,1e-8],[0.5,0]]},"
+                                           "{cell=[2,1,1],rate=[[0,-1e-9]]}]"});
     const std::string text = resolvedToml(s);
     const Scenario back = parseScenario(text, "resolved");
     EXPECT_EQ(resolvedToml(back), text);
+    ASSERT_EQ(back.sources.size(), 2u);
+    EXPECT_EQ(back.sources[1].cell.j, 2);
+    EXPECT_EQ(back.sources[0].rate[1][0], 0.5);
+    EXPECT_EQ(back.faces_test[3].kind, FaceSpec::Kind::kPressure);
+    EXPECT_EQ(back.faces_test[3].history[1][1], 500.5);
+    EXPECT_EQ(back.faces_test[0].kind, FaceSpec::Kind::kDrained);
+    EXPECT_EQ(back.faces_test[0].pressure, 250.0);
+    EXPECT_EQ(back.faces_consolidation[2].kind, FaceSpec::Kind::kInflow);
+    EXPECT_EQ(back.faces_consolidation[2].history.size(), 3u);
+    EXPECT_EQ(back.faces_consolidation[3].kind, FaceSpec::Kind::kDrained);  // the default kept
     EXPECT_EQ(back.bulk_modulus, 1.234567890123e9);
     EXPECT_EQ(back.seed, 77u);
     EXPECT_FALSE(back.implicit);
@@ -76,6 +91,27 @@ TEST(Scenario, EveryKeyIsDocumented) {
     const auto found = doc.find(k, at);
     EXPECT_TRUE(found != std::string::npos && (next == std::string::npos || found < next)) << key;
   }
+}
+
+// The faces a file leaves out: the consolidation drains through its top; the test is undrained
+// in cyclic torsion, drained through the top in sand boiling. One face set changes only that
+// face.
+TEST(Scenario, FacesDefaultByProcedureAndChangeOneByOne) {
+  using K = FaceSpec::Kind;
+  const Scenario ct = readScenario("cyclic-torsion", {});
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(ct.faces_test[i].kind, K::kClosed) << kFaceNames[i];
+    EXPECT_EQ(ct.faces_consolidation[i].kind, i == 3 ? K::kDrained : K::kClosed) << kFaceNames[i];
+  }
+  const Scenario sb = readScenario("sand-boiling", {});
+  EXPECT_EQ(sb.faces_test[3].kind, K::kDrained);
+  EXPECT_EQ(sb.faces_test[2].kind, K::kClosed);
+  const Scenario drained = readScenario("cyclic-torsion-drained", {});
+  EXPECT_EQ(drained.faces_test[3].kind, K::kDrained);
+  const Scenario one = readScenario("cyclic-torsion", {"faces.test.base=drained"});
+  EXPECT_EQ(one.faces_test[2].kind, K::kDrained);
+  EXPECT_EQ(one.faces_test[3].kind, K::kClosed);
+  EXPECT_EQ(one.faces_consolidation[3].kind, K::kDrained);
 }
 
 TEST(Scenario, SetOverridesKeys) {
@@ -122,6 +158,42 @@ TEST(Scenario, BadInputNamesFileKeyValueAndExpectation) {
 
   e = errorOf("[water\n");
   EXPECT_NE(e.find("not valid TOML"), std::string::npos) << e;
+
+  // Faces and sources: the key named down to the face or the history.
+  struct Bad {
+    std::string text, key, what;
+  };
+  const std::vector<Bad> bad = {
+      {"[faces.test]\ntops = \"drained\"\n", "faces.test.tops", "top, base, side_low or side_high"},
+      {"[faces.test]\ntop = \"wet\"\n", "faces.test.top", "\"closed\", \"drained\""},
+      {"[faces.test]\nx_low = \"drained\"\n", "faces.test.x_low", "periodic"},
+      {"[faces.test]\ntop = { pressure = [[1.0, 0.0], [0.5, 5.0]] }\n", "faces.test.top.pressure",
+       "ascending"},
+      {"[faces.test]\ntop = { pressure = [[0.0, nan]] }\n", "faces.test.top.pressure", "history"},
+      {"[faces.test]\ntop = { pressure = [] }\n", "faces.test.top.pressure", "one or more points"},
+      {"[faces.test]\ntop = { inflow = [[0.0, 1e9]] }\n", "faces.test.top.inflow", "<= 1000"},
+      {"[faces.test]\ntop = { drained = 1.0, inflow = [[0.0, 1.0]] }\n", "faces.test.top",
+       "{ drained = u }"},
+      {"[faces.consolidation]\nbase = { drained = \"zero\" }\n", "faces.consolidation.base.drained",
+       "a pressure in Pa"},
+      {"[faces]\ntest = 3\n", "faces.test", "a table of faces"},
+      {"[water]\nsources = [{ cell = [9, 1, 1], rate = [[0.0, 1e-8]] }]\n", "water.sources",
+       "inside water.cells"},
+      {"[water]\nsources = [{ cell = [1, 1, 1] }]\n", "water.sources", "rate = [[t, q], ...]"},
+      {"[water]\nsources = [{ cell = [1, 1, 1], rate = [[0.0, 1e-8, 3.0]] }]\n", "water.sources.rate",
+       "history"},
+  };
+  for (const Bad& b : bad) {
+    SCOPED_TRACE(b.text);
+    e = errorOf(b.text);
+    EXPECT_NE(e.find("bad.toml"), std::string::npos) << e;
+    EXPECT_NE(e.find("'" + b.key + "'"), std::string::npos) << e;
+    EXPECT_NE(e.find(b.what), std::string::npos) << e;
+  }
+  e = errorOf("", {"faces.test.top=wet"});
+  EXPECT_NE(e.find("faces.test.top"), std::string::npos) << e;
+  e = errorOf("", {"faces.tests.top=closed"});
+  EXPECT_NE(e.find("unknown key 'faces.tests.top'"), std::string::npos) << e;
 
   try {
     readScenario("/nonexistent/scenario.toml", {});

@@ -45,23 +45,34 @@ TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
   BoundaryModel& b = s.model.boundary;
   b.side_pressure = true;
   b.confining_pressure = 20.0e3;
+  using enum BoundaryModel::WaterLoad;
+  b.water_load[static_cast<int>(ElementType::kSideLow)] = kCellPressure;
+  b.water_load[static_cast<int>(ElementType::kSideHigh)] = kCellPressure;
   addBoundaryLoads(s.model, s.state, Workspace{});
   // Type 3 pushed in +y with (P_c - u) pi r^2, type 4 in -y.
   EXPECT_NEAR(s.state.force[0].y(), (20.0e3 - 1000.0) * kPi * 1.0e-6, 1e-12);
   EXPECT_NEAR(s.state.force[1].y(), -(20.0e3 - 3000.0) * kPi * 2.25e-6, 1e-12);
   EXPECT_EQ(s.state.force[0].x(), 0.0);
   EXPECT_EQ(s.state.force[0].z(), 0.0);
-  // Without passing u on: eq. 4 as printed.
+  // Dry (nothing passed on): eq. 4 as printed.
   for (auto& f : s.state.force) f.setZero();
-  b.pass_pore_pressure = false;
+  b.water_load[static_cast<int>(ElementType::kSideHigh)] = kNone;
   addBoundaryLoads(s.model, s.state, Workspace{});
   EXPECT_NEAR(s.state.force[1].y(), -20.0e3 * kPi * 2.25e-6, 1e-12);
+  // A drained side (+y at 500 Pa): the face's pressure, not the cells'.
+  for (auto& f : s.state.force) f.setZero();
+  b.water_load[static_cast<int>(ElementType::kSideHigh)] = kFacePressure;
+  s.model.fluid.faces[3].condition = FaceCondition::kDrained;
+  s.model.fluid.faces[3].values = {500.0};
+  addBoundaryLoads(s.model, s.state, Workspace{});
+  EXPECT_NEAR(s.state.force[1].y(), -(20.0e3 - 500.0) * kPi * 2.25e-6, 1e-12);
+  EXPECT_NEAR(s.state.force[0].y(), (20.0e3 - 1000.0) * kPi * 1.0e-6, 1e-12);  // still closed
 }
 
 TEST(BoundaryLoads, PlateUpliftIsPorePressureTimesAreaSharedByProjectedArea) {
   Rig s = make();
   BoundaryModel& b = s.model.boundary;
-  b.plate_uplift = true;
+  b.water_load[static_cast<int>(ElementType::kLoadingPlate)] = BoundaryModel::WaterLoad::kCellPressure;
   b.plate_area = 0.02 * 0.01;
   b.plate_projected_area = kPi * (1.0e-6 + 4.0e-6);
   addBoundaryLoads(s.model, s.state, Workspace{});
@@ -75,6 +86,18 @@ TEST(BoundaryLoads, PlateUpliftIsPorePressureTimesAreaSharedByProjectedArea) {
   addBoundaryLoads(s.model, s.state, Workspace{});
   EXPECT_NEAR(s.state.force[2].z() + s.state.force[3].z(), 2500.0 * b.plate_area, 1e-12);
   EXPECT_EQ(s.state.force[0].y(), 0.0);  // sides untouched without side_pressure
+  // A top that fixes the pressure (a history at 1200 Pa at t = 0.5 s): the plate is pushed up
+  // by that face pressure over its area, whatever the cells hold.
+  b.water_load[static_cast<int>(ElementType::kLoadingPlate)] = BoundaryModel::WaterLoad::kFacePressure;
+  FaceBoundary& top = s.model.fluid.faces[5];
+  top.condition = FaceCondition::kPressureHistory;
+  top.times = {0.0, 1.0};
+  top.values = {400.0, 2000.0};
+  s.state.time = 0.5;
+  for (auto& f : s.state.force) f.setZero();
+  addBoundaryLoads(s.model, s.state, Workspace{});
+  EXPECT_NEAR(s.state.force[2].z() + s.state.force[3].z(), 1200.0 * b.plate_area, 1e-12);
+  EXPECT_NEAR(s.state.force[2].z(), 1200.0 * b.plate_area * share2, 1e-12);
 }
 
 TEST(BoundaryLoads, LoadingPlateFollowsPrescribedVelocityWithoutSpin) {

@@ -37,6 +37,17 @@ Model boxModel(int nx, int ny, int nz, double w, std::array<bool, 3> periodic) {
   return m;
 }
 
+// n grains of radius r scattered uniformly over the box [lo, hi] (they may overlap: the water
+// tests need no contacts), from the seed.
+void scatterGrains(State& s, int n, std::uint64_t seed, const Vec3& lo, const Vec3& hi, double r) {
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 x(uniform(rng, lo.x(), hi.x()), uniform(rng, lo.y(), hi.y()),
+                 uniform(rng, lo.z(), hi.z()));
+    addParticle(s, x, r, 2650.0);
+  }
+}
+
 // Advances only the water by h at fixed particles (time moves, the skeleton does not).
 void advanceWater(const Model& m, State& s, Workspace& ws, double h) {
   s.time += h;
@@ -272,7 +283,7 @@ TEST(PoreForce, SteadySeepageForceIsGradientTimesUnitWeightTimesVolume) {
   const double u_base = 2000.0;  // Pa of excess pressure at the base: i = u_base/(gamma_w H)
   m.fluid.faces[4].condition = FaceCondition::kPressureHistory;
   m.fluid.faces[4].times = {0.0, 1e-3};
-  m.fluid.faces[4].pressures = {0.0, u_base};
+  m.fluid.faces[4].values = {0.0, u_base};
   m.dt = 1e-4;
   Workspace ws;
   initFluid(m, s, ws);
@@ -380,21 +391,51 @@ TEST(PoreBoundary, PeriodicXFlowLeavesThePlusFaceAndEntersTheMinusFace) {
   EXPECT_NEAR(s.fluid.pressure[0], s.fluid.pressure[2], 1e-6 * 1e4);  // the ring is even
 }
 
+// The same column fed through an inflow base at the volume rate q that a base pressure u_base
+// would drive (steady Darcy flow: q = K A u_base / (gamma_w H)): the seepage force is i gamma_w V
+// again, the bottom cell's gradient included (it is the one the inflow needs, q/(K A) gamma_w,
+// not the half a closed face would give).
+TEST(PoreForce, InflowBaseGivesTheSeepageForceOfItsGradient) {
+  const int nz = 12;
+  const double w = 4e-3, r = 1.2e-3;
+  Column col = frozenColumn(nz, w, r);
+  Model& m = col.model;
+  const double gamma_w = waterUnitWeight(m);
+  const double i_grad = 0.8, k = m.fluid.permeability.z();
+  const double q = k * i_grad * w * w;  // m^3/s through the base
+  m.fluid.faces[4].condition = FaceCondition::kInflowHistory;
+  m.fluid.faces[4].times = {0.0};
+  m.fluid.faces[4].values = {q};
+  m.dt = 1e-4;
+  State& s = col.state;
+  Workspace ws;
+  initFluid(m, s, ws);
+  advance(m, s, ws, 200);
+  std::fill(s.force.begin(), s.force.end(), Vec3::Zero());
+  addFluidForces(m, s, ws);
+  Vec3 total = Vec3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    total += s.force[i] + m.fluid.density * sphereVolume(s.radius[i]) * m.gravity;
+  }
+  const double expected = i_grad * gamma_w * nz * w * w * w;
+  EXPECT_NEAR(total.z(), expected, 1e-6 * expected);
+  // To the few parts in 1e6 by which the column is not yet quite steady.
+  EXPECT_NEAR(ws.fluid.gradient[0].z(), ws.fluid.gradient[nz / 2].z(), 1e-5 * i_grad * gamma_w);
+  EXPECT_NEAR(ws.fluid.gradient[0].z(), -i_grad * gamma_w, 1e-5 * i_grad * gamma_w);
+  EXPECT_NEAR(s.fluid.face_flow[2][nz - 1], q, 1e-6 * q);  // steady: out at the top what came in
+}
+
 TEST(PoreBoundary, PressureHistoryAndSourceCloseTheWaterBalance) {
   for (auto scheme : {FluidModel::Scheme::kImplicit, FluidModel::Scheme::kExplicit}) {
     Model m = boxModel(3, 3, 4, 4e-3, {false, false, false});
     m.fluid.scheme = scheme;
     m.fluid.faces[4].condition = FaceCondition::kPressureHistory;
     m.fluid.faces[4].times = {0.0, 2e-3, 4e-3};
-    m.fluid.faces[4].pressures = {0.0, 500.0, -200.0};
+    m.fluid.faces[4].values = {0.0, 500.0, -200.0};
     m.fluid.faces[5].condition = FaceCondition::kDrained;
-    m.fluid.sources = {WaterSource{Vec3i(1, 1, 1), 2e-9, 1e-3, 3e-3}};
+    m.fluid.sources = {windowSource(Vec3i(1, 1, 1), 2e-9, 1e-3, 3e-3)};
     State s;
-    Rng rng(4);
-    for (int i = 0; i < 30; ++i) {
-      addParticle(s, Vec3(uniform(rng, 0, 12e-3), uniform(rng, 0, 12e-3), uniform(rng, 0, 16e-3)),
-                  1.0e-3, 2650.0);
-    }
+    scatterGrains(s, 30, 4, Vec3::Zero(), Vec3(12e-3, 12e-3, 16e-3), 1.0e-3);
     Workspace ws;
     initFluid(m, s, ws);
     double max_err = 0.0;
@@ -407,6 +448,112 @@ TEST(PoreBoundary, PressureHistoryAndSourceCloseTheWaterBalance) {
     EXPECT_NE(s.fluid.boundary_inflow, 0.0);
     EXPECT_LT(max_err, 1e-12 * totalWaterVolume(s.fluid));  // round-off of ~1e5 updates
     EXPECT_DOUBLE_EQ(facePressure(m.fluid.faces[4], 3e-3), 150.0);
+  }
+}
+
+// A history is linear between its points, held outside them, and steps where two points share a
+// time (the later value from that time on); its integral is exact for that function.
+TEST(PoreBoundary, HistoriesInterpolateHoldStepAndIntegrateExactly) {
+  const std::vector<double> t = {1.0, 2.0, 2.0, 4.0}, v = {10.0, 30.0, -5.0, 15.0};
+  EXPECT_EQ(historyValue(t, v, 0.0), 10.0);   // held before
+  EXPECT_EQ(historyValue(t, v, 1.5), 20.0);   // linear
+  EXPECT_EQ(historyValue(t, v, 2.0), -5.0);   // the step's later value
+  EXPECT_EQ(historyValue(t, v, 3.0), 5.0);
+  EXPECT_EQ(historyValue(t, v, 9.0), 15.0);   // held after
+  EXPECT_EQ(historyValue({}, {}, 1.0), 0.0);  // none: zero
+  // Over [0, 5]: 10 (held) + 20 (ramp 10 -> 30) + 10 (ramp -5 -> 15) + 15 (held) = 55.
+  EXPECT_NEAR(historyIntegral(t, v, 0.0, 5.0), 55.0, 1e-12);
+  // Pieces add up to the whole, across the step and the holds.
+  double sum = 0.0;
+  for (double a = -0.5; a < 5.0; a += 0.25) sum += historyIntegral(t, v, a, a + 0.25);
+  EXPECT_NEAR(sum, historyIntegral(t, v, -0.5, 5.0), 1e-12);
+  // Within a ramp: the trapezoid. Empty or reversed spans: nothing.
+  EXPECT_NEAR(historyIntegral(t, v, 2.5, 3.5), 5.0, 1e-12);
+  EXPECT_EQ(historyIntegral(t, v, 3.0, 3.0), 0.0);
+  EXPECT_EQ(historyIntegral(t, v, 3.0, 2.0), 0.0);
+  // A window source delivers rate * overlap exactly.
+  const WaterSource w = windowSource(Vec3i::Zero(), 2e-9, 1e-3, 3e-3);
+  EXPECT_EQ(historyIntegral(w.times, w.rates, 0.0, 2e-3), 2e-9 * 1e-3);
+  EXPECT_EQ(historyIntegral(w.times, w.rates, 3e-3, 9e-3), 0.0);
+  EXPECT_EQ(historyValue(w.times, w.rates, 1e-3), 2e-9);
+}
+
+// A closed box of fixed grains at a uniform excess pressure u0 with one face drained at u_b:
+// the water drains to the face's pressure everywhere, and what left is exactly the excess the
+// water held, sum_c PV_c (u0 - u_b)/E_w (W = PV (1 + u/E_w)); the balance closes to round-off.
+// A pressure history on another face then fills the box to its final value the same way.
+TEST(PoreBoundary, DrainedAndPressureFacesBringTheBoxToTheirPressureMovingItsExcessWater) {
+  for (auto scheme : {FluidModel::Scheme::kImplicit, FluidModel::Scheme::kExplicit}) {
+    Model m = boxModel(3, 3, 3, 4e-3, {false, false, false});
+    m.fluid.scheme = scheme;
+    m.boundary.fixed.fill(true);
+    State s;
+    scatterGrains(s, 40, 7, Vec3::Constant(1e-3), Vec3::Constant(11e-3), 0.9e-3);
+    Workspace ws;
+    initFluid(m, s, ws);
+    const double u0 = 5000.0, u_b = 1000.0, e_w = m.fluid.bulk_modulus;
+    for (int c = 0; c < m.fluid.grid.count(); ++c) setCellPressure(m.fluid, s.fluid, c, u0);
+    resetWaterBalance(s.fluid);
+    const double pv = std::accumulate(s.fluid.pore_volume.begin(), s.fluid.pore_volume.end(), 0.0);
+    m.fluid.faces[3].condition = FaceCondition::kDrained;  // +y
+    m.fluid.faces[3].values = {u_b};
+    for (int k = 0; k < 400; ++k) advanceWater(m, s, ws, 1e-6);  // ~100 diffusion times
+    // To the solver's tolerance (1 mPa, a few parts in 1e7 of the 4 kPa that drained).
+    for (double u : s.fluid.pressure) EXPECT_NEAR(u, u_b, 2e-3);
+    const double out = pv * (u0 - u_b) / e_w;
+    EXPECT_NEAR(s.fluid.boundary_inflow, -out, 1e-6 * out);
+    // Round-off of the ~1e5 (explicit: sub-stepped) updates of W.
+    EXPECT_NEAR(waterBalanceError(s.fluid), 0.0, 1e-12 * totalWaterVolume(s.fluid));
+    // The drained face closes; the base follows a history to 3000 Pa and holds it.
+    m.fluid.faces[3] = FaceBoundary{};
+    m.fluid.faces[4].condition = FaceCondition::kPressureHistory;
+    m.fluid.faces[4].times = {s.time, s.time + 1e-4};
+    m.fluid.faces[4].values = {u_b, 3000.0};
+    for (int k = 0; k < 500; ++k) advanceWater(m, s, ws, 1e-6);
+    for (double u : s.fluid.pressure) EXPECT_NEAR(u, 3000.0, 2e-3);
+    const double in = pv * (3000.0 - u_b) / e_w;
+    EXPECT_NEAR(s.fluid.boundary_inflow, in - out, 1e-6 * out);
+    EXPECT_NEAR(waterBalanceError(s.fluid), 0.0, 1e-12 * totalWaterVolume(s.fluid));
+  }
+}
+
+// An inflow face delivers its history's volume exactly, shared by the cells of its layer (their
+// face-flow records say so), and counted as boundary inflow; closed elsewhere, the box's
+// pressure rises by E_w times that volume over its pore volume once the flow has evened it out.
+// Two sources with histories add theirs, counted apart.
+TEST(PoreBoundary, InflowFaceAndSourcesDeliverTheirHistoriesExactly) {
+  for (auto scheme : {FluidModel::Scheme::kImplicit, FluidModel::Scheme::kExplicit}) {
+    Model m = boxModel(2, 3, 4, 4e-3, {false, false, false});
+    m.fluid.scheme = scheme;
+    m.boundary.fixed.fill(true);
+    FaceBoundary& base = m.fluid.faces[4];
+    base.condition = FaceCondition::kInflowHistory;
+    base.times = {0.0, 1e-4, 2e-4, 2e-4};
+    base.values = {0.0, 6e-9, 6e-9, 0.0};  // ramp, hold, stop: 0.3e-12 + 0.6e-12 m^3
+    WaterSource a, b;
+    a.cell = Vec3i(0, 0, 3);
+    a.times = {0.0, 1e-4, 1e-4};
+    a.rates = {1e-9, -1e-9, 0.0};  // in, then out, then none: nothing in all, not zero on the way
+    b.cell = Vec3i(1, 2, 1);
+    b.times = {5e-5, 5e-5, 1.5e-4, 1.5e-4};
+    b.rates = {0.0, 2e-9, 2e-9, 0.0};  // 0.2e-12 m^3
+    m.fluid.sources = {a, b};
+    State s;
+    scatterGrains(s, 30, 9, Vec3::Constant(1e-3), Vec3(7e-3, 11e-3, 15e-3), 0.9e-3);
+    Workspace ws;
+    initFluid(m, s, ws);
+    const double pv = std::accumulate(s.fluid.pore_volume.begin(), s.fluid.pore_volume.end(), 0.0);
+    const double face_in = 0.5 * 1e-4 * 6e-9 + 1e-4 * 6e-9, source_in = 1e-4 * 2e-9;
+    advanceWater(m, s, ws, 3e-5);  // during the ramp: each base cell takes a sixth
+    const double q = 0.5 * (0.0 + 6e-9 * 0.3) / 6.0;  // mean rate over [0, 3e-5] per cell, m^3/s
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(s.fluid.low_face_flow[2][c], q, 1e-9 * q) << c;
+    EXPECT_EQ(s.fluid.low_face_flow[2][6], 0.0);  // the layer above takes none through the face
+    for (int k = 0; k < 370; ++k) advanceWater(m, s, ws, 1e-6);  // to 4e-4 s, past the stops
+    EXPECT_NEAR(s.fluid.boundary_inflow, face_in, 1e-12 * face_in);
+    EXPECT_NEAR(s.fluid.source_inflow, source_in, 1e-12 * face_in);
+    EXPECT_NEAR(waterBalanceError(s.fluid), 0.0, 1e-12 * totalWaterVolume(s.fluid));
+    const double du = m.fluid.bulk_modulus * (face_in + source_in) / pv;  // ~80 Pa
+    for (double u : s.fluid.pressure) EXPECT_NEAR(u, du, 1e-4 * du);
   }
 }
 

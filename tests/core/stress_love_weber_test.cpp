@@ -48,6 +48,13 @@ TEST(StressLoveWeber, ColumnLatticeMatchesClosedForm) {
   region.lo.z() = 0.5 * d;
   region.hi.z() = 3.5 * d;
   EXPECT_NEAR(contactStress(model, state, ws, region)(2, 2), f / (a * a), 1e-9 * f / (a * a));
+  // A slab whose faces cut through branches (z = 0.3 d to 3.9 d): every horizontal plane in it
+  // is crossed by one branch per column, so the average over planes is F / a^2 still. (Counting
+  // the three contacts whose contact points lie in it whole would give 3 F d / (a^2 3.6 d), 17 %
+  // low.) And a region narrower than the box in x and y, cutting the lattice mid-cell.
+  region.lo = Vec3(0.3 * a, 0.2 * a, 0.3 * d);
+  region.hi = Vec3(3.3 * a, 2.2 * a, 3.9 * d);
+  EXPECT_NEAR(contactStress(model, state, ws, region)(2, 2), f / (a * a), 1e-9 * f / (a * a));
 }
 
 // A sphere pressed obliquely onto a fixed base-plate sphere: the force on the plate is the

@@ -46,6 +46,11 @@ Model closedBox(int nx, int ny, int nz, double w) {
   m.fluid.bulk_modulus = 2.2e9;
   m.fluid.permeability = Vec3::Zero();
   m.n_threads = 1;
+  // Every face closed: the sides and the plate pass their cells' u on and move the water's
+  // boundary (used where side_pressure, plate_projected_area or moving_water_boundary are set).
+  for (ElementType t : {ElementType::kLoadingPlate, ElementType::kSideLow, ElementType::kSideHigh}) {
+    m.boundary.water_load[static_cast<int>(t)] = BoundaryModel::WaterLoad::kCellPressure;
+  }
   return m;
 }
 
@@ -118,8 +123,9 @@ TEST(WaterBoundary, SideElementMovedOutAddsPiR2DSharedByItsPieces) {
   }
   EXPECT_EQ(shared_cells, 4);  // the kSideLow element really is split four ways
 
-  // Without the membrane passing u on there is no water boundary at the sides.
-  m.boundary.pass_pore_pressure = false;
+  // Where the water passes through the sides (drained), they are no water boundary.
+  m.boundary.water_load[static_cast<int>(ElementType::kSideLow)] = BoundaryModel::WaterLoad::kFacePressure;
+  m.boundary.water_load[static_cast<int>(ElementType::kSideHigh)] = BoundaryModel::WaterLoad::kFacePressure;
   for (double v : boundaryVolume(m, s)) EXPECT_EQ(v, 0.0);
 }
 
@@ -129,15 +135,15 @@ TEST(WaterBoundary, PlateElementAddsItsShareOfThePlateAreaTimesTravelFromReferen
   const double w = 4e-3, d = 1e-4, r = 0.9e-3;
   Model m = closedBox(2, 2, 2, w);
   BoundaryModel& b = m.boundary;
-  b.plate_uplift = true;
   b.plate_area = 4.0 * w * w;
   b.plate_projected_area = 5.0 * kPi * r * r;  // as if the plate had five such elements
-  b.plate_travel_reference = -0.3e-3;           // where the top closed, m
+  b.water_boundary_reference = {-0.3e-3};       // where the top closed, m
+  const double reference = b.water_boundary_reference[0];
   const CellGrid& g = m.fluid.grid;
   State s;
   addParticle(s, Vec3(4.2e-3, 3.5e-3, 7.0e-3), r, kQuartz, ElementType::kLoadingPlate);
   prepareState(s, 0);
-  move(s, 0, Vec3(0.1e-3, 0.0, b.plate_travel_reference - d));  // d below the reference
+  move(s, 0, Vec3(0.1e-3, 0.0, reference - d));  // d below the reference
   const double area = kPi * r * r * b.plate_area / b.plate_projected_area;
 
   std::vector<double> dpv = boundaryVolume(m, s);
@@ -155,8 +161,8 @@ TEST(WaterBoundary, PlateElementAddsItsShareOfThePlateAreaTimesTravelFromReferen
   move(s, 0, Vec3(0.0, 0.0, 2.0 * d));
   dpv = boundaryVolume(m, s);
   EXPECT_NEAR(sum(dpv), 2.0 * area * d, 1e-12 * area * d);
-  // Without uplift the top is no water boundary.
-  b.plate_uplift = false;
+  // With the top drained the platen is no water boundary.
+  b.water_load[static_cast<int>(ElementType::kLoadingPlate)] = BoundaryModel::WaterLoad::kFacePressure;
   for (double v : boundaryVolume(m, s)) EXPECT_EQ(v, 0.0);
 }
 
@@ -291,15 +297,14 @@ TEST(WaterBoundary, PassOnForceIsMinusTheWaterEnergyGradient) {
     BoundaryModel& b = m.boundary;
     b.side_pressure = true;
     b.confining_pressure = 0.0;  // the water's force only
-    b.plate_uplift = true;
     b.plate_area = 4.0 * w * w;
     b.plate_projected_area = 3.0 * kPi * k.r * k.r;
-    b.plate_travel_reference = 0.2e-3;
+    b.water_boundary_reference = {0.2e-3};
     const CellGrid& g = m.fluid.grid;
     State s;
     addParticle(s, k.x, k.r, kQuartz, k.type);
     prepareState(s, 0);
-    const PassOn p = pressurePassOn(b, k.type, k.r);
+    const PassOn p = pressurePassOn(b, k.type, k.r, 0);
     ASSERT_EQ(p.axis, k.axis);
     ASSERT_EQ(p.sign, k.sign);
     // At the reference: the water pushes out with u A.
@@ -337,6 +342,129 @@ TEST(WaterBoundary, PassOnForceIsMinusTheWaterEnergyGradient) {
     const double u_centre = u[g.index(g.cellOf(s.x[0]))];
     EXPECT_GT(std::fabs(push - u_centre * p.area), 0.05 * push);
   }
+}
+
+// The water's pressure force on a boundary element that carries water room with it is -dE/dx
+// along every axis, not only the outward one. A side element moved out by 3 mm (beyond the 4r/3
+// at which its room pi r^2 d exceeds its volume) and cut by the x and z planes: the fluid
+// stage's force on it, less buoyancy and its drag share, plus the boundary's pass-on force equal
+// sum_c u_c dPV_c/dx_a, PV_c the whole pore volume (solid pieces and moved room), by central
+// differences with u held. The drag share is that of a body of net volume V - dv, as the cells'
+// solid volumes count it (the per-cell factor of pore_force.cpp times (1 - dv/V) V_c).
+TEST(WaterBoundary, BoundaryElementWaterForceIsMinusTheEnergyGradientAlongEveryAxis) {
+  const double w = 4e-3, h = 1e-7, r = 1.0e-3, out = 3e-3;
+  Model m = closedBox(2, 2, 2, w);
+  m.boundary.side_pressure = true;
+  m.boundary.confining_pressure = 0.0;  // the water's force only
+  m.boundary.moving_water_boundary = true;
+  const CellGrid& g = m.fluid.grid;
+  State s;
+  addParticle(s, Vec3(3.6e-3, 2.5e-3, 4.3e-3), r, kQuartz, ElementType::kSideLow);
+  prepareState(s, 0);
+  s.travel[0].y() = -out;  // moved out through -y (the position is where it is now)
+  const double dv = kPi * r * r * out, f = dv / sphereVolume(r);
+  ASSERT_GT(f, 2.0);
+  std::vector<double> u(g.count());
+  for (int c = 0; c < g.count(); ++c) u[c] = 1000.0 * (1 + 3 * c) + 250.0 * c * c;  // Pa
+  // The whole pore volume per cell with the element at x.
+  const auto pore = [&](const Vec3& x) {
+    State t = s;
+    t.travel[0] += x - t.x[0];
+    t.x[0] = x;
+    Workspace ws;
+    initFluid(m, t, ws);
+    return t.fluid.pore_volume;
+  };
+  Workspace ws;
+  initFluid(m, s, ws);
+  s.fluid.pressure = u;
+  s.fluid.time = s.time;  // the water is not advanced: u is held
+  for (Vec3& x : s.force) x.setZero();
+  addFluidForces(m, s, ws);
+  const SpherePieces& sp = ws.fluid.pieces[0];
+  ASSERT_EQ(sp.mask, 5);  // cut by an x plane and a z plane
+  Vec3 drag = Vec3::Zero();
+  forEachPiece(sp, [&](int k) { drag += sp.volume[k] * ws.fluid.force_factor[sp.cell[k]]; });
+  Vec3 force = s.force[0] + m.fluid.density * sphereVolume(r) * m.gravity - (1.0 - f) * drag;
+  for (Vec3& x : s.force) x.setZero();
+  addBoundaryLoads(m, s, ws);
+  force += s.force[0];
+  for (int a = 0; a < 3; ++a) {
+    Vec3 dx = Vec3::Zero();
+    dx[a] = h;
+    const std::vector<double> plus = pore(s.x[0] + dx), minus = pore(s.x[0] - dx);
+    double expected = 0.0;  // sum_c u_c dPV_c/dx_a, N
+    for (int c = 0; c < g.count(); ++c) expected += u[c] * (plus[c] - minus[c]) / (2.0 * h);
+    SCOPED_TRACE(a);
+    // Central differences of the closed-form volumes: exact for the moved room's linear part,
+    // O(h^2 / r^2) ~ 1e-8 for the pieces' curvature.
+    EXPECT_NEAR(force[a], expected, 1e-6 * std::fabs(expected) + 1e-9);
+    if (a != 1) {
+      EXPECT_GT(std::fabs(expected), 1e-3);  // the axes along the face matter
+    }
+  }
+}
+
+// The runaway that blew the liquefied specimen up, in one element: a side element that has
+// bulged out by 3 mm (its water room 2.25 times its volume) sliding along the face of a closed,
+// x-periodic row of cells of real water and sand permeability (K = 1e-4 m/s). Moving, it carries
+// its net room (dv - V) into the cell ahead faster than Darcy flow can even it out, so the
+// pressure falls ahead of it and rises behind. As a body of net volume V - dv it is pushed back
+// (towards the higher pressure), and the flow dissipates its energy: it comes to rest within
+// its cell, and its kinetic energy in x and y plus the water's stored energy never grow. Pushed
+// as a grain of volume V (the cut-face force on its solid alone), it was driven on into the low
+// pressure it made ahead of it: from 0.02 m/s to over 100 m/s within 0.4 ms.
+TEST(WaterBoundary, ElementCarryingMoreWaterRoomThanSolidDoesNotRunAwayAlongTheFace) {
+  const double w = 4e-3, r = 1e-3, v0 = 0.02, x0 = 7.5e-3;  // cut by the face x = 8 mm
+  Model m = closedBox(3, 1, 1, w);
+  m.domain.periodic = {true, false, false};
+  m.fluid.grid.periodic = {true, false, false};
+  m.fluid.permeability = Vec3::Constant(1e-4);
+  m.boundary.side_pressure = true;
+  m.boundary.confining_pressure = 0.0;
+  m.boundary.moving_water_boundary = true;
+  m.dt = 2e-7;
+  State s;
+  addParticle(s, Vec3(x0, 2.0e-3, 2.0e-3), r, kQuartz, ElementType::kSideLow);
+  prepareState(s, 0);
+  s.travel[0].y() = -3e-3;
+  s.v[0].x() = v0;
+  Workspace ws;
+  initFluid(m, s, ws);  // saturated at u = 0 with its room
+  const double e_w = m.fluid.bulk_modulus, mass = s.mass[0];
+  auto energy = [&] {
+    double e = 0.5 * mass * (s.v[0].x() * s.v[0].x() + s.v[0].y() * s.v[0].y());
+    for (std::size_t c = 0; c < s.fluid.water_volume.size(); ++c) {
+      const double pv = s.fluid.pore_volume[c], wc = s.fluid.water_volume[c];
+      e += e_w * (pv - wc - wc * std::log1p((pv - wc) / wc));
+    }
+    return e;
+  };
+  auto forces = [&] {
+    for (Vec3& f : s.force) f.setZero();
+    computePoreVolumes(m, s, ws);
+    updatePorePressure(m, s, ws);
+    addFluidForces(m, s, ws);
+    addBoundaryLoads(m, s, ws);
+    s.force[0].z() = 0.0;  // held in its layer: only the motion along the face is looked at
+  };
+  forces();
+  const double e0 = energy();
+  double v_max = 0.0, x_min = x0, x_max = x0, gain = 0.0;
+  for (int n = 0; n < 10000; ++n) {  // 2 ms: at v0 it would cross a twentieth of its cell
+    kickDrift(m, s);
+    forces();
+    kick(m, s);
+    v_max = std::max(v_max, std::fabs(s.v[0].x()));
+    x_min = std::min(x_min, s.travel[0].x() + x0);
+    x_max = std::max(x_max, s.travel[0].x() + x0);
+    gain = std::max(gain, energy() - e0);
+  }
+  EXPECT_LE(v_max, v0);
+  EXPECT_LT(std::fabs(s.v[0].x()), 0.01 * v0);  // at rest
+  EXPECT_GT(x_min, x0 - 0.1e-3);
+  EXPECT_LT(x_max, x0 + 0.1e-3);
+  EXPECT_LT(gain, 1e-6 * e0);  // round-off of the water's energy only
 }
 
 // ---------------------------------------------------------------------------------------------
