@@ -1,11 +1,11 @@
-#include "app/bench.h"
+#include "bench/bed_bench.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 
-#include "app/lammps_data.h"
+#include "bench/lammps_data.h"
 #include "core/contact_law.h"
 #include "core/measure.h"
 #include "core/parallel.h"

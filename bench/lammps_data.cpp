@@ -1,4 +1,4 @@
-#include "app/lammps_data.h"
+#include "bench/lammps_data.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "app/error.h"
+#include "app/sim/error.h"
 
 namespace qs::app {
 

@@ -1,12 +1,12 @@
-#include "app/render_bench.h"
+#include "bench/render_bench.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
-#include "app/osmesa_context.h"
-#include "app/png_writer.h"
+#include "app/headless/osmesa_context.h"
+#include "app/io/png_writer.h"
 #include "core/rng.h"
 #include "render/renderer.h"
 

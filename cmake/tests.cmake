@@ -1,4 +1,5 @@
-# tests/: one GoogleTest binary per source folder, every *_test.cpp in it.
+# tests/: one GoogleTest binary per source folder, every *_test.cpp in it, linking only what it
+# tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -14,10 +15,15 @@ function(qs_test_binary name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-qs_test_binary(core_tests core qs::core qs::app)
-qs_test_binary(app_tests app qs::app)
+qs_test_binary(core_tests core qs::core)
+qs_test_binary(sim_tests sim qs::io)      # the procedures, run from scenario files
+qs_test_binary(io_tests io qs::io)
+qs_test_binary(cli_tests cli qs::io)      # runs build/quicksand
+add_dependencies(cli_tests quicksand)
 if(QS_WITH_RENDER)
-  qs_test_binary(render_tests render qs::render qs::app)
-  qs_test_binary(gui_tests gui qs::app)  # runs build/quicksand gui under xvfb-run
+  qs_test_binary(render_tests render qs::render qs::headless qs::bench)
+  qs_test_binary(view_tests view qs::view)
+  qs_test_binary(headless_tests headless qs::headless)
+  qs_test_binary(gui_tests gui qs::gui)  # the window test runs build/quicksand gui under xvfb-run
   add_dependencies(gui_tests quicksand)
 endif()

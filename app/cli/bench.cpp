@@ -1,10 +1,10 @@
 #include <iostream>
 #include <memory>
 
-#include "app/bench.h"
-#include "app/command.h"
+#include "bench/bed_bench.h"
+#include "app/cli/command.h"
 #ifdef QS_WITH_RENDER
-#include "app/render_bench.h"
+#include "bench/render_bench.h"
 #endif
 
 namespace qs::app {

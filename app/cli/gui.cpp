@@ -5,9 +5,9 @@
 
 #include <iostream>
 
-#include "app/command.h"
-#include "app/error.h"
-#include "app/gui_window.h"
+#include "app/cli/command.h"
+#include "app/sim/error.h"
+#include "app/gui/window.h"
 
 namespace qs::app {
 

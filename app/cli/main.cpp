@@ -4,9 +4,9 @@
 #include <iostream>
 #include <string>
 
-#include "app/command.h"
-#include "app/error.h"
-#include "app/version.h"
+#include "app/cli/command.h"
+#include "app/sim/error.h"
+#include "app/cli/version.h"
 
 int main(int argc, char** argv) {
   using namespace qs::app;

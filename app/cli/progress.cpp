@@ -1,4 +1,4 @@
-#include "app/progress.h"
+#include "app/cli/progress.h"
 
 #include <cmath>
 #include <cstdio>

@@ -12,19 +12,22 @@
 #include <string>
 #include <vector>
 
-#include "app/atomic_file.h"
-#include "app/checkpoint.h"
-#include "app/command.h"
-#include "app/error.h"
-#include "app/history.h"
-#include "app/progress.h"
-#include "app/simulation.h"
+#include "app/io/atomic_file.h"
+#include "app/io/checkpoint.h"
+#include "app/io/history_csv.h"
+#include "app/io/scenario_file.h"
+#include "app/io/specimen_cache.h"
+#include "app/cli/command.h"
+#include "app/sim/error.h"
+#include "app/sim/history.h"
+#include "app/cli/progress.h"
+#include "app/sim/simulation.h"
 #if QS_HAVE_VTK
-#include "app/vtk_writer.h"
+#include "app/io/vtk_writer.h"
 #endif
 #include "core/stage.h"
 #if QS_WITH_RENDER
-#include "app/frame_recorder.h"
+#include "app/headless/frame_recorder.h"
 #include "render/camera.h"
 #endif
 
@@ -50,36 +53,6 @@ struct RunOptions {
   bool movie = false;
 };
 
-std::string historyText(const History& h) {
-  std::string s = historyHeader(h) + "\n";
-  for (const HistoryRow& r : h.rows) s += historyLine(r) + "\n";
-  return s;
-}
-
-// Appends the rows not yet in history.csv; rewrites the file when the history was restarted.
-class HistoryFile {
- public:
-  HistoryFile(std::string path, const History& h) : path_(std::move(path)) { rewrite(h); }
-  void update(const History& h) {
-    if (h.rows.size() < written_) {
-      rewrite(h);
-      return;
-    }
-    if (h.rows.size() == written_) return;
-    std::ofstream out(path_, std::ios::app);
-    for (std::size_t i = written_; i < h.rows.size(); ++i) out << historyLine(h.rows[i]) << "\n";
-    written_ = h.rows.size();
-  }
-
- private:
-  void rewrite(const History& h) {
-    writeFileAtomically(path_, historyText(h));
-    written_ = h.rows.size();
-  }
-  std::string path_;
-  std::size_t written_ = 0;
-};
-
 // Sand boiling: the displacement of every strip element at each output row.
 void appendStrip(const Simulation& sim, const std::string& path, bool header) {
   const Controller& c = sim.control;
@@ -99,7 +72,7 @@ void appendStrip(const Simulation& sim, const std::string& path, bool header) {
 int runScenario(const RunOptions& opt) {
   std::vector<std::string> sets = opt.sets;
   if (opt.threads >= 0) sets.push_back("time.threads=" + std::to_string(opt.threads));
-  Scenario scenario = loadScenario(opt.scenario, sets);
+  Scenario scenario = readScenario(opt.scenario, sets);
   if (opt.until > 0.0) scenario.end_time = opt.until;
   const std::string dir = opt.out.empty() ? "out/" + scenario.name : opt.out;
   std::filesystem::create_directories(dir);
@@ -108,7 +81,7 @@ int runScenario(const RunOptions& opt) {
     throw InputError(ckpt + ": no checkpoint to resume from (expected the DIR of an earlier run)");
   }
 
-  Simulation sim = makeSimulation(scenario);
+  Simulation sim = openSimulation(scenario);
   writeFileAtomically(dir + "/scenario.toml", resolvedToml(sim.scenario));
   if (opt.resume) readCheckpoint(sim, ckpt);
   std::cerr << "quicksand run " << scenario.name << ": " << sim.state.size() << " elements, dt "
@@ -132,8 +105,6 @@ int runScenario(const RunOptions& opt) {
   const std::int64_t ckpt_steps = scenario.checkpoint_steps;
   const std::int64_t vtk_steps = steps_of(scenario.vtk_interval);
   const std::int64_t out_steps = steps_of(scenario.output_interval);
-  const bool vtk_phase_ok = [&] { return true; }();
-  (void)vtk_phase_ok;
 
 #if QS_WITH_RENDER
   FrameOptions fo;
@@ -258,10 +229,8 @@ int runScenario(const RunOptions& opt) {
       const bool restarted = before == Phase::kPacking && sim.control.phase != Phase::kPacking;
       if (sim.packed_pending) {
         // The packing just finished: keep the specimen for later runs and its history.
-        writeSpecimen(sim.packed, specimenCacheFile(sim.scenario));
+        cachePackedSpecimen(sim);
         writeFileAtomically(dir + "/packing.csv", historyText(sim.packing_history));
-        sim.packed_pending = false;
-        sim.packed = core::State{};
       }
       history.update(sim.history);
       if (sim.state.step % out_steps == 0 && !sim.control.strip.empty() && !restarted) {

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "app/command.h"
-#include "app/error.h"
-#include "app/scenario.h"
+#include "app/cli/command.h"
+#include "app/sim/error.h"
+#include "app/io/scenario_file.h"
 
 namespace qs::app {
 

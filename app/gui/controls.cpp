@@ -1,4 +1,4 @@
-#include "app/controls.h"
+#include "app/gui/controls.h"
 
 #include <algorithm>
 #include <cmath>

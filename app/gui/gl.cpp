@@ -1,4 +1,4 @@
-#include "app/gui_gl.h"
+#include "app/gui/gl.h"
 
 #include <cstring>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "app/glfw_context.h"
+#include "app/gui/glfw_context.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

@@ -1,4 +1,4 @@
-#include "app/gui_help.h"
+#include "app/gui/help.h"
 
 #include <imgui.h>
 

@@ -1,4 +1,4 @@
-#include "app/gui_history.h"
+#include "app/gui/history.h"
 
 #include <cstdio>
 #include <limits>

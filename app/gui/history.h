@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/sim_thread.h"
+#include "app/gui/sim_thread.h"
 
 namespace qs::app {
 

@@ -1,4 +1,4 @@
-#include "app/gui_keys.h"
+#include "app/gui/keys.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

@@ -2,8 +2,8 @@
 // change or a window action. Keys typed into a text field are left to that field.
 #pragma once
 
-#include "app/gui_state.h"
-#include "app/sim_thread.h"
+#include "app/gui/state.h"
+#include "app/gui/sim_thread.h"
 
 namespace qs::app {
 

@@ -1,11 +1,11 @@
-#include "app/gui_panels.h"
+#include "app/gui/panels.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "app/gui_plot.h"
-#include "app/scenario.h"
+#include "app/gui/plot.h"
+#include "app/io/scenario_file.h"
 #include "core/domain.h"
 
 namespace qs::app {

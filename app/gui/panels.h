@@ -9,8 +9,8 @@
 
 #include <imgui.h>
 
-#include "app/gui_state.h"
-#include "app/sim_thread.h"
+#include "app/gui/state.h"
+#include "app/gui/sim_thread.h"
 
 namespace qs::app {
 

@@ -1,4 +1,4 @@
-#include "app/gui_plot.h"
+#include "app/gui/plot.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,7 @@
-#include "app/sim_thread.h"
+#include "app/gui/sim_thread.h"
+
+#include "app/io/scenario_file.h"
+#include "app/io/specimen_cache.h"
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -9,7 +12,7 @@
 #include <cmath>
 #include <exception>
 
-#include "app/error.h"
+#include "app/sim/error.h"
 
 namespace qs::app {
 
@@ -71,9 +74,9 @@ void copyForView(const Simulation& sim, Simulation& view) {
 
 static Simulation buildSimulation(const std::string& name, const std::vector<std::string>& sets,
                                   int threads) {
-  Scenario scenario = loadScenario(name, sets);
+  Scenario scenario = readScenario(name, sets);
   if (threads > 0) scenario.threads = threads;
-  return makeSimulation(scenario);
+  return openSimulation(scenario);
 }
 
 SimThread::SimThread(const std::string& scenario, const std::vector<std::string>& sets,

@@ -21,9 +21,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/controls.h"
-#include "app/history.h"
-#include "app/simulation.h"
+#include "app/gui/controls.h"
+#include "app/sim/history.h"
+#include "app/sim/simulation.h"
 
 namespace qs::app {
 

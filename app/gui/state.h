@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "app/gui_history.h"
-#include "app/sim_thread.h"
+#include "app/gui/history.h"
+#include "app/gui/sim_thread.h"
 #include "render/camera.h"
 #include "render/colormap.h"
 #include "render/scene.h"

@@ -1,4 +1,4 @@
-#include "app/gui_status.h"
+#include "app/gui/status.h"
 
 #include <algorithm>
 #include <cfloat>

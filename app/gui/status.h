@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/gui_state.h"
+#include "app/gui/state.h"
 
 namespace qs::app {
 

@@ -1,10 +1,10 @@
-#include "app/gui_view.h"
+#include "app/gui/view.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/controls.h"
-#include "app/scene_builder.h"
+#include "app/gui/controls.h"
+#include "app/view/scene_builder.h"
 
 namespace qs::app {
 

@@ -6,8 +6,8 @@
 
 #include <imgui.h>
 
-#include "app/gui_state.h"
-#include "app/sim_thread.h"
+#include "app/gui/state.h"
+#include "app/gui/sim_thread.h"
 #include "render/scene.h"
 
 namespace qs::app {

@@ -1,4 +1,4 @@
-#include "app/gui_window.h"
+#include "app/gui/window.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -14,16 +14,16 @@
 #include <iostream>
 #include <thread>
 
-#include "app/glfw_context.h"
-#include "app/gui_gl.h"
-#include "app/gui_help.h"
-#include "app/gui_keys.h"
-#include "app/gui_panels.h"
-#include "app/gui_state.h"
-#include "app/gui_status.h"
-#include "app/gui_view.h"
-#include "app/png_writer.h"
-#include "app/sim_thread.h"
+#include "app/gui/glfw_context.h"
+#include "app/gui/gl.h"
+#include "app/gui/help.h"
+#include "app/gui/keys.h"
+#include "app/gui/panels.h"
+#include "app/gui/state.h"
+#include "app/gui/status.h"
+#include "app/gui/view.h"
+#include "app/io/png_writer.h"
+#include "app/gui/sim_thread.h"
 #include "render/renderer.h"
 
 namespace qs::app {

@@ -1,4 +1,4 @@
-#include "app/frame_recorder.h"
+#include "app/headless/frame_recorder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/osmesa_context.h"
-#include "app/png_writer.h"
+#include "app/headless/osmesa_context.h"
+#include "app/io/png_writer.h"
 #include "core/step.h"
 #include "render/renderer.h"
 

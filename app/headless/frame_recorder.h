@@ -21,7 +21,7 @@
 #include <memory>
 #include <string>
 
-#include "app/scene_builder.h"
+#include "app/view/scene_builder.h"
 #include "core/model.h"
 #include "core/state.h"
 #include "core/workspace.h"

@@ -1,4 +1,4 @@
-#include "app/osmesa_context.h"
+#include "app/headless/osmesa_context.h"
 
 #include <GL/osmesa.h>
 

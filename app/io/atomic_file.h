@@ -1,4 +1,4 @@
-// Write-then-rename: a file is written to "<path>.tmp" and renamed over <path> only when it is
+// Write-then-rename: a file is written to "<path>.tmp.<pid>" and renamed over <path> only when it is
 // complete, so a reader (or a run killed mid-write) never sees half a file.
 #pragma once
 

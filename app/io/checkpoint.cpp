@@ -1,12 +1,13 @@
-#include "app/checkpoint.h"
+#include "app/io/checkpoint.h"
 
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <type_traits>
 
-#include "app/atomic_file.h"
-#include "app/error.h"
+#include "app/io/atomic_file.h"
+#include "app/io/scenario_file.h"
+#include "app/sim/error.h"
 
 namespace qs::app {
 

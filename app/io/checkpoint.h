@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "app/simulation.h"
+#include "app/sim/simulation.h"
 #include "core/state.h"
 
 namespace qs::app {

@@ -1,6 +1,10 @@
-#include "app/history.h"
+#include "app/io/history_csv.h"
 
 #include <cstdio>
+#include <fstream>
+#include <utility>
+
+#include "app/io/atomic_file.h"
 
 namespace qs::app {
 
@@ -33,6 +37,30 @@ std::string historyLine(const HistoryRow& r) {
   for (double v : r.probe_u) put(v);
   for (double v : r.probe_e) put(v);
   return s;
+}
+
+std::string historyText(const History& h) {
+  std::string s = historyHeader(h) + "\n";
+  for (const HistoryRow& r : h.rows) s += historyLine(r) + "\n";
+  return s;
+}
+
+HistoryFile::HistoryFile(std::string path, const History& h) : path_(std::move(path)) { rewrite(h); }
+
+void HistoryFile::update(const History& h) {
+  if (h.rows.size() < written_) {
+    rewrite(h);
+    return;
+  }
+  if (h.rows.size() == written_) return;
+  std::ofstream out(path_, std::ios::app);
+  for (std::size_t i = written_; i < h.rows.size(); ++i) out << historyLine(h.rows[i]) << "\n";
+  written_ = h.rows.size();
+}
+
+void HistoryFile::rewrite(const History& h) {
+  writeFileAtomically(path_, historyText(h));
+  written_ = h.rows.size();
 }
 
 }  // namespace qs::app

@@ -1,4 +1,4 @@
-#include "app/png_writer.h"
+#include "app/io/png_writer.h"
 
 #include <cstdio>
 #include <filesystem>

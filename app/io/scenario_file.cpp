@@ -1,7 +1,7 @@
 // Scenario files: the key table, the TOML reader, `--set` overrides and the resolved writer.
 // One table (kKeys) lists every key with its type, range and field; parsing, overriding and
 // writing all walk it, so a key cannot be documented but unread, or read but not written back.
-#include "app/scenario.h"
+#include "app/io/scenario_file.h"
 
 #include <toml++/toml.h>
 
@@ -13,7 +13,7 @@
 #include <limits>
 #include <sstream>
 
-#include "app/error.h"
+#include "app/sim/error.h"
 
 #ifndef QS_ASSETS_DIR
 #define QS_ASSETS_DIR "assets"

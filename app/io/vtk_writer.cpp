@@ -1,4 +1,4 @@
-#include "app/vtk_writer.h"
+#include "app/io/vtk_writer.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -18,7 +18,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/atomic_file.h"
+#include "app/io/atomic_file.h"
 
 namespace qs::app {
 

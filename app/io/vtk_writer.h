@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/simulation.h"
+#include "app/sim/simulation.h"
 
 namespace qs::app {
 

@@ -1,5 +1,5 @@
 // Time histories: one row per output interval, fixed columns plus one excess-pressure and one
-// void-ratio column per probe cell. Plain data; history_writer.h writes it as CSV.
+// void-ratio column per probe cell. Plain data; io/history_csv.h writes it as CSV.
 #pragma once
 
 #include <string>
@@ -35,11 +35,5 @@ struct History {
   std::vector<std::string> probe_names;  // "j_k_l" per probe cell (1-based)
   std::vector<HistoryRow> rows;
 };
-
-// The CSV header: time,phase,shear_displacement,...,u_j_k_l...,e_j_k_l... (the column names
-// are the field names above; units as listed there and in docs/scenario.md).
-std::string historyHeader(const History& history);
-// One CSV line (no newline) with full precision.
-std::string historyLine(const HistoryRow& row);
 
 }  // namespace qs::app

@@ -1,8 +1,7 @@
-// Scenario: what a scenario file says, as plain data in SI units. A scenario is a TOML file
-// (toml++); every key, its unit, default and range are documented in docs/scenario.md and in the
-// key table of scenario_keys.cpp, which is the one list the parser, the `--set` overrides and the
-// resolved `scenario.toml` writer all use. Unknown keys, wrong types, out-of-range values and a
-// missing file throw InputError naming the file, the key, the value and what was expected.
+// Scenario: what a scenario file says, as plain data in SI units. The file is TOML, read and
+// written by io/scenario_file.h, whose key table is the one list of keys (type, range, field)
+// that the parser, the `--set` overrides and the resolved `scenario.toml` writer all use; every
+// key, its unit, default and range are documented in docs/scenario.md.
 #pragma once
 
 #include <array>
@@ -119,22 +118,5 @@ struct Scenario {
   // [output]
   std::vector<Cell> probes = {{3, 3, 2}, {3, 3, 3}, {3, 3, 4}};  // history columns u_/e_j_k_l
 };
-
-// The built-in names in assets/scenarios/ (packing, cyclic-torsion, sand-boiling, demo).
-std::vector<std::string> builtinScenarios();
-// Path of a built-in's file, or "" if there is none by that name.
-std::string builtinScenarioPath(const std::string& name);
-// First line of a built-in's `scenario.description`.
-std::string builtinDescription(const std::string& name);
-
-// Reads a scenario file (built-in name or path) and applies `key=value` overrides in order.
-Scenario readScenario(const std::string& name_or_path, const std::vector<std::string>& sets);
-// Parses scenario text (for tests); `source` names it in messages.
-Scenario parseScenario(const std::string& text, const std::string& source,
-                       const std::vector<std::string>& sets = {});
-// Every key with its value, as TOML that parseScenario reads back to the same Scenario.
-std::string resolvedToml(const Scenario& s);
-// Every documented key, "section.key", in file order.
-std::vector<std::string> scenarioKeys();
 
 }  // namespace qs::app

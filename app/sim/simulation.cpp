@@ -1,20 +1,17 @@
 // The procedures over time: which phase runs, what the model holds in each phase, when a phase
 // ends, and the history rows. core/ does the physics of a step; this file decides, between steps,
 // what the boundaries do (seed: preparation of the specimen, numerical simulation, sand boiling).
-#include "app/simulation.h"
+#include "app/sim/simulation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <sstream>
 
-#include "app/checkpoint.h"
-#include "engine_hash.h"
-#include "app/error.h"
+#include "app/sim/error.h"
 #include "core/contact_law.h"
 #include "core/measure.h"
 #include "core/particles.h"
@@ -435,37 +432,6 @@ void controlAfterStep(Simulation& sim) {
 
 }  // namespace
 
-std::string specimenCacheFile(const Scenario& scenario) {
-  // Hash the resolved keys that shape the packed specimen, with the file format, the engine's
-  // source hash and the particle order it packs in: a cached packing is only reused by the
-  // engine that packed it, from the same start.
-  const std::string all = resolvedToml(scenario);
-  std::string key = specimenFormat() + "\n" + QS_ENGINE_HASH + "\norder: slabs " +
-                    std::to_string(core::kOrderSlabs) + "\n";
-  std::istringstream in(all);
-  std::string line, section;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line[0] == '[') {
-      section = line;
-      continue;
-    }
-    const bool keep = section == "[specimen]" || section == "[contact]" || section == "[packing]" ||
-                      line.rfind("dt =", 0) == 0 ||
-                      (section == "[water]" && (line.rfind("cells =", 0) == 0 || line.rfind("density =", 0) == 0));
-    const bool test_only = line.rfind("cache_dir =", 0) == 0 ||
-                           (section == "[contact]" && line.rfind("friction =", 0) == 0);
-    if (keep && !test_only) key += section + line + "\n";
-  }
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : key) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "packed-%016llx.qs", static_cast<unsigned long long>(h));
-  return scenario.cache_dir + "/" + buf;
-}
-
 void configureModel(Simulation& sim) {
   const Scenario& s = sim.scenario;
   const Box b = boxOf(s);
@@ -581,7 +547,7 @@ void configureModel(Simulation& sim) {
   sim.ws.fluid = core::FluidWorkspace{};
 }
 
-Simulation makeSimulation(const Scenario& scenario) {
+Simulation makeSimulation(const Scenario& scenario, const core::State* packed) {
   Simulation sim;
   sim.scenario = scenario;
   sim.live = liveFromScenario(scenario);
@@ -612,15 +578,10 @@ Simulation makeSimulation(const Scenario& scenario) {
   // Near particles near in memory, and the threads' shares (by index) meeting across few planes.
   core::sortIntoSlabs(sim.state, sim.model.domain, 2.0 * scenario.radius_mean,
                       core::kOrderSlabs);
-  if (scenario.procedure != Procedure::kPacking) {
-    // The packed specimen, if an earlier run of the same packing keys cached it.
-    const std::string cache = specimenCacheFile(scenario);
-    if (std::filesystem::exists(cache)) {
-      sim.state = readSpecimen(cache);
-      sim.log.push_back("packed specimen from " + cache);
-      beginTest(sim);
-      return sim;
-    }
+  if (packed && scenario.procedure != Procedure::kPacking) {
+    sim.state = *packed;
+    beginTest(sim);
+    return sim;
   }
   core::evaluateForces(sim.model, sim.state, sim.ws);
   sim.history.rows.push_back(latestHistory(sim));
@@ -741,9 +702,6 @@ std::string phaseCaption(const Simulation& sim) {
   return "";
 }
 
-Scenario loadScenario(const std::string& name_or_path, const std::vector<std::string>& sets) {
-  return readScenario(name_or_path, sets);
-}
 
 bool cellValues(const Simulation& sim, int j, int k, int l, double& u, double& e) {
   const core::FluidModel& fm = sim.model.fluid;

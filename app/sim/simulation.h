@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "app/history.h"
-#include "app/scenario.h"
+#include "app/sim/history.h"
+#include "app/sim/scenario.h"
 #include "core/model.h"
 #include "core/state.h"
 #include "core/workspace.h"
@@ -98,19 +98,17 @@ struct Simulation {
   History packing_history;
 };
 
-// Name of the packed-specimen cache file for a scenario (depends only on the keys that shape
-// the packing: [specimen], [contact], [packing], time.dt, water.cells, water.density).
-std::string specimenCacheFile(const Scenario& scenario);
-
 // Rebuilds the Model from the scenario, the controller's phase, the live parameters and the
 // element types in the state. A pure function of those, so a resumed run gets the same Model.
 void configureModel(Simulation& sim);
 
-// Builds the Model and State of a scenario. Scenarios that start from the packed specimen load it
-// from the specimen cache (Scenario::specimen.cache_dir) when it is there; otherwise the packing
-// runs first as the kPacking phase of the same simulation (and is cached by the runner).
-// Throws InputError for a scenario the engine refuses (e.g. a time step above the stable limit).
-Simulation makeSimulation(const Scenario& scenario);
+// Builds the Model and State of a scenario. Without `packed`: from its start, the grains placed
+// on the lattice and the packing as the kPacking phase; a test scenario goes on to its test when
+// the packing ends (and sets packed_pending for the runner to cache the packed specimen). With
+// `packed` (a specimen the same packing made: io/specimen_cache.h's openSimulation finds it), a
+// test scenario begins its test from it. Throws InputError for a scenario the engine refuses
+// (e.g. a time step above the stable limit).
+Simulation makeSimulation(const Scenario& scenario, const core::State* packed = nullptr);
 
 // n steps: applies live edits, steps, runs the procedure control between steps, appends a
 // history row at every output interval and checks for divergence there (throws DivergedError,
@@ -132,9 +130,6 @@ HistoryRow latestHistory(const Simulation& sim);
 // One line saying what is happening: "packing", "consolidating", "loading", "liquefied",
 // "boiling", "done".
 std::string phaseCaption(const Simulation& sim);
-
-// The built-in name or path, with `key=value` overrides applied (scenario.h).
-Scenario loadScenario(const std::string& name_or_path, const std::vector<std::string>& sets);
 
 // The section whose elements' displacement vectors are drawn (seed Fig. 11): the box of the
 // scenario's strip cells (sand boiling), else the middle layer of cells across y, m.

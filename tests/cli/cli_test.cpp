@@ -3,7 +3,7 @@
 // that VTK's own readers read back with the right points and arrays.
 #include <gtest/gtest.h>
 
-#include "tests/app/test_util.h"
+#include "tests/test_util.h"
 
 #if QS_HAVE_VTK
 #include <vtkCellData.h>

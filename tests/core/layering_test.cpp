@@ -1,5 +1,7 @@
-// Layering (STYLE.md, "Boundaries"): core/ includes only the C++ standard library, Eigen,
-// omp.h and core/ headers; render/ never includes GLFW, OSMesa, Dear ImGui or app/ headers.
+// Layering (docs/style.md, "Boundaries"): core/ includes only the C++ standard library, Eigen,
+// omp.h and core/ headers; render/ never includes GLFW, OSMesa, Dear ImGui or app/ headers; each
+// app/ folder includes only the folders below it (sim < io < view < headless, gui) and no
+// library its job does not need.
 // Scans the #include lines of the source tree (QS_SOURCE_DIR).
 #include <gtest/gtest.h>
 
@@ -88,6 +90,48 @@ bool allowedInRender(const Include& inc) {
   return t.rfind("app/", 0) != 0;
 }
 
+// app/ by job (docs/design.md): each folder may include the app/ folders below it and none above,
+// and the libraries its job needs. Quoted includes are checked by folder; angled ones by the
+// libraries a folder must not see.
+struct AppFolder {
+  const char* dir;
+  std::vector<std::string> may_include;  // quoted-include prefixes
+  std::vector<std::string> banned;       // substrings of angled includes (lower case)
+};
+const std::vector<AppFolder>& appFolders() {
+  static const std::vector<AppFolder> f = {
+      // No files, no GL: the engine and its own headers only.
+      {"app/sim", {"core/", "app/sim/"},
+       {"gl", "glfw", "osmesa", "imgui", "vtk", "toml", "stb", "fstream", "filesystem"}},
+      // Files: scenarios, checkpoints, the cache, CSV, VTK, PNG (the renderer's plain image).
+      {"app/io", {"core/", "app/sim/", "app/io/", "render/image.h", "engine_hash.h"},
+       {"gl/", "glfw", "osmesa", "imgui"}},
+      // The picture: no window and no context.
+      {"app/view", {"core/", "app/sim/", "app/view/", "render/"}, {"glfw", "osmesa", "imgui"}},
+      {"app/headless", {"core/", "app/sim/", "app/io/", "app/view/", "app/headless/", "render/"},
+       {"glfw", "imgui"}},
+      {"app/gui", {"core/", "app/sim/", "app/io/", "app/view/", "app/gui/", "render/"}, {"osmesa"}},
+      {"bench", {"core/", "app/sim/", "app/io/", "app/view/", "app/headless/", "bench/", "render/"},
+       {"glfw", "imgui"}},
+  };
+  return f;
+}
+
+bool allowedInApp(const AppFolder& folder, const Include& inc) {
+  std::string t = inc.target;
+  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (inc.angled) {
+    for (const std::string& b : folder.banned) {
+      if (t.find(b) != std::string::npos) return false;
+    }
+    return true;
+  }
+  for (const std::string& p : folder.may_include) {
+    if (inc.target.rfind(p, 0) == 0) return true;
+  }
+  return false;
+}
+
 TEST(Layering, CheckersRejectWhatTheyMust) {
   // The rules themselves, on made-up lines: a checker that accepts everything would pass the
   // scans below vacuously.
@@ -107,6 +151,19 @@ TEST(Layering, CheckersRejectWhatTheyMust) {
   EXPECT_FALSE(allowedInRender({"x", 1, "app/cli_gui.h", false}));
   EXPECT_TRUE(allowedInRender({"x", 1, "core/state.h", false}));
   EXPECT_TRUE(allowedInRender({"x", 1, "render/gl_context.h", false}));
+  const AppFolder& sim = appFolders()[0];
+  const AppFolder& io = appFolders()[1];
+  const AppFolder& view = appFolders()[2];
+  EXPECT_TRUE(allowedInApp(sim, {"x", 1, "core/state.h", false}));
+  EXPECT_FALSE(allowedInApp(sim, {"x", 1, "app/io/checkpoint.h", false}));
+  EXPECT_FALSE(allowedInApp(sim, {"x", 1, "fstream", true}));
+  EXPECT_FALSE(allowedInApp(sim, {"x", 1, "toml++/toml.h", true}));
+  EXPECT_TRUE(allowedInApp(io, {"x", 1, "toml++/toml.h", true}));
+  EXPECT_FALSE(allowedInApp(io, {"x", 1, "GL/osmesa.h", true}));
+  EXPECT_FALSE(allowedInApp(io, {"x", 1, "app/view/scene_builder.h", false}));
+  EXPECT_FALSE(allowedInApp(view, {"x", 1, "GLFW/glfw3.h", true}));
+  EXPECT_FALSE(allowedInApp(view, {"x", 1, "app/gui/state.h", false}));
+  EXPECT_TRUE(allowedInApp(view, {"x", 1, "render/scene.h", false}));
 }
 
 TEST(Layering, CoreIncludesOnlyStandardLibraryEigenAndCore) {
@@ -123,6 +180,18 @@ TEST(Layering, RenderIncludesNoWindowContextGuiOrApp) {
   for (const Include& inc : includesUnder(kSource / "render")) {
     EXPECT_TRUE(allowedInRender(inc)) << inc.file << ":" << inc.line << " includes "
                                       << inc.target;
+  }
+}
+
+TEST(Layering, AppFoldersIncludeOnlyTheLayersBelowThem) {
+  for (const AppFolder& folder : appFolders()) {
+    const std::vector<Include> incs = includesUnder(kSource / folder.dir);
+    EXPECT_FALSE(incs.empty()) << folder.dir;
+    for (const Include& inc : incs) {
+      EXPECT_TRUE(allowedInApp(folder, inc)) << inc.file << ":" << inc.line << " includes "
+                                             << (inc.angled ? "<" : "\"") << inc.target
+                                             << (inc.angled ? ">" : "\"");
+    }
   }
 }
 

@@ -9,8 +9,8 @@
 #include <thread>
 #include <vector>
 
-#include "app/controls.h"
-#include "app/sim_thread.h"
+#include "app/gui/controls.h"
+#include "app/gui/sim_thread.h"
 #include "render/camera.h"
 
 namespace qs::app {

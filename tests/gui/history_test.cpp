@@ -1,7 +1,7 @@
 // The window's plots (gui_history.h): samples append in time order, one at the last sample's
 // time is dropped, and when the clock goes back (the test begins from the specimen the window
 // packed, its clock from zero) the plots restart with the test, as history.csv does.
-#include "app/gui_history.h"
+#include "app/gui/history.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "app/frame_recorder.h"
+#include "app/headless/frame_recorder.h"
 #include "core/particles.h"
 #include "core/step.h"
 

@@ -9,10 +9,13 @@
 #include <spawn.h>
 #include <unistd.h>
 
-#include "app/checkpoint.h"
-#include "app/simulation.h"
+#include "app/io/checkpoint.h"
+#include "app/io/history_csv.h"
+#include "app/io/scenario_file.h"
+#include "app/io/specimen_cache.h"
+#include "app/sim/simulation.h"
 #include "core/measure.h"
-#include "tests/app/test_util.h"
+#include "tests/test_util.h"
 
 extern char** environ;
 
@@ -24,13 +27,13 @@ using namespace qs::app::testing;
 TEST(Resume, SaveLoadContinueEqualsContinue) {
   const std::string dir = scratch("resume-inproc");
   const Scenario s = readScenario("demo", {"specimen.cache_dir=" + specimenCache(), "time.end_time=0.05"});
-  Simulation a = makeSimulation(s);
+  Simulation a = openSimulation(s);
   // Through the consolidation into the loading, so the plate motion and its phase are tested.
   advanceSimulation(a, 4000);
   writeCheckpoint(a, dir + "/checkpoint.qs");
   advanceSimulation(a, 600);
 
-  Simulation b = makeSimulation(s);
+  Simulation b = openSimulation(s);
   readCheckpoint(b, dir + "/checkpoint.qs");
   advanceSimulation(b, 600);
   EXPECT_EQ(core::stateHash(a.state), core::stateHash(b.state));

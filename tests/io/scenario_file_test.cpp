@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/error.h"
-#include "app/scenario.h"
+#include "app/sim/error.h"
+#include "app/io/scenario_file.h"
 
 namespace qs::app {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "app/osmesa_context.h"
-#include "app/render_bench.h"
+#include "app/headless/osmesa_context.h"
+#include "bench/render_bench.h"
 #include "render/colormap.h"
 #include "render/renderer.h"
 #include "render/scene.h"

@@ -24,8 +24,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/simulation.h"
-#include "tests/app/test_util.h"
+#include "app/io/scenario_file.h"
+#include "app/io/specimen_cache.h"
+#include "app/sim/simulation.h"
+#include "tests/test_util.h"
 
 namespace qs::app {
 namespace {
@@ -59,8 +61,11 @@ Loading loadingRows(const Simulation& sim) {
 Simulation runDemo(const std::vector<std::string>& sets) {
   std::vector<std::string> all = {"specimen.cache_dir=" + specimenCache()};
   all.insert(all.end(), sets.begin(), sets.end());
-  Simulation sim = makeSimulation(readScenario("demo", all));
-  while (!simulationDone(sim)) advanceSimulation(sim, 1000);
+  Simulation sim = openSimulation(readScenario("demo", all));
+  while (!simulationDone(sim)) {
+    advanceSimulation(sim, 1000);
+    cachePackedSpecimen(sim);  // packed once for the tests after
+  }
   return sim;
 }
 

@@ -7,8 +7,10 @@
 
 #include <cmath>
 
-#include "app/simulation.h"
-#include "tests/app/test_util.h"
+#include "app/io/scenario_file.h"
+#include "app/io/specimen_cache.h"
+#include "app/sim/simulation.h"
+#include "tests/test_util.h"
 
 namespace qs::app {
 namespace {
@@ -21,7 +23,7 @@ TEST(SandBoiling, InjectionLiftsTheGrainsAboveIt) {
                                            "boiling.injection_start=0.005", "boiling.injection_end=1",
                                            "boiling.injection_rate=4e-7", "time.end_time=0.06",
                                            "output.probes=[[2,2,2],[2,2,3],[2,2,4],[4,2,2]]"});
-  Simulation sim = makeSimulation(s);
+  Simulation sim = openSimulation(s);
   const core::CellGrid grid = sim.model.fluid.grid;
   const core::State start = sim.state;
   bool checked_flow = false;

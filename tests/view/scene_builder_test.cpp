@@ -2,7 +2,7 @@
 // colour range, reduced radii and vectors in a strip, walls and seam, the type legend.
 #include <gtest/gtest.h>
 
-#include "app/scene_builder.h"
+#include "app/view/scene_builder.h"
 #include "core/particles.h"
 
 namespace qs::app {
