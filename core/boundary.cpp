@@ -29,7 +29,8 @@ double elementPorePressure(const Model& model, const State& state, const Workspa
 }
 
 
-void addBoundaryLoads(const Model& model, State& state, const Workspace& ws) {
+void addBoundaryLoads(const Model& model, State& state, const Workspace& ws,
+                      const Inputs& inputs) {
   using WaterLoad = BoundaryModel::WaterLoad;
   const BoundaryModel& b = model.boundary;
   if (!hasBoundaryLoads(b)) return;
@@ -61,7 +62,7 @@ void addBoundaryLoads(const Model& model, State& state, const Workspace& ws) {
     }
     if (side) {
       // Eq. 4 with the membrane passing u on: F_c = (P_c - u) * pi * r^2, pointing inward.
-      const double f = (b.confining_pressure - u) * pi * r * r;
+      const double f = (inputs.confining_pressure - u) * pi * r * r;
       state.force[i].y() += t == ElementType::kSideLow ? f : -f;
     } else if (b.water_load[ti] != WaterLoad::kNone) {
       // The platen passes u on: u * A_plate shared by projected area pi r^2 / sum(pi r^2).

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/inputs.h"
 #include "core/vec.h"
 
 namespace qs::core {
@@ -30,9 +31,8 @@ struct BoundaryModel {
   std::array<bool, kElementTypeCount> fixed = {false, false, false, false, false};
 
   // Prescribed-force sides (seed eq. 4): type 3 elements are pushed in +y and type 4 in -y by
-  // F_c = P_c*pi*r^2.
+  // F_c = P_c*pi*r^2, P_c the confining pressure of the step's Inputs.
   bool side_pressure = false;
-  double confining_pressure = 0.0;  // P_c, Pa
 
   // How the water's face next to each boundary passes its pressure on (water_load, per element
   // type; the sides 3, 4 and the loading plate 2 use it). A closed face stops the water, not its
@@ -51,8 +51,7 @@ struct BoundaryModel {
 
   double plate_area = 0.0;            // L_x * L_y of the plate, m^2
   double plate_projected_area = 0.0;  // sum of pi*r^2 over the type-2 elements, m^2
-  bool plate_prescribed_x = false;
-  double plate_velocity_x = 0.0;      // m/s over the coming step
+  bool plate_prescribed_x = false;    // at the step's Inputs::plate_velocity_x
   // The loading plate is rigid, as the laboratory's top cap: its elements translate together
   // with the plate's velocity (their momentum-weighted mean), which the total force on them
   // changes, and do not spin. Without it each heavy plate element (weight_factor of a thousand)
@@ -112,12 +111,19 @@ inline bool hasBoundaryLoads(const BoundaryModel& b) {
 
 // Holds the prescribed parts of an element's motion (loading plate: x velocity, no spin).
 // Called by the integrator after each half kick.
-inline void holdPrescribedMotion(const BoundaryModel& b, ElementType t, Vec3& v, Vec3& w) {
+inline void holdPrescribedMotion(const BoundaryModel& b, const Inputs& in, ElementType t, Vec3& v,
+                                 Vec3& w) {
   if (b.plate_rigid && t == ElementType::kLoadingPlate) w.setZero();
   if (b.plate_prescribed_x && t == ElementType::kLoadingPlate) {
-    v.x() = b.plate_velocity_x;
+    v.x() = in.plate_velocity_x;
     w.setZero();
   }
+}
+
+// The weight multiplier of an element type: the model's, and the plate's Inputs on top.
+inline double weightFactor(const BoundaryModel& b, const Inputs& in, ElementType t) {
+  const double f = b.weight_factor[static_cast<int>(t)];
+  return t == ElementType::kLoadingPlate ? f * in.plate_weight_factor : f;
 }
 
 struct Model;
@@ -129,7 +135,8 @@ struct Workspace;
 // State::force. The u an element of a closed face feels is that of its cells weighted by its
 // volume pieces in them (the pore-volume stage's, in ws; the centre's cell when there are none),
 // u = 0 without water; at a face that fixes the pressure, the face's pressure at state.time.
-void addBoundaryLoads(const Model& model, State& state, const Workspace& ws);
+void addBoundaryLoads(const Model& model, State& state, const Workspace& ws,
+                      const Inputs& inputs = Inputs{});
 
 // The excess pore pressure element i feels, as addBoundaryLoads takes it, Pa.
 double elementPorePressure(const Model& model, const State& state, const Workspace& ws, std::size_t i);

@@ -198,7 +198,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
 
   // Pack what the pair pass reads of partner j into two cache-friendly records.
   // (The drift has done it when it ran just before: kickDrift with the workspace.)
-  if (!ws.partners_packed) {
+  if (!ws.handoff.partners_packed) {
     ws.packed_position.resize(n);
     ws.packed_motion.resize(n);
     PackedPosition* pp = ws.packed_position.data();
@@ -206,7 +206,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (std::size_t i = 0; i < n; ++i) packPartner(pp, pm, i, x[i], rad[i], v[i], mass[i], w[i]);
   }
-  ws.partners_packed = false;
+  ws.handoff.partners_packed = false;
   const PackedPosition* pp = ws.packed_position.data();
   const PackedMotion* pm = ws.packed_motion.data();
   const std::uint32_t* slot = ws.pair_slot.data();
@@ -224,7 +224,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
   constexpr std::uint32_t kAhead = 12;
   // The near list (Workspace::near_pair) when the drift found every particle within its gap;
   // otherwise every candidate pair, filtering a new near list on the way.
-  const bool near = ws.near_on && ws.near_ready && ws.near_checked && !ws.near_exceeded;
+  const bool near = ws.near_on && ws.near_ready && ws.handoff.near_checked && !ws.handoff.near_exceeded;
   const bool filter = ws.near_on && !near && model.skin > 0.0;
   if (!ws.near_on) ws.near_ready = false;
   if (near) {
@@ -236,7 +236,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     const double widest = model.skin, tightest = model.skin / 16.0;
     if (ws.near_gap <= 0.0) {
       ws.near_gap = model.skin / 8.0;
-    } else if (ws.near_checked && ws.near_exceeded) {
+    } else if (ws.handoff.near_checked && ws.handoff.near_exceeded) {
       if (ws.near_age < 8) ws.near_gap = std::min(2.0 * ws.near_gap, widest);
       if (ws.near_age > 64) ws.near_gap = std::max(0.5 * ws.near_gap, tightest);
     }
@@ -250,7 +250,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
     ws.near_age = 0;
     ++ws.n_near_filters;
   }
-  ws.near_checked = false;
+  ws.handoff.near_checked = false;
   const double near_gap = ws.near_gap;
   std::uint32_t* const near_pair = ws.near_pair.data();
   std::uint32_t* const near_count = ws.near_count.data();
@@ -385,7 +385,7 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
   // Pass 2: per particle, add the pairs (j < i, ascending j, at their reverse positions), then
   // the walls. Every sum runs in a fixed order: the same bits for any thread count.
   const std::size_t n_walls = model.walls.size();
-  const bool finish = ws.finish_elements && !model.fluid.enabled;
+  const bool finish = ws.handoff.finish_elements && !model.fluid.enabled;
   const auto gatherBlock = [&](int block, auto mode) __attribute__((always_inline)) {
     constexpr PassMode kMode = decltype(mode)::value;
     const std::size_t end = blockBegin(n, n_blocks, block + 1);
@@ -438,14 +438,14 @@ void contactForcesImpl(const Model& model, State& state, Workspace& ws, SideTask
       store(state.torque[i], t);
     }
     // The contacts are the last force (no water): the block's elements end their step here.
-    if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), end);
+    if (finish) finishElements(model, ws.handoff.inputs, state, blockBegin(n, n_blocks, block), end);
   };
 #pragma omp parallel num_threads(nt)
   gathers.run([&](int block) __attribute__((always_inline)) {
     inMode(near, filter,
            [&](auto mode) __attribute__((always_inline)) { gatherBlock(block, mode); });
   });
-  ws.elements_finished = finish;
+  ws.handoff.elements_finished = finish;
   if (filter) ws.near_ready = true;
 }
 

@@ -1,5 +1,7 @@
 #include "core/integrate.h"
 
+#include <array>
+
 #include "core/neighbour.h"
 #include "core/parallel.h"
 #include "core/workspace.h"
@@ -28,22 +30,32 @@ bool rigidPlateVelocity(const Model& model, const State& state, double h, Vec3& 
   return true;
 }
 
+// The weight multiplier of each element type this step (boundary.h, weightFactor).
+using TypeWeights = std::array<double, kElementTypeCount>;
+TypeWeights typeWeights(const Model& model, const Inputs& inputs) {
+  TypeWeights w{};
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    w[t] = weightFactor(model.boundary, inputs, static_cast<ElementType>(t));
+  }
+  return w;
+}
+
 // Element i's weight (gravity scaled for its type), added to its force.
-inline void addWeight(const Model& model, State& state, std::size_t i) {
-  const double factor = model.boundary.weight_factor[static_cast<int>(state.type[i])];
+inline void addWeight(const Model& model, const TypeWeights& weights, State& state, std::size_t i) {
+  const double factor = weights[static_cast<int>(state.type[i])];
   state.force[i] += (state.mass[i] * factor) * model.gravity;
 }
 
 // The half kick of element i: its own force, or the plate's velocity for a rigid plate's element.
-inline void halfKick(const Model& model, State& state, std::size_t i, double h, bool rigid,
-                     const Vec3& v_plate) {
+inline void halfKick(const Model& model, const Inputs& inputs, State& state, std::size_t i,
+                     double h, bool rigid, const Vec3& v_plate) {
   if (rigid && state.type[i] == ElementType::kLoadingPlate) {
     state.v[i] = v_plate;
   } else {
     state.v[i] += (h / state.mass[i]) * state.force[i];
     state.w[i] += (h / state.inertia[i]) * state.torque[i];
   }
-  holdPrescribedMotion(model.boundary, state.type[i], state.v[i], state.w[i]);
+  holdPrescribedMotion(model.boundary, inputs, state.type[i], state.v[i], state.w[i]);
 }
 
 // The drift of every element, and (with `prepare`) what the force stages would otherwise read
@@ -51,7 +63,7 @@ inline void halfKick(const Model& model, State& state, std::size_t i, double h, 
 // the pair pass's partner records and whether it has moved half the skin since the candidate
 // list was built (as needsRebuild decides it).
 template <bool kPrepare>
-void driftElements(const Model& model, State& state, Workspace* ws) {
+void driftElements(const Model& model, const Inputs& inputs, State& state, Workspace* ws) {
   const double h = 0.5 * model.dt;
   const double dt = model.dt;
   const std::size_t n = state.size();
@@ -81,7 +93,7 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
       state.v[i].setZero();
       state.w[i].setZero();
     } else {
-      halfKick(model, state, i, h, rigid, v_plate);
+      halfKick(model, inputs, state, i, h, rigid, v_plate);
       const Vec3 dx = dt * state.v[i];
       state.x[i] += dx;
       state.travel[i] += dx;
@@ -112,23 +124,25 @@ void driftElements(const Model& model, State& state, Workspace* ws) {
   }
   state.time = static_cast<double>(state.step + 1) * dt;
   if constexpr (kPrepare) {
-    ws->partners_packed = true;
-    ws->skin_checked = true;
-    ws->skin_exceeded = !listed || (moved & kSkin) != 0;
-    ws->near_checked = near;
-    ws->near_exceeded = (moved & kNear) != 0;
+    ws->handoff.partners_packed = true;
+    ws->handoff.skin_checked = true;
+    ws->handoff.skin_exceeded = !listed || (moved & kSkin) != 0;
+    ws->handoff.near_checked = near;
+    ws->handoff.near_exceeded = (moved & kNear) != 0;
   }
 }
 
 }  // namespace
 
-void kickDrift(const Model& model, State& state) { driftElements<false>(model, state, nullptr); }
-
-void kickDrift(const Model& model, State& state, Workspace& ws) {
-  driftElements<true>(model, state, &ws);
+void kickDrift(const Model& model, State& state, const Inputs& inputs) {
+  driftElements<false>(model, inputs, state, nullptr);
 }
 
-void kick(const Model& model, State& state) {
+void kickDrift(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
+  driftElements<true>(model, inputs, state, &ws);
+}
+
+void kick(const Model& model, State& state, const Inputs& inputs) {
   const double h = 0.5 * model.dt;
   const std::size_t n = state.size();
   Vec3 v_plate = Vec3::Zero();
@@ -136,7 +150,7 @@ void kick(const Model& model, State& state) {
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     if (isFixed(model, state.type[i])) continue;
-    halfKick(model, state, i, h, rigid, v_plate);
+    halfKick(model, inputs, state, i, h, rigid, v_plate);
   }
   ++state.step;
 }
@@ -146,19 +160,22 @@ bool canFinishElementwise(const Model& model) {
   return !b.plate_rigid && !hasBoundaryLoads(b);
 }
 
-void finishElements(const Model& model, State& state, std::size_t begin, std::size_t end) {
+void finishElements(const Model& model, const Inputs& inputs, State& state, std::size_t begin,
+                    std::size_t end) {
   const double h = 0.5 * model.dt;
+  const TypeWeights weights = typeWeights(model, inputs);
   for (std::size_t i = begin; i < end; ++i) {
-    addWeight(model, state, i);
+    addWeight(model, weights, state, i);
     if (isFixed(model, state.type[i])) continue;
-    halfKick(model, state, i, h, false, Vec3::Zero());
+    halfKick(model, inputs, state, i, h, false, Vec3::Zero());
   }
 }
 
-void addGravity(const Model& model, State& state) {
+void addGravity(const Model& model, State& state, const Inputs& inputs) {
   const std::size_t n = state.size();
+  const TypeWeights weights = typeWeights(model, inputs);
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
-  for (std::size_t i = 0; i < n; ++i) addWeight(model, state, i);
+  for (std::size_t i = 0; i < n; ++i) addWeight(model, weights, state, i);
 }
 
 }  // namespace qs::core

@@ -220,8 +220,8 @@ void indexPairs(const State& state, Workspace& ws) {
 }
 
 void updateNeighbours(const Model& model, State& state, Workspace& ws) {
-  const bool rebuild = ws.skin_checked ? ws.skin_exceeded : needsRebuild(model, state);
-  ws.skin_checked = false;
+  const bool rebuild = ws.handoff.skin_checked ? ws.handoff.skin_exceeded : needsRebuild(model, state);
+  ws.handoff.skin_checked = false;
   if (rebuild) {
     rebuildNeighbours(model, state, ws);
   } else if (!ws.neighbours_valid) {

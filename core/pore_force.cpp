@@ -91,7 +91,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   // Boundary elements carrying water room are corrected after the pass (below), so the pass
   // may not end their step.
   const bool moved = model.boundary.moving_water_boundary && !centre_rule;
-  const bool finish = ws.finish_elements && !moved;
+  const bool finish = ws.handoff.finish_elements && !moved;
   fw.sphere_blocks.reset(n_blocks);
 #pragma omp parallel num_threads(threadCount(model))
   {
@@ -169,7 +169,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         }
         state.force[i] += f - (rho_w * v) * gravity;
       }
-      if (finish) finishElements(model, state, blockBegin(n, n_blocks, block), block_end);
+      if (finish) finishElements(model, ws.handoff.inputs, state, blockBegin(n, n_blocks, block), block_end);
     });
   }
   if (moved) {
@@ -199,7 +199,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
       }
     }
   }
-  ws.elements_finished = finish;
+  ws.handoff.elements_finished = finish;
 }
 
 }  // namespace qs::core

@@ -55,7 +55,7 @@ struct PressureTask {
 };
 
 // Every force on every element for the current positions, velocities and springs.
-void forceStages(const Model& model, State& state, Workspace& ws) {
+void forceStages(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
   {
     // Candidate pairs: rebuilt only when a particle has moved half the skin.
     StageTimer t(ws, Stage::kNeighbours);
@@ -101,63 +101,77 @@ void forceStages(const Model& model, State& state, Workspace& ws) {
     StageTimer t(ws, Stage::kFluidForces);
     addFluidForces(model, state, ws);
   }
-  if (!ws.elements_finished) {
+  if (!ws.handoff.elements_finished) {
     // Gravity (weight per element type) and prescribed boundary loads.
     StageTimer t(ws, Stage::kBoundaries);
-    addGravity(model, state);
-    addBoundaryLoads(model, state, ws);
+    addGravity(model, state, inputs);
+    addBoundaryLoads(model, state, ws, inputs);
   }
 }
 
-// One step, stage by stage (step() below times it for the near list's tuner).
-void stepStages(const Model& model, State& state, Workspace& ws) {
+// One step with its passes folded (step() below times it for the near list's tuner).
+void stepFolded(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
   {
     // The drift also packs what the pair pass reads and checks the skin (integrate.h).
     StageTimer t(ws, Stage::kIntegrate);
-    kickDrift(model, state, ws);
+    kickDrift(model, inputs, state, ws);
   }
   // Where the model allows, the last force stage ends each element's step in its own pass
   // (gravity, second half kick: finishElements), so the elements are not read twice more.
-  ws.finish_elements = canFinishElementwise(model);
-  ws.elements_finished = false;
-  forceStages(model, state, ws);
-  ws.finish_elements = false;
-  if (ws.elements_finished) {
-    ws.elements_finished = false;
+  ws.handoff.finish_elements = canFinishElementwise(model);
+  ws.handoff.elements_finished = false;
+  ws.handoff.inputs = inputs;
+  forceStages(model, inputs, state, ws);
+  ws.handoff.finish_elements = false;
+  if (ws.handoff.elements_finished) {
+    ws.handoff.elements_finished = false;
     ++state.step;
     return;
   }
   {
     StageTimer t(ws, Stage::kIntegrate);
-    kick(model, state);
+    kick(model, state, inputs);
   }
 }
 
 }  // namespace
 
-void step(const Model& model, State& state, Workspace& ws) {
+void step(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
   using enum Workspace::NearList;
   ws.near_on = ws.near_list == kAlways || (ws.near_list == kTuned && ws.near_tuner.wanted());
   const auto t0 = std::chrono::steady_clock::now();
-  stepStages(model, state, ws);
+  stepFolded(model, inputs, state, ws);
   if (ws.near_list == kTuned) {
     ws.near_tuner.record(
         ws.near_on, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
 }
 
+void step(const Model& model, State& state, Workspace& ws) { step(model, Inputs{}, state, ws); }
+
 void advance(const Model& model, State& state, Workspace& ws, std::int64_t n) {
   for (std::int64_t k = 0; k < n; ++k) step(model, state, ws);
 }
 
-void evaluateForces(const Model& model, State& state, Workspace& ws) {
-  ws.partners_packed = false;  // no drift ran for these positions
-  ws.skin_checked = false;
-  ws.near_checked = false;
-  ws.finish_elements = false;
-  ws.elements_finished = false;
-  forceStages(model, state, ws);
-  ws.elements_finished = false;
+void stepByStage(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
+  kickDrift(model, state, inputs);  // the half kick and the drift
+  updateNeighbours(model, state, ws);
+  computeContactForces(model, state, ws);
+  if (model.fluid.enabled) {
+    computePoreVolumes(model, state, ws);
+    updatePorePressure(model, state, ws);
+    addFluidForces(model, state, ws);
+  }
+  addGravity(model, state, inputs);
+  addBoundaryLoads(model, state, ws, inputs);
+  kick(model, state, inputs);  // the second half kick
+}
+
+void evaluateForces(const Model& model, State& state, Workspace& ws, const Inputs& inputs) {
+  ws.handoff = StepHandOff{};  // no drift ran for these positions
+  ws.handoff.inputs = inputs;
+  forceStages(model, inputs, state, ws);
+  ws.handoff.elements_finished = false;
 }
 
 }  // namespace qs::core

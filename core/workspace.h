@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/block_dealer.h"
+#include "core/inputs.h"
 #include "core/near_tuner.h"
 #include "core/pore_model.h"
 #include "core/stage.h"
@@ -63,6 +64,24 @@ struct PairBatch {
   alignas(64) Lane<double> fx, fy, fz, tx, ty, tz, ai, aj;
 };
 
+// What one stage of step() hands a later one in the same step (step.cpp), each flag cleared by its
+// reader, so a fresh Workspace or evaluateForces hands nothing over:
+//  - the drift (kickDrift with the workspace) packs the pair pass's partner records and checks
+//    the skin and the near list's gap, element by element, while their new positions are at hand;
+//  - step() asks the last force stage's pass over the elements to end their step too
+//    (finishElements: gravity and the second half kick, with the step's inputs) where the model
+//    allows it (canFinishElementwise), and that stage says when it did.
+struct StepHandOff {
+  bool partners_packed = false;  // packed_* hold the drifted positions and velocities
+  bool skin_checked = false;     // skin_exceeded says whether the list needs rebuilding
+  bool skin_exceeded = false;
+  bool near_checked = false;     // near_exceeded says whether a particle left its near gap
+  bool near_exceeded = false;
+  bool finish_elements = false;    // the last force stage is to end the elements' step...
+  bool elements_finished = false;  // ...and did
+  Inputs inputs;                   // the step's inputs, for finishElements
+};
+
 struct Workspace {
   bool neighbours_valid = false;  // false: index State::contacts before the next evaluation
   CellList cells;
@@ -113,16 +132,7 @@ struct Workspace {
   BlockDealer pair_rows, pair_gathers;      // the pair pass's and the gather's blocks
   BlockDealer drift_blocks;                 // the drift's (kickDrift with the workspace)
 
-  // Handed from the drift to this step's force stages (step.cpp), each cleared by its reader:
-  bool partners_packed = false;  // packed_* hold the drifted positions and velocities
-  bool skin_checked = false;     // skin_exceeded says whether the list needs rebuilding
-  bool skin_exceeded = false;
-  bool near_checked = false;     // near_exceeded says whether a particle left its near gap
-  bool near_exceeded = false;
-  // Set by step() when the last force stage's pass over the elements is to end their step
-  // (finishElements: gravity and the second half kick); that stage sets elements_finished.
-  bool finish_elements = false;
-  bool elements_finished = false;
+  StepHandOff handoff;  // what this step's stages hand each other (step.cpp)
 
   FluidWorkspace fluid;
 

@@ -163,16 +163,21 @@ double loadRamp(const Simulation& sim) {
   return std::min(1.0, sim.state.time / t_ramp);
 }
 
+// The loads of the coming step that depend on time: the confining pressure and the plate's
+// weight, ramped up over the first half of consolidation (core::Inputs).
 void setTimeDependentLoads(Simulation& sim) {
-  core::BoundaryModel& b = sim.model.boundary;
-  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) return;
+  core::Inputs& in = sim.inputs;
+  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) {
+    in.confining_pressure = 0.0;
+    in.plate_weight_factor = 1.0;
+    return;
+  }
   const double ramp = loadRamp(sim);
-  b.confining_pressure = ramp * sim.live.confining_pressure;
+  in.confining_pressure = ramp * sim.live.confining_pressure;
   const double g = sim.model.gravity.norm();
-  const double a = b.plate_area;
-  const double f = core::plateWeightFactor(sim.state, ramp * sim.live.vertical_stress, a, g,
-                                           sim.model.fluid.density);
-  b.weight_factor[static_cast<int>(core::ElementType::kLoadingPlate)] = f;
+  const double a = sim.model.boundary.plate_area;
+  in.plate_weight_factor = core::plateWeightFactor(sim.state, ramp * sim.live.vertical_stress, a,
+                                                   g, sim.model.fluid.density);
 }
 
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
@@ -341,7 +346,7 @@ void beginTest(Simulation& sim) {
     }
   }
   setTimeDependentLoads(sim);
-  core::evaluateForces(sim.model, st, sim.ws);
+  core::evaluateForces(sim.model, st, sim.ws, sim.inputs);
   // The specimen's void ratio and solid volume now, over its cells (latestHistory follows its
   // volume from here).
   {
@@ -362,7 +367,7 @@ void beginTest(Simulation& sim) {
 
 void controlBeforeStep(Simulation& sim) {
   Controller& c = sim.control;
-  core::BoundaryModel& b = sim.model.boundary;
+  core::Inputs& in = sim.inputs;
   setTimeDependentLoads(sim);
   if (c.phase == Phase::kLoading && sim.scenario.procedure == Procedure::kCyclicTorsion) {
     // Sinusoidal shear displacement A sin(phi): velocity at mid-step, phase accumulated so that
@@ -370,11 +375,11 @@ void controlBeforeStep(Simulation& sim) {
     const double dt = sim.model.dt;
     const double omega = 2.0 * std::numbers::pi / sim.live.period;
     const double phi_mid = c.shear_phase + 0.5 * omega * dt;
-    b.plate_velocity_x = sim.live.amplitude * omega * std::cos(phi_mid);
+    in.plate_velocity_x = sim.live.amplitude * omega * std::cos(phi_mid);
     c.shear_phase += omega * dt;
-    c.shear_displacement += b.plate_velocity_x * dt;
+    c.shear_displacement += in.plate_velocity_x * dt;
   } else {
-    b.plate_velocity_x = 0.0;
+    in.plate_velocity_x = 0.0;
   }
 }
 
@@ -437,7 +442,6 @@ void configureModel(Simulation& sim) {
   const Box b = boxOf(s);
   const Controller& c = sim.control;
   core::Model& m = sim.model;
-  const core::Model old = m;
   m = core::Model{};
   m.n_threads = s.threads;
   m.dt = s.dt;
@@ -531,10 +535,7 @@ void configureModel(Simulation& sim) {
     bm.plate_prescribed_x = c.phase == Phase::kLoading;
     bm.plate_rigid = true;
     bm.water_boundary_reference = c.water_boundary_reference;
-    bm.confining_pressure = sim.live.confining_pressure;
   }
-  // Keep the per-step control values (set again before every step anyway).
-  bm.plate_velocity_x = old.boundary.plate_velocity_x;
 
   const double limit = core::stableTimeStep(m.contact, sim.state.radius, sim.state.mass);
   if (s.dt > limit) {
@@ -596,7 +597,7 @@ void advanceSimulation(Simulation& sim, std::int64_t n) {
   }
   for (std::int64_t k = 0; k < n && sim.control.phase != Phase::kDone; ++k) {
     controlBeforeStep(sim);
-    core::step(sim.model, sim.state, sim.ws);
+    core::step(sim.model, sim.inputs, sim.state, sim.ws);
     controlAfterStep(sim);
   }
 }

@@ -16,6 +16,7 @@
 
 #include "app/sim/history.h"
 #include "app/sim/scenario.h"
+#include "core/inputs.h"
 #include "core/model.h"
 #include "core/state.h"
 #include "core/workspace.h"
@@ -83,6 +84,7 @@ struct Controller {
 struct Simulation {
   Scenario scenario;       // as resolved (every key has its value)
   core::Model model;       // the current phase's model (the phase switch replaces parts)
+  core::Inputs inputs;     // the loads of the coming step (set by the procedure before each)
   core::State state;
   core::Workspace ws;
   Controller control;

@@ -44,11 +44,12 @@ TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
   Rig s = make();
   BoundaryModel& b = s.model.boundary;
   b.side_pressure = true;
-  b.confining_pressure = 20.0e3;
+  Inputs in;
+  in.confining_pressure = 20.0e3;
   using enum BoundaryModel::WaterLoad;
   b.water_load[static_cast<int>(ElementType::kSideLow)] = kCellPressure;
   b.water_load[static_cast<int>(ElementType::kSideHigh)] = kCellPressure;
-  addBoundaryLoads(s.model, s.state, Workspace{});
+  addBoundaryLoads(s.model, s.state, Workspace{}, in);
   // Type 3 pushed in +y with (P_c - u) pi r^2, type 4 in -y.
   EXPECT_NEAR(s.state.force[0].y(), (20.0e3 - 1000.0) * kPi * 1.0e-6, 1e-12);
   EXPECT_NEAR(s.state.force[1].y(), -(20.0e3 - 3000.0) * kPi * 2.25e-6, 1e-12);
@@ -57,14 +58,14 @@ TEST(BoundaryLoads, SidesFeelConfiningPressureLessPorePressure) {
   // Dry (nothing passed on): eq. 4 as printed.
   for (auto& f : s.state.force) f.setZero();
   b.water_load[static_cast<int>(ElementType::kSideHigh)] = kNone;
-  addBoundaryLoads(s.model, s.state, Workspace{});
+  addBoundaryLoads(s.model, s.state, Workspace{}, in);
   EXPECT_NEAR(s.state.force[1].y(), -20.0e3 * kPi * 2.25e-6, 1e-12);
   // A drained side (+y at 500 Pa): the face's pressure, not the cells'.
   for (auto& f : s.state.force) f.setZero();
   b.water_load[static_cast<int>(ElementType::kSideHigh)] = kFacePressure;
   s.model.fluid.faces[3].condition = FaceCondition::kDrained;
   s.model.fluid.faces[3].values = {500.0};
-  addBoundaryLoads(s.model, s.state, Workspace{});
+  addBoundaryLoads(s.model, s.state, Workspace{}, in);
   EXPECT_NEAR(s.state.force[1].y(), -(20.0e3 - 500.0) * kPi * 2.25e-6, 1e-12);
   EXPECT_NEAR(s.state.force[0].y(), (20.0e3 - 1000.0) * kPi * 1.0e-6, 1e-12);  // still closed
 }
@@ -106,15 +107,16 @@ TEST(BoundaryLoads, LoadingPlateFollowsPrescribedVelocityWithoutSpin) {
   s.model.gravity = Vec3(0.0, 0.0, -9.81);
   s.model.dt = 1.0e-5;
   s.model.boundary.plate_prescribed_x = true;
-  s.model.boundary.plate_velocity_x = 0.02;
+  Inputs in;
+  in.plate_velocity_x = 0.02;
   s.model.n_threads = 1;
   for (std::size_t i = 0; i < s.state.size(); ++i) {
     s.state.force[i] = Vec3(5.0, 0.0, -1.0);  // an x force the plate must ignore
     s.state.torque[i] = Vec3(0.0, 1.0, 0.0);
   }
   const Vec3 x2 = s.state.x[2], x0 = s.state.x[0];
-  kickDrift(s.model, s.state);
-  kick(s.model, s.state);
+  kickDrift(s.model, s.state, in);
+  kick(s.model, s.state, in);
   EXPECT_NEAR(s.state.x[2].x() - x2.x(), 0.02 * 1.0e-5, 1e-15);
   EXPECT_EQ(s.state.v[2].x(), 0.02);
   EXPECT_EQ(s.state.w[2].norm(), 0.0);

@@ -1,8 +1,8 @@
 // step() folds passes over the elements into others (integrate.h): the drift packs what the
 // pair pass reads and checks the skin, and the last force stage adds gravity and the second
 // half kick element by element. With water it also runs the pore-pressure stage on one thread
-// while the others start the contacts. These must be pure reorganisations: the same bits as the
-// step done stage by stage, each stage its own pass, for the DEM alone and with the pore water.
+// while the others start the contacts. These must be pure reorganisations: the same bits as
+// stepByStage (step.h), each stage its own pass, for the DEM alone and with the pore water.
 #include "core/step.h"
 
 #include <gtest/gtest.h>
@@ -19,21 +19,6 @@
 
 namespace qs::core {
 namespace {
-
-// One step with every stage in a pass of its own, in step()'s order.
-void stageByStage(const Model& model, State& state, Workspace& ws) {
-  kickDrift(model, state);
-  updateNeighbours(model, state, ws);
-  computeContactForces(model, state, ws);
-  if (model.fluid.enabled) {
-    computePoreVolumes(model, state, ws);
-    updatePorePressure(model, state, ws);
-    addFluidForces(model, state, ws);
-  }
-  addGravity(model, state);
-  addBoundaryLoads(model, state, ws);
-  kick(model, state);
-}
 
 // Water over the pour: cells two diameters wide, real water stiffness, drained top.
 void addWater(test::Scene& s) {
@@ -59,7 +44,7 @@ void expectSameBits(bool water, int n_threads) {
   const std::int64_t rebuilds = fused.ws.n_rebuilds;
   for (int k = 0; k < 400; ++k) {
     step(fused.model, fused.state, fused.ws);
-    stageByStage(staged.model, staged.state, staged.ws);
+    stepByStage(staged.model, Inputs{}, staged.state, staged.ws);
     if (k % 50 == 49) {
       ASSERT_EQ(stateHash(fused.state), stateHash(staged.state)) << "after step " << k + 1;
     }

@@ -94,7 +94,6 @@ TEST(WaterBoundary, SideElementMovedOutAddsPiR2DSharedByItsPieces) {
   const double w = 4e-3, d = 1e-4;
   Model m = closedBox(2, 2, 2, w);
   m.boundary.side_pressure = true;
-  m.boundary.confining_pressure = 1e5;
   const CellGrid& g = m.fluid.grid;
   State s;
   // kSideLow cut by the x = 4 mm and z = 4 mm planes; kSideHigh by x = 4 mm only.
@@ -179,8 +178,9 @@ TEST(WaterBoundary, UndrainedSideElementMovedOutLowersPressureAndIsPushedBack) {
     for (bool moving : {true, false}) {
       Model m = closedBox(2, 1, 1, w);
       m.boundary.side_pressure = true;
-      m.boundary.confining_pressure = p_c;
       m.boundary.moving_water_boundary = moving;
+      Inputs in;
+      in.confining_pressure = p_c;
       State s;
       addParticle(s, Vec3(2e-3, 2e-3, 2e-3), r, kQuartz, ElementType::kSideLow);
       prepareState(s, 0);
@@ -196,7 +196,7 @@ TEST(WaterBoundary, UndrainedSideElementMovedOutLowersPressureAndIsPushedBack) {
       const double u = s.fluid.pressure[0];
       EXPECT_EQ(elementPorePressure(m, s, ws, 0), u);
       for (Vec3& f : s.force) f.setZero();
-      addBoundaryLoads(m, s, ws);
+      addBoundaryLoads(m, s, ws, in);
       const double extra = s.force[0].y() - p_c * area;  // beyond the confining force, N
       if (!moving) {
         // The old behaviour: the element's motion changes no water, nothing holds it.
@@ -224,8 +224,9 @@ TEST(WaterBoundary, UndrainedSideElementSwingsOnTheWaterSpringWithoutGainingEner
   const double area = kPi * r * r;
   Model m = closedBox(2, 1, 1, w);
   m.boundary.side_pressure = true;
-  m.boundary.confining_pressure = p_c;
   m.boundary.moving_water_boundary = true;
+  Inputs in;
+  in.confining_pressure = p_c;
   State s;
   addParticle(s, Vec3(2e-3, 2e-3, 2e-3), r, kQuartz, ElementType::kSideLow);
   prepareState(s, 0);
@@ -247,7 +248,7 @@ TEST(WaterBoundary, UndrainedSideElementSwingsOnTheWaterSpringWithoutGainingEner
     for (Vec3& f : s.force) f.setZero();
     computePoreVolumes(m, s, ws);
     updatePorePressure(m, s, ws);
-    addBoundaryLoads(m, s, ws);
+    addBoundaryLoads(m, s, ws, in);
   };
   forces();
   const double e0 = energy();
@@ -255,9 +256,9 @@ TEST(WaterBoundary, UndrainedSideElementSwingsOnTheWaterSpringWithoutGainingEner
   double max_drift = 0.0, max_in = 0.0, t_max_in = 0.0, max_dev = 0.0;
   const int n_steps = 3 * 400;  // three periods
   for (int n = 1; n <= n_steps; ++n) {
-    kickDrift(m, s);
+    kickDrift(m, s, in);
     forces();
-    kick(m, s);
+    kick(m, s, in);
     const double t = n * m.dt, y = s.x[0].y() - y0;
     max_drift = std::max(max_drift, std::fabs(energy() - e0));
     max_dev = std::max(max_dev, std::fabs(y - d_eq * (1.0 - std::cos(omega * t))));
@@ -295,8 +296,7 @@ TEST(WaterBoundary, PassOnForceIsMinusTheWaterEnergyGradient) {
   for (const Case& k : cases) {
     Model m = closedBox(2, 2, 2, w);
     BoundaryModel& b = m.boundary;
-    b.side_pressure = true;
-    b.confining_pressure = 0.0;  // the water's force only
+    b.side_pressure = true;  // with no confining pressure: the water's force only
     b.plate_area = 4.0 * w * w;
     b.plate_projected_area = 3.0 * kPi * k.r * k.r;
     b.water_boundary_reference = {0.2e-3};
@@ -354,8 +354,7 @@ TEST(WaterBoundary, PassOnForceIsMinusTheWaterEnergyGradient) {
 TEST(WaterBoundary, BoundaryElementWaterForceIsMinusTheEnergyGradientAlongEveryAxis) {
   const double w = 4e-3, h = 1e-7, r = 1.0e-3, out = 3e-3;
   Model m = closedBox(2, 2, 2, w);
-  m.boundary.side_pressure = true;
-  m.boundary.confining_pressure = 0.0;  // the water's force only
+  m.boundary.side_pressure = true;  // with no confining pressure: the water's force only
   m.boundary.moving_water_boundary = true;
   const CellGrid& g = m.fluid.grid;
   State s;
@@ -421,7 +420,6 @@ TEST(WaterBoundary, ElementCarryingMoreWaterRoomThanSolidDoesNotRunAwayAlongTheF
   m.fluid.grid.periodic = {true, false, false};
   m.fluid.permeability = Vec3::Constant(1e-4);
   m.boundary.side_pressure = true;
-  m.boundary.confining_pressure = 0.0;
   m.boundary.moving_water_boundary = true;
   m.dt = 2e-7;
   State s;
@@ -472,6 +470,7 @@ TEST(WaterBoundary, ElementCarryingMoreWaterRoomThanSolidDoesNotRunAwayAlongTheF
 
 struct PlateRig {
   Model model;
+  Inputs inputs;
   State state;
 };
 
@@ -511,9 +510,9 @@ void plateStep(PlateRig& p) {
   State& s = p.state;
   s.force = kForces1;
   s.torque.assign(4, kTorque);
-  kickDrift(p.model, s);
+  kickDrift(p.model, s, p.inputs);
   s.force = kForces2;
-  kick(p.model, s);
+  kick(p.model, s, p.inputs);
 }
 
 // The plate moves as one body: v = (sum m v + h sum F)/sum m after each half kick h, no spin, and
@@ -563,7 +562,7 @@ TEST(RigidPlate, ElementsShareTheMomentumWeightedVelocityAndDoNotSpin) {
 TEST(RigidPlate, PrescribedXVelocityOverridesOnlyX) {
   PlateRig p = plateRig();
   p.model.boundary.plate_prescribed_x = true;
-  p.model.boundary.plate_velocity_x = 0.025;
+  p.inputs.plate_velocity_x = 0.025;
   const State s0 = p.state;
   const double h = 0.5 * p.model.dt;
   double mass = 0.0;
@@ -598,7 +597,8 @@ TEST(ElementPorePressure, IsThePieceWeightedMeanOfItsCellsPressures) {
   {
     Model m = closedBox(2, 1, 1, w);
     m.boundary.side_pressure = true;
-    m.boundary.confining_pressure = p_c;
+    Inputs in;
+    in.confining_pressure = p_c;
     State s;
     addParticle(s, Vec3(w - a, 2e-3, 2e-3), r, kQuartz, ElementType::kSideLow);  // centre in 0
     prepareState(s, 0);
@@ -611,7 +611,7 @@ TEST(ElementPorePressure, IsThePieceWeightedMeanOfItsCellsPressures) {
     EXPECT_NEAR(elementPorePressure(m, s, ws, 0), expected, 1e-12 * expected);
     EXPECT_EQ(elementPorePressure(m, s, Workspace{}, 0), 1000.0);
     for (Vec3& f : s.force) f.setZero();
-    addBoundaryLoads(m, s, ws);
+    addBoundaryLoads(m, s, ws, in);
     EXPECT_NEAR(s.force[0].y(), (p_c - expected) * kPi * r * r, 1e-12 * p_c * kPi * r * r);
   }
   {
