@@ -43,6 +43,22 @@ void assignElementTypes(State& state, const TypeRule& rule) {
   }
 }
 
+void joinSides(State& state, const TypeRule& rule, std::vector<std::uint32_t>& joined) {
+  joined.clear();
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (state.type[i] != ElementType::kInterior) continue;
+    const double y = state.x[i].y();
+    if (y < rule.y_low) {
+      state.type[i] = ElementType::kSideLow;
+    } else if (y > rule.y_high) {
+      state.type[i] = ElementType::kSideHigh;
+    } else {
+      continue;
+    }
+    joined.push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
 double specimenTop(const State& state) {
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < state.size(); ++i) top = std::max(top, state.x[i].z() + state.radius[i]);

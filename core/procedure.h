@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "core/model.h"
 #include "core/particles.h"
@@ -39,6 +40,13 @@ struct TypeRule {
   double y_c = 0.0;            // side layer thickness, m
 };
 void assignElementTypes(State& state, const TypeRule& rule);
+
+// Interior elements whose centres have gone beyond a side (y < y_low or y > y_high: out between
+// the side elements, past where the membrane stood) join that side's elements (type 3 or 4):
+// the membrane lies outside every grain, so a grain that reaches it is loaded as the rest of it
+// (seed eq. 4) and moves the water's boundary from there. The indices that joined go to
+// `joined` (cleared first), ascending.
+void joinSides(State& state, const TypeRule& rule, std::vector<std::uint32_t>& joined);
 
 // Highest z + r over the elements, m.
 double specimenTop(const State& state);

@@ -13,7 +13,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '4'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '5'};
 constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '2'};
 
 struct Writer {
@@ -113,6 +113,7 @@ void controllerFields(IO& io, C& c) {
   io.pod(c.specimen_top);
   io.pod(c.plate_level);
   io.vec(c.water_boundary_reference);
+  io.vec(c.side_entry);
   io.pod(c.stress_lo);
   io.pod(c.stress_hi);
   io.pod(c.liquefied);

@@ -113,6 +113,20 @@ core::CellGrid packingGrid(const Scenario& s) {
 
 bool testPhase(Phase p) { return p != Phase::kPacking; }
 
+// The element types of cyclic torsion (seed Fig. 7): the base, the plate above its level, the
+// sides within cyclic.side_thickness of y = 0 and y = L_y.
+core::TypeRule typeRule(const Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  core::TypeRule rule;
+  rule.base_z = 0.0;
+  rule.base_tolerance = 0.05 * s.radius_mean;
+  rule.plate_level = sim.control.plate_level;
+  rule.y_low = 0.0;
+  rule.y_high = boxOf(s).ly;
+  rule.y_c = s.side_thickness;
+  return rule;
+}
+
 // The grid face of each named face (scenario.h, kFaceNames): -y, +y, -z, +z.
 constexpr std::array<int, 4> kFaceIndex = {2, 3, 4, 5};
 
@@ -302,16 +316,10 @@ void beginTest(Simulation& sim) {
   std::fill(st.travel.begin(), st.travel.end(), Vec3::Zero());
   c.phase_start_step = 0;
   c.water_boundary_reference.assign(st.size(), 0.0);
+  c.side_entry.assign(st.size(), 0.0);
   c.u0 = c.sigma_v0 = c.sigma_v0_measured = c.void_ratio0 = 0.0;
   if (s.procedure == Procedure::kCyclicTorsion) {
-    core::TypeRule rule;
-    rule.base_z = 0.0;
-    rule.base_tolerance = 0.05 * s.radius_mean;
-    rule.plate_level = c.plate_level;
-    rule.y_low = 0.0;
-    rule.y_high = b.ly;
-    rule.y_c = s.side_thickness;
-    core::assignElementTypes(st, rule);
+    core::assignElementTypes(st, typeRule(sim));
     c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
     // The whole width: the y sides carry less of the vertical load than the interior (their
     // elements are held by a force, not by a wall), so only the whole cross-section's average
@@ -383,7 +391,30 @@ void controlBeforeStep(Simulation& sim) {
   }
 }
 
+// Cyclic torsion: interior elements that got out between the side elements join the sides
+// (core::joinSides), moving the water's boundary from where they are now (no cell's pore volume
+// jumps) and counted in the specimen's volume from there.
+void joinSides(Simulation& sim) {
+  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) return;
+  static thread_local std::vector<std::uint32_t> joined;
+  core::joinSides(sim.state, typeRule(sim), joined);
+  if (joined.empty()) return;
+  Controller& c = sim.control;
+  const core::State& st = sim.state;
+  for (std::uint32_t i : joined) {
+    const bool low = st.type[i] == core::ElementType::kSideLow;
+    c.water_boundary_reference[i] = st.travel[i].y();
+    c.side_entry[i] = low ? -st.travel[i].y() : st.travel[i].y();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "t = %.4f s: element %u got out between the side elements and joins the %s side",
+                  st.time, i, low ? "y = 0" : "y = L_y");
+    sim.log.push_back(buf);
+  }
+  configureModel(sim);
+}
+
 void controlAfterStep(Simulation& sim) {
+  joinSides(sim);
   const Scenario& s = sim.scenario;
   Controller& c = sim.control;
   const core::State& st = sim.state;
@@ -670,7 +701,7 @@ HistoryRow latestHistory(const Simulation& sim) {
       const core::ElementType t = st.type[i];
       if (t != core::ElementType::kSideLow && t != core::ElementType::kSideHigh) continue;
       const double out = t == core::ElementType::kSideLow ? -st.travel[i].y() : st.travel[i].y();
-      dv += std::numbers::pi * st.radius[i] * st.radius[i] * out;
+      dv += std::numbers::pi * st.radius[i] * st.radius[i] * (out - c.side_entry[i]);
     }
     r.void_ratio = c.solid_volume0 > 0.0 ? c.e0_test + dv / c.solid_volume0 : r.void_ratio;
     r.settlement = -plate_z;

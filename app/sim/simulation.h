@@ -72,6 +72,9 @@ struct Controller {
   // Per element: its travel along its face's outward axis when that face last closed (from
   // there it moves the water's boundary: core::BoundaryModel::water_boundary_reference), m.
   std::vector<double> water_boundary_reference;
+  // Per element: its outward travel when it joined a side's elements (0 for those assigned the
+  // side when the test began; core::joinSides), m. The specimen's volume counts from there.
+  std::vector<double> side_entry;
   core::Vec3 stress_lo = core::Vec3::Zero();  // Love-Weber averaging region, m
   core::Vec3 stress_hi = core::Vec3::Zero();
   bool liquefied = false;         // r_u has reached the liquefaction threshold

@@ -57,6 +57,34 @@ TEST(ProcedureSetup, TypesFollowSeedFigure7WithPrecedence) {
   for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(state.type[i], want[i]) << i;
 }
 
+// Interior elements out beyond a side (between its elements) join it; the rest keep their
+// types, and nothing leaves a side.
+TEST(ProcedureSetup, InteriorElementsOutBeyondASideJoinIt) {
+  State state;
+  const std::vector<std::pair<double, ElementType>> at = {
+      {-0.1e-3, ElementType::kInterior},   // out beyond y = 0
+      {0.5e-3, ElementType::kInterior},    // within the side band, but inside: stays
+      {10.2e-3, ElementType::kInterior},   // out beyond y = 10 mm
+      {-0.5e-3, ElementType::kLoadingPlate},
+      {-0.3e-3, ElementType::kBasePlate},
+      {5.0e-3, ElementType::kSideLow},     // a side element deep inside stays one
+  };
+  for (const auto& [y, t] : at) addParticle(state, Vec3(1e-3, y, 3e-3), 1.0e-3, 2650.0, t);
+  TypeRule rule;
+  rule.y_low = 0.0;
+  rule.y_high = 0.010;
+  rule.y_c = 2.0e-3;
+  std::vector<std::uint32_t> joined = {99};
+  joinSides(state, rule, joined);
+  EXPECT_EQ(joined, (std::vector<std::uint32_t>{0, 2}));
+  const std::vector<ElementType> want = {ElementType::kSideLow,      ElementType::kInterior,
+                                         ElementType::kSideHigh,     ElementType::kLoadingPlate,
+                                         ElementType::kBasePlate,    ElementType::kSideLow};
+  for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(state.type[i], want[i]) << i;
+  joinSides(state, rule, joined);
+  EXPECT_TRUE(joined.empty());
+}
+
 TEST(ProcedureSetup, PlateWeightGivesVerticalStressNetOfBuoyancy) {
   State state;
   addParticle(state, Vec3(0, 0, 0), 1.0e-3, 2650.0, ElementType::kLoadingPlate);
