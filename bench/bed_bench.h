@@ -1,5 +1,5 @@
 // `quicksand bench`: throughput of the step on a settled bed, with the contact law all peer
-// codes were given (../shared/peers/README.md).
+// codes were given (bench/beds/README.md).
 #pragma once
 
 #include <cstdint>

@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # Side-by-side throughput of quicksand's DEM step and LAMMPS's gran/hooke/history on the same
-# settled bed (../shared/peers/README.md), alternating runs so machine noise hits both alike.
+# settled bed (bench/beds/README.md), alternating runs so machine noise hits both alike.
 # usage: bench/compare_lammps.sh [BED] [STEPS] [ROUNDS]
+#   BED: a data file, or 100k for the 10k pour bed tiled 5 x 2 (made by bench/tile_bed.sh).
 # Needs LAMMPS (apt-get install -y --no-install-recommends lammps openmpi-bin) and build/quicksand.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-peers=$(cd "$root/../shared/peers" && pwd)
-bed=$(readlink -f "${1:-$peers/bed10k_mu0.5.data}")
+peers="$root/bench/beds"
+bed=${1:-$peers/bed10k_mu0.5.data}
+if [ "$bed" = 100k ]; then
+  bed="$root/build/bed100k_mu0.5.data"
+  [ -f "$bed" ] || "$root/bench/tile_bed.sh" "$peers/bed10k_mu0.5.data" 5 2 >"$bed"
+fi
+bed=$(readlink -f "$bed")
 steps=${2:-5000}
 rounds=${3:-3}
 warm=1000

@@ -1,5 +1,5 @@
 // Model: everything fixed for a run (parameters, SI units). Plain data; behaviour lives in free
-// functions (step.h). See ../shared/DESIGN.md for the physics each part stands for.
+// functions (step.h). See docs/design.md for the physics each part stands for.
 #pragma once
 
 #include <vector>

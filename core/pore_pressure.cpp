@@ -271,7 +271,7 @@ void backwardSolve(const FluidWorkspace& fw, const double* rho, bool first, doub
 // Preconditioner: symmetric successive over-relaxation (SSOR), M = T (D/omega)^-1 T^T with
 // T = D/omega + L (about 12 iterations a step for the 10k bench bed, against 15 with symmetric
 // Gauss-Seidel and 39 with Jacobi). (A coarse correction on the layers of cells cut that to 12.5
-// but let a settled column keep rocking: the test of it no longer came to rest; incomplete
+// but let a settled column keep rocking: the test of it did not come to rest; incomplete
 // Cholesky took 14, modified incomplete Cholesky 13 to 18.)
 //
 // Eisenstat's trick (Eisenstat 1981, SIAM J. Sci. Stat. Comput. 2:1) saves the product with A:

@@ -7,8 +7,8 @@
 // fragment shader intersects the eye ray with the sphere, discards misses, and writes the hit's
 // depth, so spheres intersect each other and everything else correctly. Shading is a headlight:
 // colour * (ambient + (1 - ambient) n.l) with l towards the eye, so the pixel over a sphere's
-// centre shows its map colour unchanged. On llvmpipe this beat a 3-D mesh per sphere (see
-// app/render_bench and the closing note of issue 5).
+// centre shows its map colour unchanged. On llvmpipe this beat a 3-D mesh per sphere
+// (bench/render_bench, docs/performance.md).
 //
 // Order: opaque spheres, opaque lines and arrows, then translucent cells, walls and grid lines
 // back to front without depth writes, then the overlay (colour bar, legend, text, time strip) in

@@ -22,9 +22,9 @@ void appendSample(GuiHistory& h, const Snapshot& s) {
   for (const ProbeSample& p : s.probes) names.push_back(cellName(p.cell));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // A new simulation, or its clock gone back: the test has begun from the specimen the window
-  // packed, on a clock of its own from zero (as history.csv's). Before, the test's samples were
-  // dropped until its clock passed the packing's end, and the plots showed the packing and then
-  // only the test's late part.
+  // packed, on a clock of its own from zero (as history.csv's), and is plotted from its start
+  // (dropping its samples until its clock passed the packing's end would show the packing and
+  // then only the test's late part).
   if (s.generation != h.generation || (!h.time.empty() && s.row.time < h.time.back())) {
     h = GuiHistory{};
     h.generation = s.generation;

@@ -17,7 +17,7 @@
 
 namespace qs::app {
 
-// The quantities spheres and cells can be coloured by (the renderer's list, issue 5).
+// The quantities spheres and cells can be coloured by (the renderer's list).
 enum class ViewQuantity : int {
   kPressure = 0,   // excess pore pressure of the element's cell, Pa
   kRu,             // r_u of the element's cell, -

@@ -19,7 +19,7 @@ namespace {
 
 using test::Scene;
 
-// The issue's acceptance band for the restitution of a collision (issue 2).
+// The acceptance band for the restitution of a collision: 1 % of the target.
 constexpr double kRestitutionTol = 0.01;
 // Against the exact no-tension restitution (below) the only error left is the time
 // discretisation: with omega*dt = 1e-3 the contact starts and ends within one step, an
@@ -29,10 +29,10 @@ constexpr double kNoTensionTol = 2.0e-3;
 constexpr double kOmegaDtRestitution = 1.0e-3;
 // Velocity Verlet keeps a shadow energy; the energy itself errs by O((omega*dt)^2) within the
 // contact and by O((omega*dt)^2) at the step in which the contact switches on mid-step. With
-// omega*dt = 2e-4 both are ~4e-8, well under the 1e-6 the issue asks for.
+// omega*dt = 2e-4 both are ~4e-8, well under the 1e-6 asked for.
 constexpr double kOmegaDtEnergy = 2.0e-4;
 constexpr double kEnergyTol = 1.0e-6;
-// The issue's band for the incline accelerations (issue 2). The model's own deviation is the
+// The acceptance band for the incline accelerations, 2 %. The model's own deviation is the
 // lever arm r - delta instead of r, delta/r ~ 1e-6 here.
 constexpr double kInclineTol = 0.02;
 

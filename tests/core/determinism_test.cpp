@@ -1,4 +1,4 @@
-// Determinism (STYLE.md): a golden state hash after 1,000 steps of a 2,000-sphere pour, the same
+// Determinism (docs/style.md): a golden state hash after 1,000 steps of a 2,000-sphere pour, the same
 // for 1 and 2 threads, and N + N steps across a copy of the State (fresh Workspace) equal to 2N
 // steps, bit for bit.
 //

@@ -20,7 +20,7 @@ namespace {
 // subtracted from the other), and the pair torques a_i n x f and a_j n x f with a_i + a_j = |d|
 // balance the orbital moment d x f up to the rounding of d = |d| n. Velocity Verlet then
 // conserves both momenta exactly in exact arithmetic, so only rounding remains: ~1e-16 per
-// operation, growing like sqrt(steps) ~ 1e2 here. The 1e-10 leaves four decades.
+// operation, growing like sqrt(steps) ~ 1e2 here. The 1e-10 asked for leaves four decades.
 constexpr double kMomentumRelTol = 1.0e-10;
 
 constexpr int kSpheres = 50;

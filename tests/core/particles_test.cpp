@@ -14,7 +14,7 @@
 namespace qs::core {
 namespace {
 
-// The issue's band for the sample moments over 1e4 draws (issue 2). Statistically: for the
+// The acceptance band for the sample moments over 1e4 draws. Statistically: for the
 // coefficient of variation 0.3 used here the standard error of the sample mean is 0.3 % and that
 // of the sample deviation ~1 % (log-normal kurtosis 4.6), so 3 % is three standard errors of
 // the deviation; the seed is fixed, so the test is deterministic.

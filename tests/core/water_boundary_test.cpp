@@ -199,7 +199,7 @@ TEST(WaterBoundary, UndrainedSideElementMovedOutLowersPressureAndIsPushedBack) {
       addBoundaryLoads(m, s, ws, in);
       const double extra = s.force[0].y() - p_c * area;  // beyond the confining force, N
       if (!moving) {
-        // The old behaviour: the element's motion changes no water, nothing holds it.
+        // Without the moving boundary the element's motion changes no water, nothing holds it.
         EXPECT_EQ(u, 0.0);
         EXPECT_NEAR(extra, 0.0, 1e-12 * p_c * area);  // rounding of the two products only
         continue;
