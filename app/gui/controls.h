@@ -1,7 +1,7 @@
 // The window's control logic as plain data and free functions, testable without a window or GL:
 // what the keys and buttons do (play/pause, single step, speed, reset, switch scenario), the
-// queue of parameter edits that the physics thread applies between steps (and logs), and picking
-// an element or a cell from a screen point through the camera.
+// queue of parameter edits that the physics thread applies between steps (and logs). Picking an
+// element or a cell from a screen point is view/picking.h.
 //
 // Threading: the render thread writes Controls through these functions and the physics thread
 // takes from it (takeChunk, takeEdits) — the owner (SimThread) holds its mutex around both.
@@ -12,8 +12,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/vec.h"
 
@@ -70,40 +68,5 @@ std::vector<ParamEdit> takeEdits(Controls& c);
 using ApplyEdit = std::function<bool(const ParamEdit&)>;
 void applyEdits(const std::vector<ParamEdit>& edits, double time, const ApplyEdit& apply,
                 std::vector<std::string>& log);
-
-// ---- picking ----------------------------------------------------------------------------------
-
-struct Ray {
-  core::Vec3 origin;
-  core::Vec3 dir;  // unit
-};
-
-// The ray through pixel (px, py) of a viewport of width x height pixels (origin top left, y
-// down, as window systems report the mouse), from the inverse of projection * view.
-Ray screenRay(const Eigen::Matrix4d& inverse_view_projection, double px, double py, int width,
-              int height);
-
-// Nearest sphere the ray enters: index and distance along the ray; none if it misses them all.
-struct SphereHit {
-  std::size_t index = 0;
-  double t = 0.0;  // m along the ray
-};
-std::optional<SphereHit> pickSphere(const Ray& ray, const std::vector<core::Vec3>& centre,
-                                    const std::vector<double>& radius);
-
-// A regular grid of box cells: lower corner, cell widths, counts per axis.
-struct CellGrid {
-  core::Vec3 lo = core::Vec3::Zero();
-  core::Vec3 size = core::Vec3::Ones();
-  core::Vec3i n = core::Vec3i::Zero();
-};
-// The cell holding point p (clamped onto the grid); none if p lies outside it by more than
-// a cell's width of round-off.
-std::optional<core::Vec3i> cellOf(const CellGrid& grid, const core::Vec3& p);
-// The first cell the ray enters (where it crosses into the grid's box); none if it misses.
-std::optional<core::Vec3i> pickCell(const Ray& ray, const CellGrid& grid);
-// The cell where the ray crosses the plane x[axis] = position (a slice); none if it misses.
-std::optional<core::Vec3i> pickSliceCell(const Ray& ray, const CellGrid& grid, int axis,
-                                         double position);
 
 }  // namespace qs::app

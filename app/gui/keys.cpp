@@ -6,8 +6,8 @@
 
 namespace qs::app {
 
-ViewQuantity nextViewQuantity(ViewQuantity c) {
-  return static_cast<ViewQuantity>((static_cast<int>(c) + 1) % kViewQuantityCount);
+Quantity nextQuantity(Quantity c) {
+  return static_cast<Quantity>((static_cast<int>(c) + 1) % static_cast<int>(quantities().size()));
 }
 
 render::CellView nextCellView(render::CellView v) {
@@ -51,8 +51,8 @@ void handleKeys(GuiState& g, SimThread& sim) {
   }
   if (pressed(GLFW_KEY_BACKSPACE)) sim.withControls(requestReset);
   if (pressed(GLFW_KEY_C)) {
-    g.view.color_by = nextViewQuantity(g.view.color_by);
-    g.view.map = defaultMap(g.view.color_by);
+    g.view.color_by = nextQuantity(g.view.color_by);
+    g.view.map = quantityInfo(g.view.color_by).map;
     g.view.auto_range = true;
     g.view_dirty = true;
   }

@@ -9,8 +9,8 @@ namespace qs::app {
 
 void handleKeys(GuiState& g, SimThread& sim);
 
-// The next colour-by quantity after c (wrapping), and the next cell view.
-ViewQuantity nextViewQuantity(ViewQuantity c);
+// The next colour-by quantity after c in the quantity table (wrapping), and the next cell view.
+Quantity nextQuantity(Quantity c);
 render::CellView nextCellView(render::CellView v);
 
 }  // namespace qs::app

@@ -10,24 +10,6 @@
 
 namespace qs::app {
 
-const char* viewQuantityName(ViewQuantity c) {
-  switch (c) {
-    case ViewQuantity::kPressure: return "excess pore pressure";
-    case ViewQuantity::kRu: return "r_u (pore pressure ratio)";
-    case ViewQuantity::kVoidRatio: return "void ratio";
-    case ViewQuantity::kSpeed: return "speed";
-    case ViewQuantity::kDisplacement: return "displacement";
-    case ViewQuantity::kType: return "element type";
-    case ViewQuantity::kSingle: return "single colour";
-  }
-  return "?";
-}
-
-render::ColorMap defaultMap(ViewQuantity c) {
-  return c == ViewQuantity::kPressure || c == ViewQuantity::kRu ? render::ColorMap::kCoolWarm
-                                                                : render::ColorMap::kViridis;
-}
-
 // The panels draw no background of their own: the window is cleared to the panel colour first
 // (a clear costs llvmpipe a fraction of blending the same pixels).
 static constexpr ImGuiWindowFlags kPanelFlags =
@@ -73,18 +55,21 @@ int touchingContacts(const core::State& state, const core::Domain& domain, std::
 
 // ---- left panel ---------------------------------------------------------------------------------
 
-// A slider over a value shown in a display unit (value_si * scale); queues an edit of `key` when
+// A slider over a live parameter shown in its display unit (live.h's table); queues an edit when
 // the user lets go of it (so a drag is one logged edit, not hundreds).
-static void paramSlider(GuiState& g, SimThread& sim, const char* label, const char* key,
-                        double& value_si, double scale, float lo, float hi, const char* fmt,
-                        bool log_scale = false) {
-  float v = static_cast<float>(value_si * scale);
-  ImGui::SliderFloat(label, &v, lo, hi, fmt,
-                     log_scale ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+static void paramSlider(GuiState& g, SimThread& sim, const LiveParameter& row, double scenario) {
+  double value = row.get(g.edit);
+  float v = static_cast<float>(value * row.display_scale);
+  const std::string label = std::string(row.label) + " (" + row.display_unit + ")";
+  const bool log = row.widget == LiveParameter::Widget::kLogSlider;
+  ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(row.slider_lo(scenario)),
+                     static_cast<float>(row.slider_hi(scenario)), log ? "%.3g" : "%.4g",
+                     log ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
   if (ImGui::IsItemActive()) g.editing = true;
-  value_si = v / scale;
+  value = v / row.display_scale;
+  row.set(g.edit, value);
   if (ImGui::IsItemDeactivatedAfterEdit()) {
-    const ParamEdit e{key, value_si};
+    const ParamEdit e{row.key, value};
     sim.withControls([&](Controls& c) { queueEdit(c, e); });
   }
 }
@@ -138,46 +123,38 @@ static void simulationSection(GuiState& g, SimThread& sim, const Controls& c) {
 static void parameterSection(GuiState& g, SimThread& sim) {
   const Scenario& sc = g.snap.sim.scenario;
   LiveParameters& p = g.edit;
+  const bool boiling = sc.procedure == Procedure::kSandBoiling;
   ImGui::PushItemWidth(-10.0f * ImGui::GetFontSize());
-  if (sc.procedure != Procedure::kSandBoiling) {
-    paramSlider(g, sim, "amplitude (mm)", "cyclic.amplitude", p.amplitude, 1e3, 0.0f,
-                static_cast<float>(std::max(1.0, 5.0 * sc.amplitude * 1e3)), "%.3f");
-    paramSlider(g, sim, "period (s)", "cyclic.period", p.period, 1.0,
-                static_cast<float>(0.2 * sc.period), static_cast<float>(5.0 * sc.period), "%.4f");
-    paramSlider(g, sim, "cell pressure P_c (kPa)", "cyclic.confining_pressure",
-                p.confining_pressure, 1e-3, 0.0f,
-                static_cast<float>(std::max(10.0, 4.0 * sc.confining_pressure * 1e-3)), "%.1f");
-    paramSlider(g, sim, "vertical stress (kPa)", "cyclic.vertical_stress", p.vertical_stress,
-                1e-3, 0.0f, static_cast<float>(std::max(10.0, 4.0 * sc.vertical_stress * 1e-3)),
-                "%.1f");
-  }
-  paramSlider(g, sim, "K_x (m/s)", "water.permeability_x", p.permeability[0], 1.0, 1e-7f, 1.0f,
-              "%.2e", true);
-  paramSlider(g, sim, "K_y (m/s)", "water.permeability_y", p.permeability[1], 1.0, 1e-7f, 1.0f,
-              "%.2e", true);
-  paramSlider(g, sim, "K_z (m/s)", "water.permeability_z", p.permeability[2], 1.0, 1e-7f, 1.0f,
-              "%.2e", true);
-  paramSlider(g, sim, "water E_w (MPa)", "water.bulk_modulus", p.bulk_modulus, 1e-6, 0.1f,
-              3000.0f, "%.3g", true);
-  paramSlider(g, sim, "friction (-)", "contact.friction", p.friction, 1.0, 0.0f, 1.5f, "%.3f");
-  if (sc.procedure == Procedure::kSandBoiling) {
-    bool on = p.injection_on;
-    if (ImGui::Checkbox("water injection", &on)) {
-      p.injection_on = on;
-      const ParamEdit e{"boiling.injection_on", on ? 1.0 : 0.0};
-      sim.withControls([&](Controls& c) { queueEdit(c, e); });
-    }
-    int cell[3] = {p.injection_cell[0], p.injection_cell[1], p.injection_cell[2]};
-    ImGui::InputInt3("injection cell (j,k,l)", cell);
-    if (ImGui::IsItemActive()) g.editing = true;
-    if (ImGui::IsItemDeactivatedAfterEdit()) {
-      const char* keys[3] = {"boiling.injection_j", "boiling.injection_k", "boiling.injection_l"};
-      for (int a = 0; a < 3; ++a) {
-        const ParamEdit e{keys[a], static_cast<double>(cell[a])};
+  for (const LiveParameter& row : liveParameters()) {
+    if ((row.cyclic_only && boiling) || (row.boiling_only && !boiling)) continue;
+    using W = LiveParameter::Widget;
+    if (row.widget == W::kSlider || row.widget == W::kLogSlider) {
+      paramSlider(g, sim, row, row.from_scenario(sc));
+    } else if (row.widget == W::kSwitch) {
+      bool on = row.get(p) != 0.0;
+      if (ImGui::Checkbox(row.label, &on)) {
+        row.set(p, on ? 1.0 : 0.0);
+        const ParamEdit e{row.key, on ? 1.0 : 0.0};
         sim.withControls([&](Controls& c) { queueEdit(c, e); });
       }
     }
-    for (int a = 0; a < 3; ++a) p.injection_cell[a] = cell[a];
+  }
+  if (boiling) {
+    // The three cell indices side by side, edited together.
+    const LiveParameter* rows[3] = {findLiveParameter("boiling.injection_j"),
+                                    findLiveParameter("boiling.injection_k"),
+                                    findLiveParameter("boiling.injection_l")};
+    int cell[3];
+    for (int a = 0; a < 3; ++a) cell[a] = static_cast<int>(rows[a]->get(p));
+    ImGui::InputInt3("injection cell (j,k,l)", cell);
+    if (ImGui::IsItemActive()) g.editing = true;
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+      for (int a = 0; a < 3; ++a) {
+        const ParamEdit e{rows[a]->key, static_cast<double>(cell[a])};
+        sim.withControls([&](Controls& c) { queueEdit(c, e); });
+      }
+    }
+    for (int a = 0; a < 3; ++a) rows[a]->set(p, cell[a]);
   }
   ImGui::PopItemWidth();
 }
@@ -186,12 +163,11 @@ static void viewSection(GuiState& g) {
   ViewSettings& v = g.view;
   bool changed = false;
   ImGui::PushItemWidth(-7.0f * ImGui::GetFontSize());
-  int cb = static_cast<int>(v.color_by);
-  if (ImGui::BeginCombo("colour by", viewQuantityName(v.color_by))) {
-    for (int i = 0; i < kViewQuantityCount; ++i) {
-      if (ImGui::Selectable(viewQuantityName(static_cast<ViewQuantity>(i)), i == cb)) {
-        v.color_by = static_cast<ViewQuantity>(i);
-        v.map = defaultMap(v.color_by);
+  if (ImGui::BeginCombo("colour by", quantityInfo(v.color_by).label)) {
+    for (const QuantityInfo& q : quantities()) {
+      if (ImGui::Selectable(q.label, q.quantity == v.color_by)) {
+        v.color_by = q.quantity;
+        v.map = q.map;
         v.auto_range = true;
         changed = true;
       }

@@ -1,8 +1,5 @@
 #include "app/gui/sim_thread.h"
 
-#include "app/io/scenario_file.h"
-#include "app/io/specimen_cache.h"
-
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -12,6 +9,8 @@
 #include <cmath>
 #include <exception>
 
+#include "app/io/scenario_file.h"
+#include "app/io/specimen_cache.h"
 #include "app/sim/error.h"
 
 namespace qs::app {
@@ -23,41 +22,7 @@ static double secondsSince(Clock::time_point t0) {
 }
 
 bool applyLiveEdit(LiveParameters& live, const ParamEdit& edit) {
-  const std::string& k = edit.key;
-  const double v = edit.value;
-  if (!std::isfinite(v)) return false;
-  auto positive = [&](double& field) {
-    if (v <= 0.0) return false;
-    field = v;
-    return true;
-  };
-  auto nonNegative = [&](double& field) {
-    if (v < 0.0) return false;
-    field = v;
-    return true;
-  };
-  if (k == "cyclic.amplitude") return nonNegative(live.amplitude);
-  if (k == "cyclic.period") return positive(live.period);
-  if (k == "cyclic.confining_pressure") return nonNegative(live.confining_pressure);
-  if (k == "cyclic.vertical_stress") return nonNegative(live.vertical_stress);
-  if (k == "water.permeability_x") return positive(live.permeability[0]);
-  if (k == "water.permeability_y") return positive(live.permeability[1]);
-  if (k == "water.permeability_z") return positive(live.permeability[2]);
-  if (k == "water.bulk_modulus") return positive(live.bulk_modulus);
-  if (k == "contact.friction") return nonNegative(live.friction);
-  if (k == "boiling.injection_on") {
-    live.injection_on = v != 0.0;
-    return true;
-  }
-  for (int a = 0; a < 3; ++a) {
-    const char* names[3] = {"boiling.injection_j", "boiling.injection_k", "boiling.injection_l"};
-    if (k == names[a]) {
-      if (v < 1.0 || v != std::floor(v)) return false;
-      live.injection_cell[a] = static_cast<int>(v);
-      return true;
-    }
-  }
-  return false;
+  return setLive(live, edit.key, edit.value);
 }
 
 void copyForView(const Simulation& sim, Simulation& view) {

@@ -53,12 +53,9 @@ struct Snapshot {
   std::string error;                 // why the physics stopped (divergence, bad scenario)
 };
 
-// Applies one edit to the live parameters (simulation.h's LiveParameters, picked up by the next
-// advanceSimulation), keys named after the scenario file's sections: cyclic.amplitude (m),
-// cyclic.period (s), cyclic.confining_pressure (Pa), cyclic.vertical_stress (Pa),
-// water.permeability_x|y|z (m/s), water.bulk_modulus (Pa), contact.friction (-),
-// boiling.injection_on (0/1), boiling.injection_j|k|l (1-based). False for an unknown key or a
-// value out of range (nothing changes then).
+// Applies one edit to the live parameters (app/sim/live.h, picked up by the next
+// advanceSimulation), by their table's key and range. False for an unknown key or a value out of
+// range (nothing changes then).
 bool applyLiveEdit(LiveParameters& live, const ParamEdit& edit);
 
 // The copy published in a snapshot: all of `sim` but the workspace and the history rows.

@@ -11,32 +11,19 @@
 
 #include "app/gui/history.h"
 #include "app/gui/sim_thread.h"
+#include "app/view/quantity.h"
 #include "render/camera.h"
 #include "render/colormap.h"
 #include "render/scene.h"
 
 namespace qs::app {
 
-// The quantities spheres and cells can be coloured by (the renderer's list).
-enum class ViewQuantity : int {
-  kPressure = 0,   // excess pore pressure of the element's cell, Pa
-  kRu,             // r_u of the element's cell, -
-  kVoidRatio,      // void ratio of the element's cell, -
-  kSpeed,          // |v|, m/s
-  kDisplacement,   // |travel since the reference|, m
-  kType,           // element type (categorical)
-  kSingle,         // one colour
-};
-inline constexpr int kViewQuantityCount = 7;
-const char* viewQuantityName(ViewQuantity c);
-// The colour map that suits a quantity: diverging for signed pore pressures, else viridis.
-render::ColorMap defaultMap(ViewQuantity c);
 
 struct ViewSettings {
   render::Camera camera;
   bool camera_framed = false;       // set once the first snapshot framed the specimen
   render::ViewPreset preset = render::ViewPreset::kIso;
-  ViewQuantity color_by = ViewQuantity::kPressure;
+  Quantity color_by = Quantity::kPressure;  // the quantity table's (app/view/quantity.h)
   render::ColorMap map = render::ColorMap::kCoolWarm;
   bool auto_range = true;
   float range_lo = -1000.0f, range_hi = 1000.0f;  // fixed range in the quantity's unit

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/gui/controls.h"
+#include "app/view/picking.h"
 #include "app/view/scene_builder.h"
 
 namespace qs::app {
@@ -34,19 +35,11 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
   o.hi = v.range_hi;
   o.view = v.preset;
   o.travel_ref = g.travel_ref;
-  const CellQuantity cq = v.color_by == ViewQuantity::kRu          ? CellQuantity::kRu
-                          : v.color_by == ViewQuantity::kVoidRatio ? CellQuantity::kVoidRatio
-                                                                   : CellQuantity::kPressure;
-  Field field = cellField(sim.model, sim.state, cq, sim.control.sigma_v0, sim.control.u0);
-  switch (v.color_by) {
-    case ViewQuantity::kPressure:
-    case ViewQuantity::kRu:
-    case ViewQuantity::kVoidRatio: o.color_by = ColorBy::kField; break;
-    case ViewQuantity::kSpeed: o.color_by = ColorBy::kSpeed; break;
-    case ViewQuantity::kDisplacement: o.color_by = ColorBy::kDisplacement; break;
-    case ViewQuantity::kType: o.color_by = ColorBy::kType; break;
-    case ViewQuantity::kSingle: o.color_by = ColorBy::kSingle; break;
-  }
+  // The cells carry the quantity's field (the pressure's for a grain quantity: the cell view
+  // shows it).
+  const QuantityInfo& q = quantityInfo(v.color_by);
+  Field field = cellField(sim.model, sim.state, q.cell, sim.control.sigma_v0, sim.control.u0);
+  o.color_by = q.color_by;
   o.cell_view = v.cells;
   o.slice_axis = v.slice_axis;
   {
@@ -82,9 +75,9 @@ Selection pickInScene(const render::Scene& scene, double px, double py, int widt
   Selection sel;
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
   const Ray ray = screenRay(inverseViewProjection(scene.camera, aspect), px, py, width, height);
-  CellGrid grid;
-  grid.lo = scene.cells.origin.cast<double>();
-  grid.size = scene.cells.width.cast<double>();
+  core::CellGrid grid;  // the scene's cells (the pore-water grid, in the scene's floats)
+  grid.origin = scene.cells.origin.cast<double>();
+  grid.width = scene.cells.width.cast<double>();
   grid.n = scene.cells.n;
   std::vector<core::Vec3> centre(scene.spheres.size());
   std::vector<double> radius(scene.spheres.size());
@@ -95,7 +88,7 @@ Selection pickInScene(const render::Scene& scene, double px, double py, int widt
   std::optional<core::Vec3i> cell;
   if (const auto hit = pickSphere(ray, centre, radius)) {
     sel.element = hit->index;
-    cell = cellOf(grid, centre[hit->index]);
+    cell = cellAt(grid, centre[hit->index]);
   } else if (scene.cells.view == render::CellView::kSlice) {
     cell = pickSliceCell(ray, grid, scene.cells.slice_axis, scene.cells.slice_position);
   } else {

@@ -1,5 +1,7 @@
 #include "app/headless/frame_recorder.h"
 
+#include "app/sim/simulation.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +23,7 @@ struct FrameRecorder::RendererHolder {
 
 std::int64_t FrameRecorder::stepsPerFrame(double dt, double fps) {
   if (!(dt > 0.0) || !(fps > 0.0)) throw std::runtime_error("frames: dt and fps must be > 0");
-  return std::max<std::int64_t>(1, std::llround(1.0 / (fps * dt)));
+  return stepsIn(1.0 / fps, dt);
 }
 
 FrameRecorder::FrameRecorder(const FrameOptions& options, const core::Model& model,

@@ -13,7 +13,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '5'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '6'};
 constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '2'};
 
 struct Writer {
@@ -122,17 +122,16 @@ void controllerFields(IO& io, C& c) {
   io.vec(c.strip_x0);
 }
 
-template <class IO, class P>
-void liveFields(IO& io, P& p) {
-  io.pod(p.amplitude);
-  io.pod(p.period);
-  io.pod(p.confining_pressure);
-  io.pod(p.vertical_stress);
-  io.pod(p.permeability);
-  io.pod(p.bulk_modulus);
-  io.pod(p.friction);
-  io.pod(p.injection_on);
-  io.pod(p.injection_cell);
+// The live parameters, by their table (app/sim/live.h), each as a double.
+void liveFields(Writer& w, const LiveParameters& p) {
+  for (const LiveParameter& row : liveParameters()) w.pod(row.get(p));
+}
+void liveFields(Reader& r, LiveParameters& p) {
+  for (const LiveParameter& row : liveParameters()) {
+    double v = 0.0;
+    r.pod(v);
+    row.set(p, v);
+  }
 }
 
 template <class IO, class R>

@@ -36,54 +36,7 @@ Box boxOf(const Scenario& s) {
 
 std::int64_t stepsOf(double t, double dt) { return static_cast<std::int64_t>(std::llround(t / dt)); }
 
-std::int64_t outputSteps(const Scenario& s) { return std::max<std::int64_t>(1, stepsOf(s.output_interval, s.dt)); }
-
-LiveParameters liveFromScenario(const Scenario& s) {
-  LiveParameters p;
-  p.amplitude = s.amplitude;
-  p.period = s.period;
-  p.confining_pressure = s.confining_pressure;
-  p.vertical_stress = s.vertical_stress;
-  p.permeability = Vec3(s.permeability[0], s.permeability[1], s.permeability[2]);
-  if (s.procedure == Procedure::kSandBoiling) p.permeability.z() *= s.kz_factor;
-  p.bulk_modulus = s.bulk_modulus;
-  p.friction = s.friction;
-  p.injection_on = true;
-  p.injection_cell[0] = s.injection.j;
-  p.injection_cell[1] = s.injection.k;
-  p.injection_cell[2] = s.injection.l;
-  return p;
-}
-
-bool sameLive(const LiveParameters& a, const LiveParameters& b) {
-  return a.amplitude == b.amplitude && a.period == b.period &&
-         a.confining_pressure == b.confining_pressure && a.vertical_stress == b.vertical_stress &&
-         a.permeability == b.permeability && a.bulk_modulus == b.bulk_modulus &&
-         a.friction == b.friction && a.injection_on == b.injection_on &&
-         std::equal(a.injection_cell, a.injection_cell + 3, b.injection_cell);
-}
-
-std::string describeEdit(const LiveParameters& a, const LiveParameters& b) {
-  std::ostringstream o;
-  auto num = [&](const char* name, double x, double y) {
-    if (x != y) o << name << " " << x << " -> " << y << "; ";
-  };
-  num("amplitude", a.amplitude, b.amplitude);
-  num("period", a.period, b.period);
-  num("P_c", a.confining_pressure, b.confining_pressure);
-  num("sigma_v", a.vertical_stress, b.vertical_stress);
-  num("K_x", a.permeability.x(), b.permeability.x());
-  num("K_y", a.permeability.y(), b.permeability.y());
-  num("K_z", a.permeability.z(), b.permeability.z());
-  num("E_w", a.bulk_modulus, b.bulk_modulus);
-  num("friction", a.friction, b.friction);
-  if (a.injection_on != b.injection_on) o << "injection " << (b.injection_on ? "on" : "off") << "; ";
-  if (!std::equal(a.injection_cell, a.injection_cell + 3, b.injection_cell)) {
-    o << "injection cell (" << b.injection_cell[0] << "," << b.injection_cell[1] << ","
-      << b.injection_cell[2] << "); ";
-  }
-  return o.str();
-}
+std::int64_t outputSteps(const Scenario& s) { return stepsIn(s.output_interval, s.dt); }
 
 // The test grid: cells over [0,Lx] x [0,Ly] x [0, top + margin].
 core::CellGrid testGrid(const Scenario& s, double top) {
@@ -523,7 +476,8 @@ void configureModel(Simulation& sim) {
   } else {
     f.grid = testGrid(s, c.specimen_top);
     f.bulk_modulus = sim.live.bulk_modulus;
-    f.permeability = sim.live.permeability;
+    f.permeability = Vec3(sim.live.permeability[0], sim.live.permeability[1],
+                          sim.live.permeability[2]);
     // Each face as the scenario gives it for this phase ([faces]).
     const FaceSet& faces = phaseFaces(s, c.phase);
     for (int i = 0; i < 4; ++i) f.faces[kFaceIndex[i]] = coreFace(faces[i]);
@@ -634,6 +588,10 @@ void advanceSimulation(Simulation& sim, std::int64_t n) {
 }
 
 void checkDivergence(const Simulation& sim) { divergenceCheck(sim); }
+
+std::int64_t stepsIn(double seconds, double dt) {
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(seconds / dt)));
+}
 
 bool simulationDone(const Simulation& sim) { return sim.control.phase == Phase::kDone; }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/sim/history.h"
+#include "app/sim/live.h"
 #include "app/sim/scenario.h"
 #include "core/inputs.h"
 #include "core/model.h"
@@ -33,20 +34,6 @@ enum class Phase : int {
   kLoading = 2,
   kInjecting = 3,
   kDone = 4,
-};
-
-// Parameters the window may change between steps (applied by advanceSimulation before the next
-// step; a change is logged in Simulation::log). SI units. They start from the scenario's values.
-struct LiveParameters {
-  double amplitude = 0.0;           // cyclic shear displacement amplitude, m
-  double period = 1.0;              // cyclic period, s
-  double confining_pressure = 0.0;  // P_c on the y sides, Pa
-  double vertical_stress = 0.0;     // vertical stress applied by the loading plate, Pa
-  core::Vec3 permeability = core::Vec3::Constant(1.0e-4);  // K_x, K_y, K_z, m/s
-  double bulk_modulus = 2.2e9;      // E_w, Pa
-  double friction = 0.5;            // particle-particle Coulomb coefficient, -
-  bool injection_on = true;         // sand boiling: the source in the injection cell flows
-  int injection_cell[3] = {3, 3, 2};  // 1-based (j,k,l) of the injection cell
 };
 
 // The procedure controller's state: everything beyond core::State that a resumed run needs to
@@ -125,6 +112,10 @@ void advanceSimulation(Simulation& sim, std::int64_t n);
 // finite, an element has left the region on a bounded axis, or a cell pressure is not finite.
 // advanceSimulation calls it at every output row; the runner calls it before each checkpoint.
 void checkDivergence(const Simulation& sim);
+
+// Whole steps of dt in an interval of `seconds` (at least one): output rows, checkpoints, VTK
+// and film frames all count their intervals this way.
+std::int64_t stepsIn(double seconds, double dt);
 
 // True when the scenario has reached its end (end time or the packing's end condition).
 bool simulationDone(const Simulation& sim);

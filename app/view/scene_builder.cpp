@@ -62,25 +62,6 @@ void faceCorners(int axis, double w, const core::Vec3& lo, const core::Vec3& hi,
 
 }  // namespace
 
-ColorBy parseColorBy(const std::string& name) {
-  if (name == "single") return ColorBy::kSingle;
-  if (name == "type") return ColorBy::kType;
-  if (name == "speed") return ColorBy::kSpeed;
-  if (name == "displacement") return ColorBy::kDisplacement;
-  return ColorBy::kField;
-}
-
-const char* colorByName(ColorBy by) {
-  switch (by) {
-    case ColorBy::kSingle: return "single";
-    case ColorBy::kType: return "type";
-    case ColorBy::kSpeed: return "speed";
-    case ColorBy::kDisplacement: return "displacement";
-    case ColorBy::kField: break;
-  }
-  return "field";
-}
-
 Field cellField(const core::Model& model, const core::State& state, CellQuantity q, double sigma_v0,
                 double u0) {
   Field f;

@@ -29,10 +29,7 @@ enum class ColorBy {
   kField,         // the caller's Field (pressure, r_u, void ratio, ...)
 };
 
-// Accepts "single", "type", "speed", "displacement"; any other name is a field name
-// (e.g. "pressure", "ru", "void_ratio") for the caller to resolve into a Field: returns kField.
-ColorBy parseColorBy(const std::string& name);
-const char* colorByName(ColorBy by);
+// The quantities by name, with their colour maps and ranges: view/quantity.h.
 
 // A scalar quantity from outside the engine, per particle or per cell of a box grid.
 struct Field {

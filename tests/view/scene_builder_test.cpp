@@ -2,6 +2,7 @@
 // colour range, reduced radii and vectors in a strip, walls and seam, the type legend.
 #include <gtest/gtest.h>
 
+#include "app/view/quantity.h"
 #include "app/view/scene_builder.h"
 #include "core/particles.h"
 
@@ -148,12 +149,36 @@ TEST(SceneBuilder, WallsSeamAndFraming) {
   EXPECT_DOUBLE_EQ(hi.x(), 0.04);
 }
 
-TEST(SceneBuilder, ParseColorBy) {
-  EXPECT_EQ(parseColorBy("type"), ColorBy::kType);
-  EXPECT_EQ(parseColorBy("speed"), ColorBy::kSpeed);
-  EXPECT_EQ(parseColorBy("displacement"), ColorBy::kDisplacement);
-  EXPECT_EQ(parseColorBy("single"), ColorBy::kSingle);
-  EXPECT_EQ(parseColorBy("pressure"), ColorBy::kField);
+// One table names every quantity once: the window, --color-by and the frames read it, so a
+// name finds its row, every row its name, and the window and the frames get one colour map and
+// one default range.
+TEST(Quantities, OneTableNamesEveryQuantityWithItsMapAndRange) {
+  EXPECT_EQ(quantities().size(), 7u);
+  for (const QuantityInfo& q : quantities()) {
+    SCOPED_TRACE(q.name);
+    ASSERT_EQ(findQuantity(q.name), &q);
+    EXPECT_EQ(&quantityInfo(q.quantity), &q);
+    EXPECT_NE(quantityNames().find(q.name), std::string::npos);
+    EXPECT_EQ(q.per_cell, q.color_by == ColorBy::kField);
+  }
+  EXPECT_EQ(findQuantity("pressur"), nullptr);
+  EXPECT_EQ(findQuantity("speed")->color_by, ColorBy::kSpeed);
+  EXPECT_EQ(findQuantity("ru")->cell, CellQuantity::kRu);
+  EXPECT_EQ(findQuantity("pressure")->map, render::ColorMap::kCoolWarm);  // signed: diverging
+  EXPECT_EQ(findQuantity("ru")->map, render::ColorMap::kViridis);
+  Scenario ct;
+  ct.procedure = Procedure::kCyclicTorsion;
+  ct.vertical_stress = 25e3;
+  double lo = 0.0, hi = 0.0;
+  ASSERT_TRUE(defaultRange(*findQuantity("pressure"), ct, lo, hi));
+  EXPECT_EQ(lo, -25e3);
+  EXPECT_EQ(hi, 25e3);
+  ASSERT_TRUE(defaultRange(*findQuantity("ru"), ct, lo, hi));
+  EXPECT_EQ(hi, 1.0);
+  Scenario sb;
+  sb.procedure = Procedure::kSandBoiling;
+  EXPECT_FALSE(defaultRange(*findQuantity("pressure"), sb, lo, hi));  // from the first frame
+  EXPECT_FALSE(defaultRange(*findQuantity("void_ratio"), ct, lo, hi));
 }
 
 }  // namespace

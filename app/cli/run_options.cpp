@@ -1,0 +1,36 @@
+#include "app/cli/run_options.h"
+
+namespace qs::app {
+
+void addRunOptions(CLI::App* cmd, RunOptions& opt) {
+  cmd->add_option("scenario", opt.scenario, "built-in name (see `quicksand scenarios`) or path")
+      ->required();
+  cmd->add_option("--out", opt.out, "output folder (default out/<scenario name>)");
+  cmd->add_option("--set", opt.sets,
+                  "override a key: --set water.bulk_modulus=2.2e9 (repeatable)");
+  cmd->add_option("--until", opt.until,
+                  "end the test at this simulated time, s (the packing, when it runs first, "
+                  "always completes)");
+  cmd->add_option("--threads", opt.threads, "worker threads (0 = all cores)");
+  cmd->add_flag("--vtk", opt.vtk, "write a ParaView series (particles .vtp, cells .vti, .pvd)");
+  cmd->add_flag("--resume", opt.resume, "continue from DIR/checkpoint.qs");
+  cmd->add_flag("--frames", opt.frames,
+                "write PNG frames DIR/frames/frame_NNNNN.png (OSMesa) during the test");
+  cmd->add_option("--fps", opt.fps, "frames per simulated second (default 25)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--size", opt.size, "frame size WIDTHxHEIGHT (default 1280x720)");
+  cmd->add_option("--color-by", opt.color_by,
+                  "pressure, ru, void_ratio, speed, displacement, type or single (default "
+                  "pressure)");
+  cmd->add_option("--view", opt.view, "iso, x, y or z (default iso)");
+  cmd->add_option("--range", opt.range,
+                  "with --frames: fixed colour range LO:HI (default: cyclic torsion pressure "
+                  "+-sigma_v, r_u 0:1, else the first frame's range, kept for the series)");
+  cmd->add_flag("--section", opt.section,
+                "with --frames: the vertical section of seed Fig. 11 (cells cut by the mid y "
+                "plane, the strip's elements small with displacement vectors, looking along y)");
+  cmd->add_flag("--movie", opt.movie,
+                "with --frames: also DIR/movie.mp4 when ffmpeg is on the PATH");
+}
+
+}  // namespace qs::app

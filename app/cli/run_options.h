@@ -1,0 +1,32 @@
+// `quicksand run`'s options: parsed by CLI11 into RunOptions, apart from the run loop (run.cpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace qs::app {
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> sets;
+  double until = -1.0;
+  int threads = -1;
+  bool vtk = false;
+  bool resume = false;
+  bool frames = false;       // --frames: PNG frames through OSMesa
+  double fps = 25.0;         // frames per simulated second
+  std::string size = "1280x720";
+  std::string color_by = "pressure";
+  std::string view = "iso";
+  bool section = false;      // --section: the vertical section of seed Fig. 11
+  std::string range;         // --range LO:HI, the fixed colour range
+  bool movie = false;
+};
+
+// Adds run's options to its subcommand, writing into `opt`.
+void addRunOptions(CLI::App* cmd, RunOptions& opt);
+
+}  // namespace qs::app

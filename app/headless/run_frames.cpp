@@ -1,0 +1,110 @@
+#include "app/headless/run_frames.h"
+
+#include <cstdio>
+#include <ostream>
+
+#include "app/sim/error.h"
+#include "render/camera.h"
+
+namespace qs::app {
+
+FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const std::string& size,
+                     const std::string& color_by, const std::string& view,
+                     const std::string& range, double fps, bool section, bool movie) {
+  FramePlan p;
+  FrameOptions& fo = p.options;
+  fo.dir = out_dir + "/frames";
+  fo.fps = fps;
+  int w = 0, h = 0;
+  if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 ||
+      h > 8192) {
+    throw InputError("--size " + size + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+  }
+  fo.width = w;
+  fo.height = h;
+  p.quantity = findQuantity(color_by);
+  if (!p.quantity) {
+    throw InputError("--color-by " + color_by + ": expected one of " + quantityNames());
+  }
+  fo.scene.color_by = p.quantity->color_by;
+  fo.scene.map = p.quantity->map;
+  if (!render::parseViewPreset(view, fo.scene.view)) {
+    throw InputError("--view " + view + ": expected one of iso, x, y, z");
+  }
+  fo.scene.title = scenario.name;
+  double lo = 0.0, hi = 0.0;
+  if (!range.empty()) {
+    char tail = 0;
+    if (std::sscanf(range.c_str(), "%lf:%lf%c", &lo, &hi, &tail) != 2 || !(hi > lo)) {
+      throw InputError("--range " + range + ": expected LO:HI with LO < HI, e.g. -2e4:2e4");
+    }
+    fo.scene.auto_range = false;
+  } else if (defaultRange(*p.quantity, scenario, lo, hi)) {
+    fo.scene.auto_range = false;
+  }
+  fo.scene.lo = lo;
+  fo.scene.hi = hi;
+  p.section = section;
+  p.movie = movie;
+  return p;
+}
+
+void RunFrames::start(const Simulation& sim) {
+  if (rec_) return;
+  const bool filmed = sim.control.phase != Phase::kPacking ||
+                      sim.scenario.procedure == Procedure::kPacking;
+  if (!filmed) return;
+  FrameOptions& fo = plan_.options;
+  if (plan_.section) {
+    // Seed Fig. 11: looking along y at the section, its cells cut by the mid plane coloured by
+    // the quantity, its elements drawn small with their displacement since the test began.
+    SceneOptions& so = fo.scene;
+    sectionBox(sim, so.strip_lo, so.strip_hi);
+    so.view = render::ViewPreset::kY;
+    so.cell_view = render::CellView::kSlice;
+    so.slice_axis = 1;
+    so.slice_position = 0.5 * (so.strip_lo.y() + so.strip_hi.y());
+    so.cell_alpha = 0.9f;
+    so.vectors = true;
+    so.project_axis = 1;
+    so.vector_scale = 1.0;
+    so.radius_factor = 0.35;
+    so.hide_outside_strip = true;
+    so.travel_ref = sim.state.travel;
+  }
+  rec_ = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
+  if (plan_.section) {
+    // Frame the sliced grid across x and z (the slice spans it), the section's depth in y, with
+    // room above for the grains the seepage lifts.
+    const core::CellGrid& g = sim.model.fluid.grid;
+    core::Vec3 lo = g.origin, hi = g.origin + g.n.cast<double>().cwiseProduct(g.width);
+    lo.y() = fo.scene.strip_lo.y();
+    hi.y() = fo.scene.strip_hi.y();
+    hi.z() += 0.15 * (hi.z() - lo.z());
+    rec_->camera() = boxCamera(lo, hi, fo.scene.view, static_cast<float>(fo.width) / fo.height);
+  }
+}
+
+std::int64_t RunFrames::stepsToNextFrame(const core::State& state) const {
+  return rec_ ? rec_->stepsToNextFrame(state) : 0;
+}
+
+void RunFrames::capture(const Simulation& sim) {
+  if (!rec_) return;
+  const Field field = quantityField(sim, *plan_.quantity);
+  rec_->capture(sim.model, sim.state, field.per_cell.empty() ? nullptr : &field);
+}
+
+void RunFrames::finish(const std::string& out_dir, std::ostream& log) {
+  if (!rec_) return;
+  log << "  " << rec_->framesWritten() << " frames in " << plan_.options.dir << "/\n";
+  if (!plan_.movie) return;
+  std::string msg;
+  if (makeMovie(plan_.options.dir, out_dir + "/movie.mp4", 25.0, &msg)) {
+    log << "  movie " << out_dir << "/movie.mp4\n";
+  } else {
+    log << "  no movie: " << msg << "\n";
+  }
+}
+
+}  // namespace qs::app

@@ -1,0 +1,48 @@
+// The frames of a headless run (`quicksand run --frames`): what to draw, checked before the run
+// starts (FramePlan), and the recorder that draws them as the run goes (RunFrames): it starts
+// with the test (or the packing scenario), draws Fig. 11's section when asked, and encodes the
+// movie at the end.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "app/headless/frame_recorder.h"
+#include "app/sim/simulation.h"
+#include "app/view/quantity.h"
+
+namespace qs::app {
+
+struct FramePlan {
+  FrameOptions options;   // folder, size, rate and the scene's quantity, map, range and view
+  const QuantityInfo* quantity = nullptr;
+  bool section = false;   // seed Fig. 11's vertical section
+  bool movie = false;     // encode movie.mp4 at the end
+};
+
+// The plan for a run writing into `out_dir`, from the options' words. Throws InputError naming
+// the option and the value when one is not understood.
+FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const std::string& size,
+                     const std::string& color_by, const std::string& view,
+                     const std::string& range, double fps, bool section, bool movie);
+
+class RunFrames {
+ public:
+  explicit RunFrames(FramePlan plan) : plan_(std::move(plan)) {}
+  // Starts the recorder once the part of the run that is filmed has begun (the test, or the
+  // packing scenario); nothing before, or once started.
+  void start(const Simulation& sim);
+  // Steps to the next frame (0 when there is no recorder yet or a frame is due now).
+  std::int64_t stepsToNextFrame(const core::State& state) const;
+  // Writes the frame due at this step, if any.
+  void capture(const Simulation& sim);
+  // Says how many frames were written and encodes the movie if asked.
+  void finish(const std::string& out_dir, std::ostream& log);
+
+ private:
+  FramePlan plan_;
+  std::unique_ptr<FrameRecorder> rec_;
+};
+
+}  // namespace qs::app
