@@ -1,0 +1,271 @@
+// The procedures over time (seed: preparation of the specimen, numerical simulation, sand
+// boiling): which phase runs, when a phase ends, and what the boundaries do between steps. core/
+// does the physics of a step.
+#include "app/sim/internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "app/sim/error.h"
+#include "app/sim/internal.h"
+#include "core/measure.h"
+#include "core/step.h"
+
+namespace qs::app {
+
+// Fraction (0..1) of the test loads applied: ramped over the first half of consolidation so
+// the specimen is not hit by a step load.
+double loadRamp(const Simulation& sim) {
+  if (sim.control.phase != Phase::kConsolidating) return 1.0;
+  const double t_ramp = 0.5 * sim.scenario.consolidation_time;
+  if (t_ramp <= 0.0) return 1.0;
+  return std::min(1.0, sim.state.time / t_ramp);
+}
+
+// The loads of the coming step that depend on time: the confining pressure and the plate's
+// weight, ramped up over the first half of consolidation (core::Inputs).
+void setTimeDependentLoads(Simulation& sim) {
+  core::Inputs& in = sim.inputs;
+  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) {
+    in.confining_pressure = 0.0;
+    in.plate_weight_factor = 1.0;
+    return;
+  }
+  const double ramp = loadRamp(sim);
+  in.confining_pressure = ramp * sim.live.confining_pressure;
+  const double g = sim.model.gravity.norm();
+  const double a = sim.model.boundary.plate_area;
+  in.plate_weight_factor = core::plateWeightFactor(sim.state, ramp * sim.live.vertical_stress, a,
+                                                   g, sim.model.fluid.density);
+}
+
+// From a phase whose faces are `before` to one whose faces are `after`: a boundary whose face
+// stops the water from now on (and let it through before) starts to move the water's boundary
+// from where it is now, so that no cell's pore volume jumps.
+void closeWaterBoundaries(Simulation& sim, const FaceSet& before, const FaceSet& after) {
+  core::State& st = sim.state;
+  std::vector<double>& ref = sim.control.water_boundary_reference;
+  ref.resize(st.size(), 0.0);
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const int f = core::BoundaryModel::kFaceOf[static_cast<int>(st.type[i])];
+    if (f < 0) continue;
+    const int named = f == 5 ? 3 : f - 2;  // kFaceIndex's inverse
+    if (passesWater(before[named]) && !passesWater(after[named])) {
+      ref[i] = st.travel[i][f / 2];
+    }
+  }
+}
+
+void beginLoading(Simulation& sim) {
+  Controller& c = sim.control;
+  const Scenario& s = sim.scenario;
+  const Phase before = c.phase;
+  c.phase = Phase::kLoading;
+  c.phase_start_step = sim.state.step;
+  if (before == Phase::kConsolidating) {
+    closeWaterBoundaries(sim, s.faces_consolidation, s.faces_test);
+  }
+  configureModel(sim);
+  // r_u's basis: the applied vertical effective stress now (the plate's vertical stress less
+  // the excess pore pressure that consolidation has left), as the laboratory takes it.
+  const HistoryRow r = latestHistory(sim);
+  c.u0 = r.u_mean;
+  c.sigma_v0 = sim.live.vertical_stress - r.u_mean;
+  c.sigma_v0_measured = r.sigma_v_eff;
+  c.void_ratio0 = r.void_ratio;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "t = %.4f s: cyclic loading begins (applied sigma'_v0 = %.4g kPa, measured %.4g kPa, "
+                "e = %.4f)",
+                sim.state.time, c.sigma_v0 / 1e3, r.sigma_v_eff / 1e3, r.void_ratio);
+  sim.log.push_back(buf);
+}
+
+void finishPacking(Simulation& sim) {
+  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: packing finished (" +
+                    std::to_string(sim.state.size()) + " elements, top at " +
+                    std::to_string(core::specimenTop(sim.state)) + " m)");
+  if (sim.scenario.procedure == Procedure::kPacking) {
+    sim.control.phase = Phase::kDone;
+    return;
+  }
+  sim.packed = sim.state;
+  sim.packed_pending = true;
+  sim.packing_history = sim.history;
+  beginTest(sim);
+}
+
+void beginTest(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  core::State& st = sim.state;
+  const Box b = boxOf(s);
+  Controller& c = sim.control;
+  c.specimen_top = core::specimenTop(st);
+  c.plate_level = c.specimen_top - s.plate_thickness;
+  // Love-Weber region (history.h): the interior, a grain layer or more clear of the base (whose
+  // wall contacts are not pairs), the loading plate and the sides, where the pair estimate is
+  // unbiased.
+  const double m = 2.0 * s.radius_mean;
+  // The test's clock starts at zero from the packed specimen.
+  st.time = 0.0;
+  st.step = 0;
+  st.fluid = core::FluidState{};
+  // Displacements count from the packed specimen (the water's boundary follows them, boundary.h).
+  std::fill(st.travel.begin(), st.travel.end(), Vec3::Zero());
+  c.phase_start_step = 0;
+  c.water_boundary_reference.assign(st.size(), 0.0);
+  c.side_entry.assign(st.size(), 0.0);
+  c.u0 = c.sigma_v0 = c.sigma_v0_measured = c.void_ratio0 = 0.0;
+  if (s.procedure == Procedure::kCyclicTorsion) {
+    core::assignElementTypes(st, typeRule(sim));
+    c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
+    // The whole width: the y sides carry less of the vertical load than the interior (their
+    // elements are held by a force, not by a wall), so only the whole cross-section's average
+    // is the plate's load.
+    c.stress_lo = Vec3(0.0, 0.0, 3.0 * s.radius_mean);
+    c.stress_hi = Vec3(b.lx, b.ly, c.plate_level - s.radius_mean);
+  } else {
+    std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
+    c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
+    c.stress_lo = Vec3(0.0, m, 3.0 * s.radius_mean);
+    c.stress_hi = Vec3(b.lx, b.ly - m, c.specimen_top - 2.0 * s.radius_mean);
+  }
+  sim.history.rows.clear();
+  sim.ws = core::Workspace{};
+  configureModel(sim);
+  if (s.procedure == Procedure::kSandBoiling) {
+    // The strip: elements whose centres lie in the strip's cells.
+    const core::CellGrid& g = sim.model.fluid.grid;
+    c.strip.clear();
+    c.strip_travel0.clear();
+    c.strip_x0.clear();
+    for (std::uint32_t i = 0; i < st.size(); ++i) {
+      const core::Vec3i ci = g.cellOf(st.x[i]);
+      for (const Cell& sc : s.strip) {
+        if (ci[0] == sc.j - 1 && ci[1] == sc.k - 1 && ci[2] == sc.l - 1) {
+          c.strip.push_back(i);
+          c.strip_travel0.push_back(st.travel[i]);
+          c.strip_x0.push_back(st.x[i]);
+          break;
+        }
+      }
+    }
+  }
+  setTimeDependentLoads(sim);
+  core::evaluateForces(sim.model, st, sim.ws, sim.inputs);
+  // The specimen's void ratio and solid volume now, over its cells (latestHistory follows its
+  // volume from here).
+  {
+    const core::FluidModel& fm = sim.model.fluid;
+    double pv = 0.0, solid = 0.0;
+    for (int cell = 0; cell < fm.grid.count(); ++cell) {
+      if (!specimenCell(sim, cell)) continue;
+      pv += st.fluid.pore_volume[cell];
+      solid += fm.grid.cellVolume() - st.fluid.pore_volume[cell];
+    }
+    c.e0_test = solid > 0.0 ? pv / solid : 0.0;
+    c.solid_volume0 = solid;
+  }
+  sim.log.push_back(std::string("test begins from the packed specimen: ") + phaseCaption(sim));
+  if (c.phase == Phase::kLoading) beginLoading(sim);
+  sim.history.rows.push_back(latestHistory(sim));
+}
+
+void controlBeforeStep(Simulation& sim) {
+  Controller& c = sim.control;
+  core::Inputs& in = sim.inputs;
+  setTimeDependentLoads(sim);
+  if (c.phase == Phase::kLoading && sim.scenario.procedure == Procedure::kCyclicTorsion) {
+    // Sinusoidal shear displacement A sin(phi): velocity at mid-step, phase accumulated so that
+    // a live change of period or amplitude continues smoothly.
+    const double dt = sim.model.dt;
+    const double omega = 2.0 * std::numbers::pi / sim.live.period;
+    const double phi_mid = c.shear_phase + 0.5 * omega * dt;
+    in.plate_velocity_x = sim.live.amplitude * omega * std::cos(phi_mid);
+    c.shear_phase += omega * dt;
+    c.shear_displacement += in.plate_velocity_x * dt;
+  } else {
+    in.plate_velocity_x = 0.0;
+  }
+}
+
+// Cyclic torsion: interior elements that got out between the side elements join the sides
+// (core::joinSides), moving the water's boundary from where they are now (no cell's pore volume
+// jumps) and counted in the specimen's volume from there.
+void joinSides(Simulation& sim) {
+  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) return;
+  static thread_local std::vector<std::uint32_t> joined;
+  core::joinSides(sim.state, typeRule(sim), joined);
+  if (joined.empty()) return;
+  Controller& c = sim.control;
+  const core::State& st = sim.state;
+  for (std::uint32_t i : joined) {
+    const bool low = st.type[i] == core::ElementType::kSideLow;
+    c.water_boundary_reference[i] = st.travel[i].y();
+    c.side_entry[i] = low ? -st.travel[i].y() : st.travel[i].y();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "t = %.4f s: element %u got out between the side elements and joins the %s side",
+                  st.time, i, low ? "y = 0" : "y = L_y");
+    sim.log.push_back(buf);
+  }
+  configureModel(sim);
+}
+
+void controlAfterStep(Simulation& sim) {
+  joinSides(sim);
+  const Scenario& s = sim.scenario;
+  Controller& c = sim.control;
+  const core::State& st = sim.state;
+  const bool output = st.step % outputSteps(s) == 0;
+  if (output) {
+    divergenceCheck(sim);
+    HistoryRow row = latestHistory(sim);
+    sim.history.rows.push_back(row);
+    if (c.phase == Phase::kPacking) {
+      const double ke_per = st.size() ? row.kinetic_energy / st.size() : 0.0;
+      double u_max = 0.0;
+      for (double u : st.fluid.pressure) u_max = std::max(u_max, std::abs(u));
+      const bool settled = ke_per < s.packing_ke_threshold && u_max < s.packing_u_threshold &&
+                           st.time >= s.packing_min_time;
+      if (settled || st.time >= s.packing_max_time - 0.5 * s.dt) {
+        if (!settled) {
+          sim.log.push_back("packing reached packing.max_time before the thresholds (KE per element " +
+                            std::to_string(ke_per) + " J, max |u| " + std::to_string(u_max) + " Pa)");
+        }
+        finishPacking(sim);
+        return;
+      }
+    }
+    if (c.phase == Phase::kLoading && !c.liquefied && row.r_u >= s.liquefied_r_u) {
+      c.liquefied = true;
+      sim.log.push_back("t = " + std::to_string(st.time) + " s: liquefied (r_u = " + std::to_string(row.r_u) + ")");
+    }
+  }
+  if (!testPhase(c.phase)) return;
+  // Phase ends on step counts (exact, the same for every path through the run).
+  if (c.phase == Phase::kConsolidating) {
+    const double t_end = s.procedure == Procedure::kCyclicTorsion ? s.consolidation_time : s.injection_start;
+    if (st.step >= stepsOf(t_end, s.dt)) {
+      if (s.procedure == Procedure::kCyclicTorsion) {
+        beginLoading(sim);
+      } else {
+        c.phase = Phase::kInjecting;
+        c.phase_start_step = st.step;
+        configureModel(sim);
+        sim.log.push_back("t = " + std::to_string(st.time) + " s: injection begins");
+      }
+    }
+  }
+  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase == Phase::kLoading &&
+                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
+  if ((cycles_done || st.step >= stepsOf(s.end_time, s.dt)) && output) {
+    c.phase = Phase::kDone;
+    sim.log.push_back("t = " + std::to_string(st.time) + " s: done");
+  }
+}
+
+}  // namespace qs::app
