@@ -1,6 +1,7 @@
 #include "core/measure.h"
 
 #include <cstring>
+#include <numbers>
 
 namespace qs::core {
 
@@ -35,6 +36,12 @@ std::size_t touchingPairs(const Workspace& ws) {
 
 double coordinationNumber(const State& state, const Workspace& ws) {
   return state.size() ? 2.0 * static_cast<double>(touchingPairs(ws)) / state.size() : 0.0;
+}
+
+double solidVolume(const State& state) {
+  double v = 0.0;
+  for (double r : state.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
 }
 
 namespace {

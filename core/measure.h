@@ -15,6 +15,7 @@ Vec3 linearMomentum(const State& state);              // kg m/s
 Vec3 angularMomentum(const State& state);             // about the origin, incl. spins, kg m^2/s
 std::size_t touchingPairs(const Workspace& ws);       // pairs in contact at the last evaluation
 double coordinationNumber(const State& state, const Workspace& ws);  // 2*pairs/particles
+double solidVolume(const State& state);               // sum of the spheres' volumes, m^3
 
 // FNV-1a over the bytes of every field of the state that evolves (positions, velocities,
 // spins, forces, unwrapped travel, springs, time). Equal hashes mean equal bits.

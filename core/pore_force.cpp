@@ -38,6 +38,68 @@
 
 namespace qs::core {
 
+namespace {
+
+// Beyond an open (drained or prescribed) face the water is at its face pressure and at rest:
+// a sphere wholly beyond one (a grain thrown out of the bed above the drained top) feels
+// buoyancy only. (The outer cells reach to infinity for the volumes, so without this it would
+// keep the top cell's seepage force however far it rose.)
+struct OpenFaces {
+  Vec3 lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(std::numeric_limits<double>::infinity());
+  bool beyond(const Vec3& x, double r) const {
+    return (x.array() - r >= hi.array()).any() || (x.array() + r <= lo.array()).any();
+  }
+};
+
+OpenFaces openFaces(const FluidModel& fm) {
+  const CellGrid& g = fm.grid;
+  OpenFaces o;
+  for (int a = 0; a < 3; ++a) {
+    if (g.periodic[a]) continue;
+    if (fixesPressure(fm.faces[2 * a])) o.lo[a] = g.origin[a];
+    if (fixesPressure(fm.faces[2 * a + 1])) o.hi[a] = g.origin[a] + g.n[a] * g.width[a];
+  }
+  return o;
+}
+
+// The excess pressure's force on one sphere of volume v: its cut faces' pressure differences
+// (part 1; with the centre rule the gradient over its volume) and its share of its cells' drag.
+[[gnu::always_inline]] inline Vec3 excessForce(const SpherePieces& sp, const FluidState& fs,
+                                               const FluidWorkspace& fw, double v,
+                                               bool centre_rule) {
+  Vec3 f = Vec3::Zero();
+  if (centre_rule) {
+    f = -v * fw.gradient[sp.cell[0]];
+  } else {
+    forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+      f[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
+    });
+  }
+  forEachPiece(sp, [&](int m) { f += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
+  return f;
+}
+
+}  // namespace
+
+Vec3 excessWaterForce(const Model& model, const State& state, const Workspace& ws) {
+  const FluidModel& fm = model.fluid;
+  const FluidWorkspace& fw = ws.fluid;
+  const std::size_t n = state.size();
+  if (!fm.enabled || fw.pieces.size() < n || fw.force_factor.size() != static_cast<std::size_t>(fm.grid.count())) {
+    return Vec3::Zero();
+  }
+  const OpenFaces open = openFaces(fm);
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = state.radius[i];
+    if (open.beyond(state.x[i], r)) continue;
+    const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    sum += excessForce(fw.pieces[i], state.fluid, fw, v, fm.centre_rule);
+  }
+  return sum;
+}
+
 void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const FluidModel& fm = model.fluid;
   const CellGrid& g = fm.grid;
@@ -51,20 +113,13 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const double vc = g.cellVolume();
   const bool centre_rule = fm.centre_rule;
 
-  // Beyond an open (drained or prescribed) face the water is at its face pressure and at rest:
-  // a sphere wholly beyond one (a grain thrown out of the bed above the drained top) feels
-  // buoyancy only. (The outer cells reach to infinity for the volumes, so without this it would
-  // keep the top cell's seepage force however far it rose.)
-  Vec3 open_lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  Vec3 open_hi = Vec3::Constant(std::numeric_limits<double>::infinity());
+  const OpenFaces open = openFaces(fm);
   // The gradient an inflow face implies (Darcy: the inflow velocity v = q / A through it is
   // -K/gamma_w du/dx along the inward normal), per face, before the cells' Kozeny-Carman factor:
   // du/dx = -v/mobility at the - face, +v/mobility at the + face.
   std::array<double, 6> inflow_gradient{};
   for (int a = 0; a < 3; ++a) {
     if (g.periodic[a]) continue;
-    if (fixesPressure(fm.faces[2 * a])) open_lo[a] = g.origin[a];
-    if (fixesPressure(fm.faces[2 * a + 1])) open_hi[a] = g.origin[a] + g.n[a] * g.width[a];
     for (int side = 0; side < 2; ++side) {
       const FaceBoundary& face = fm.faces[2 * a + side];
       if (face.condition != FaceCondition::kInflowHistory || !(fw.mobility[a] > 0.0)) continue;
@@ -74,11 +129,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     }
   }
 
-  const auto beyond = [&](std::size_t i) {
-    const Vec3& x = state.x[i];
-    const double r = state.radius[i];
-    return (x.array() - r >= open_hi.array()).any() || (x.array() + r <= open_lo.array()).any();
-  };
+  const auto beyond = [&](std::size_t i) { return open.beyond(state.x[i], state.radius[i]); };
   // The cell's Kozeny-Carman factor (1 without), by which an inflow face's gradient is divided.
   const auto kc = [&](int c) {
     return fm.kozeny_carman ? fw.cell_permeability_factor[c] : 1.0;
@@ -156,17 +207,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         prefetchPieces(fw.pieces, i + kPrefetchAhead, true, true, !centre_rule);
         const double r = state.radius[i];
         const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        Vec3 f = Vec3::Zero();
-        if (!beyond(i)) {
-          if (centre_rule) {
-            f = -v * fw.gradient[sp.cell[0]];
-          } else {
-            forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
-              f[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
-            });
-          }
-          forEachPiece(sp, [&](int m) { f += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
-        }
+        const Vec3 f = beyond(i) ? Vec3::Zero() : excessForce(sp, fs, fw, v, centre_rule);
         state.force[i] += f - (rho_w * v) * gravity;
       }
       if (finish) finishElements(model, ws.handoff.inputs, state, blockBegin(n, n_blocks, block), block_end);

@@ -29,6 +29,12 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_t
 // buoyancy -rho_w V_i g (pore_force.cpp explains the split).
 void addFluidForces(const Model& model, State& state, Workspace& ws);
 
+// The excess pressure's force on all the elements together (addFluidForces' without buoyancy),
+// from the pressures, pieces and cell drags of the last fluid-force stage, N. Counts boundary
+// elements that carry water room (BoundaryModel::moving_water_boundary) as grains. Zero before
+// the first stage.
+Vec3 excessWaterForce(const Model& model, const State& state, const Workspace& ws);
+
 // Builds the workspace for the grid (faces, conductances, the pressure stencil, per-particle
 // pieces); a no-op when it is already built for this grid and particle count.
 void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws);

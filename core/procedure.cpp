@@ -1,5 +1,7 @@
 #include "core/procedure.h"
 
+#include "core/domain.h"
+
 #include <algorithm>
 #include <numbers>
 #include <stdexcept>
@@ -57,6 +59,23 @@ void joinSides(State& state, const TypeRule& rule, std::vector<std::uint32_t>& j
     }
     joined.push_back(static_cast<std::uint32_t>(i));
   }
+}
+
+std::vector<std::uint32_t> surfaceElements(const State& state, const Domain& domain) {
+  const PeriodicImage box(domain);
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    bool covered = false;
+    for (std::size_t j = 0; j < state.size() && !covered; ++j) {
+      if (state.x[j].z() <= state.x[i].z() || j == i) continue;
+      Vec3 d = box.image(state.x[j] - state.x[i]);
+      d.z() = 0.0;
+      const double reach = state.radius[i] + state.radius[j];
+      covered = d.squaredNorm() < reach * reach;
+    }
+    if (!covered) out.push_back(static_cast<std::uint32_t>(i));
+  }
+  return out;
 }
 
 double specimenTop(const State& state) {

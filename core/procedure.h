@@ -48,6 +48,11 @@ void assignElementTypes(State& state, const TypeRule& rule);
 // `joined` (cleared first), ascending.
 void joinSides(State& state, const TypeRule& rule, std::vector<std::uint32_t>& joined);
 
+// The elements at the bed's free surface: those that no other element covers from above (none
+// whose centre is higher and whose disc overlaps theirs in plan, across the periodic axes of
+// the domain), ascending. O(n^2): for a specimen's start, not per step.
+std::vector<std::uint32_t> surfaceElements(const State& state, const Domain& domain);
+
 // Highest z + r over the elements, m.
 double specimenTop(const State& state);
 // Sum of pi r^2 over the elements of a type, m^2; sum of mass, kg; sum of volume, m^3.

@@ -51,6 +51,27 @@ Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
   return v > 0.0 ? Mat3(sum / v) : Mat3::Zero();
 }
 
+double wallNormalForce(const Model& model, const State& state, std::size_t k) {
+  if (k >= model.walls.size() || !model.walls[k].active) return 0.0;
+  const Wall& wall = model.walls[k];
+  const ContactLaw& law = model.contact;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    const double r = state.radius[i];
+    const double s = (state.x[i] - wall.pointAt(state.time)).dot(wall.normal);
+    if (s >= r) continue;
+    const Vec3 n = -wall.normal;  // from the element towards the wall
+    const Vec3 vr = wall.velocity - (state.v[i] + state.w[i].cross(s * n));
+    const double k_n = normalStiffness(law, r, 0.0);
+    const double m = state.mass[i];
+    const double c_n = law.damping == DampingRule::kCriticalFraction
+                           ? 2.0 * law.damping_normal * std::sqrt(m * k_n)
+                           : law.damping_normal * m;
+    sum += std::max(0.0, k_n * (r - s) - c_n * vr.dot(n));
+  }
+  return sum;
+}
+
 Vec3 basePlateForce(const Model& model, const State& state, const Workspace& ws) {
   (void)model;
   Vec3 f = Vec3::Zero();

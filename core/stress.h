@@ -43,6 +43,11 @@ Mat3 contactStress(const Model& model, const State& state, const Workspace& ws,
 // plate area is the base shear stress.
 Vec3 basePlateForce(const Model& model, const State& state, const Workspace& ws);
 
+// The normal force (N, >= 0) the elements press against wall k with: per touching element the
+// contact law's normal spring and dashpot (contact_force.cpp), no tension, at the current
+// positions and velocities. The grains' force on the base of a column.
+double wallNormalForce(const Model& model, const State& state, std::size_t k);
+
 // sigma_v = sigma_zz; p = trace/3.
 inline double verticalStress(const Mat3& s) { return s(2, 2); }
 inline double meanStress(const Mat3& s) { return s.trace() / 3.0; }

@@ -302,6 +302,8 @@ TEST(PoreForce, SteadySeepageForceIsGradientTimesUnitWeightTimesVolume) {
   EXPECT_NEAR(total.z(), expected, 0.02 * expected);
   EXPECT_NEAR(total.x(), 0.0, 1e-9 * expected);
   EXPECT_NEAR(total.y(), 0.0, 1e-9 * expected);
+  // The measurement of the same force (the history's seepage_force) sums the same terms.
+  EXPECT_NEAR((excessWaterForce(m, s, ws) - total).norm(), 0.0, 1e-12 * expected);
   // Steady: what enters at the base leaves at the top.
   const int top = nz - 1;
   EXPECT_NEAR(s.fluid.low_face_flow[2][0], s.fluid.face_flow[2][top],

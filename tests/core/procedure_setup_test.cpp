@@ -85,6 +85,24 @@ TEST(ProcedureSetup, InteriorElementsOutBeyondASideJoinIt) {
   EXPECT_TRUE(joined.empty());
 }
 
+// The bed's surface: the elements no other element covers from above, in plan, across the
+// periodic x axis too.
+TEST(ProcedureSetup, SurfaceElementsAreThoseNothingCoversFromAbove) {
+  Domain d;
+  d.lo = Vec3::Zero();
+  d.hi = Vec3(0.02, 0.02, 0.02);
+  d.periodic = {true, false, false};
+  State s;
+  addParticle(s, Vec3(0.005, 0.005, 0.001), 1e-3, 2650.0);   // 0: under 1
+  addParticle(s, Vec3(0.0055, 0.0052, 0.003), 1e-3, 2650.0); // 1: top of its column
+  addParticle(s, Vec3(0.012, 0.005, 0.001), 1e-3, 2650.0);   // 2: alone, on the surface
+  addParticle(s, Vec3(0.0195, 0.015, 0.001), 1e-3, 2650.0);  // 3: under 4 across x = 0
+  addParticle(s, Vec3(0.0004, 0.0152, 0.002), 1e-3, 2650.0); // 4: on the surface
+  addParticle(s, Vec3(0.005, 0.0085, 0.0012), 1e-3, 2650.0); // 5: beside 1 (3.3 mm off): free
+  const std::vector<std::uint32_t> top = surfaceElements(s, d);
+  EXPECT_EQ(top, (std::vector<std::uint32_t>{1, 2, 4, 5}));
+}
+
 TEST(ProcedureSetup, PlateWeightGivesVerticalStressNetOfBuoyancy) {
   State state;
   addParticle(state, Vec3(0, 0, 0), 1.0e-3, 2650.0, ElementType::kLoadingPlate);

@@ -83,5 +83,45 @@ TEST(StressLoveWeber, BasePlateForceIsTheContactForceOnThePlate) {
   EXPECT_NEAR((f - state.force[0]).norm(), 0.0, 1e-9 * fn);
 }
 
+// The grains' normal force on a wall (the seepage's base load) is the wall contact's normal
+// force of the contact law, spring and dashpot, and no tension: with nothing else acting it is
+// the force the evaluation puts on each sphere along the wall's normal.
+TEST(StressLoveWeber, WallNormalForceIsTheWallContactsSpringAndDashpot) {
+  Model model;
+  model.domain.lo = Vec3(-0.01, -0.01, 0.0);
+  model.domain.hi = Vec3(0.01, 0.01, 0.01);
+  model.gravity.setZero();
+  model.n_threads = 1;
+  model.contact.damping_normal = 0.3;
+  Wall base;
+  base.point = Vec3::Zero();
+  base.normal = Vec3::UnitZ();
+  model.walls = {base};
+  const double r = 1.0e-3, delta = 2.0e-5;
+  for (double v : {-0.01, 0.0, 0.002}) {  // approaching, at rest, leaving
+    SCOPED_TRACE(v);
+    State state;
+    addParticle(state, Vec3(0.0, 0.0, r - delta), r, 2650.0);
+    addParticle(state, Vec3(0.005, 0.0, 4.0 * r), r, 2650.0);  // clear of the wall
+    state.v[0] = Vec3(0.0, 0.0, v);
+    prepareState(state, 1);
+    Workspace ws;
+    evaluateForces(model, state, ws);
+    const double f = wallNormalForce(model, state, 0);
+    EXPECT_NEAR(f, std::max(0.0, state.force[0].z()), 1e-9 * f + 1e-15);
+    EXPECT_EQ(state.force[1].z(), 0.0);
+    if (v == 0.0) {
+      EXPECT_NEAR(f, normalStiffness(model.contact, r, 0.0) * delta, 1e-9 * f);
+    }
+  }
+  // A leaving sphere whose dashpot outweighs its spring pulls on nothing.
+  State state;
+  addParticle(state, Vec3(0.0, 0.0, r - 1e-9), r, 2650.0);
+  state.v[0] = Vec3(0.0, 0.0, 1.0);
+  prepareState(state, 1);
+  EXPECT_EQ(wallNormalForce(model, state, 0), 0.0);
+  EXPECT_EQ(wallNormalForce(model, state, 3), 0.0);  // no such wall
+}
+
 }  // namespace
 }  // namespace qs::core
