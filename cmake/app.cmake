@@ -5,6 +5,7 @@
 #   view/     the quantity table, the scene builder, picking (needs render/)
 #   headless/ the OSMesa context and the frame recorder
 #   gui/      the window: GLFW + Dear ImGui, the physics thread, panels, plots, keys
+#   study/    several runs side by side: ensembles of realisations and the validation report
 #   cli/      the command line, one file per subcommand (the quicksand executable)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -64,7 +65,12 @@ add_library(qs::bench ALIAS quicksand_bench)
 target_include_directories(quicksand_bench PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(quicksand_bench PUBLIC qs::sim)
 
+# ---- study: ensembles and the validation, over child runs of the program ----
+qs_app_library(quicksand_study app/study)
+add_library(qs::study ALIAS quicksand_study)
+target_link_libraries(quicksand_study PUBLIC qs::io)
+
 # ---- cli: the program ----
 file(GLOB QS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
 add_executable(quicksand ${QS_CLI_SOURCES})
-target_link_libraries(quicksand PRIVATE qs::io qs::bench CLI11::CLI11)
+target_link_libraries(quicksand PRIVATE qs::study qs::io qs::bench CLI11::CLI11)

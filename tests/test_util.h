@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "app/io/csv_table.h"
+
 namespace qs::app::testing {
 
 inline std::string program() { return std::string(QS_BINARY_DIR) + "/quicksand"; }
@@ -39,32 +41,7 @@ inline std::string slurp(const std::string& path) {
   return b.str();
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int col(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    return -1;
-  }
-};
-
-inline Csv readCsv(const std::string& path) {
-  Csv c;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return c;
-  std::stringstream h(line);
-  std::string cell;
-  while (std::getline(h, cell, ',')) c.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::stringstream r(line);
-    std::vector<double> row;
-    while (std::getline(r, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using Csv = CsvTable;
+inline Csv readCsv(const std::string& path) { return readCsvTable(path); }
 
 }  // namespace qs::app::testing

@@ -21,7 +21,9 @@
 #include "app/io/scenario_file.h"
 #include "app/io/specimen_cache.h"
 #include "app/sim/error.h"
+#include "app/sim/report.h"
 #include "app/sim/simulation.h"
+#include "app/study/ensemble.h"
 #if QS_HAVE_VTK
 #include "app/io/vtk_writer.h"
 #endif
@@ -83,9 +85,53 @@ void printSummary(const Simulation& sim) {
                "  water: %.6e m^3 in the grid, %+.3e m^3 in through the faces, %+.3e m^3 from "
                "sources, balance error %.1e m^3\n",
                r.water_volume, r.boundary_inflow, r.source_inflow, r.water_balance_error);
+  for (const Metric& m : runMetrics(sim)) {
+    std::fprintf(stderr, "  %-24s %12.6g %-6s %s\n", m.name.c_str(), m.value, m.unit.c_str(),
+                 m.meaning.c_str());
+  }
+}
+
+// DIR/summary.csv: what the procedure reports (app/sim/report.h), a row per number.
+void writeRunSummary(const Simulation& sim, const std::string& dir) {
+  std::string text = "name,value,unit,meaning\n";
+  char buf[64];
+  for (const Metric& m : runMetrics(sim)) {
+    std::snprintf(buf, sizeof buf, "%.10g", m.value);
+    text += m.name + "," + buf + "," + m.unit + ",\"" + m.meaning + "\"\n";
+  }
+  writeFileAtomically(dir + "/summary.csv", text);
+}
+
+// `run --realisations N`: the scenario for N specimen seeds from its own, side by side.
+int runRealisations(const RunOptions& opt) {
+  if (opt.resume) throw InputError("--resume: not with --realisations (resume a realisation's own DIR/seed_<s>)");
+  if (opt.frames) throw InputError("--frames: not with --realisations (film one realisation on its own)");
+  const Scenario scenario = readScenario(opt.scenario, opt.sets);
+  EnsembleRequest q;
+  q.scenario = opt.scenario;
+  q.sets = opt.sets;
+  if (opt.until > 0.0) q.extra = {"--until", std::to_string(opt.until)};
+  if (opt.vtk) q.extra.push_back("--vtk");
+  q.first_seed = scenario.seed;
+  q.realisations = opt.realisations;
+  q.workers = opt.jobs;
+  q.out = opt.out.empty() ? "out/" + scenario.name : opt.out;
+  q.name = scenario.name;
+  std::cerr << "quicksand run " << scenario.name << ": " << opt.realisations
+            << " realisations (specimen.seed " << q.first_seed << "–"
+            << q.first_seed + static_cast<std::uint64_t>(opt.realisations) - 1 << "), output in "
+            << q.out << "/\n";
+  const Ensemble e = runEnsemble(q, std::cerr);
+  std::cerr << ensembleMarkdown(e, scenario.name) << "\n";
+  for (const RunOutcome& r : e.runs) {
+    if (r.exit_code != 0) return r.exit_code;
+  }
+  return kExitOk;
 }
 
 int runScenario(const RunOptions& opt) {
+  if (opt.realisations > 0) return runRealisations(opt);
+  if (opt.jobs > 0) throw InputError("--jobs: only with --realisations");
   std::vector<std::string> sets = opt.sets;
   if (opt.threads >= 0) sets.push_back("time.threads=" + std::to_string(opt.threads));
   Scenario scenario = readScenario(opt.scenario, sets);
@@ -199,6 +245,7 @@ int runScenario(const RunOptions& opt) {
   if (frames) frames->finish(dir, std::cerr);
 #endif
   printSummary(sim);
+  writeRunSummary(sim, dir);
   return kExitOk;
 }
 

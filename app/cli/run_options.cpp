@@ -31,6 +31,13 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
                 "plane, the strip's elements small with displacement vectors, looking along y)");
   cmd->add_flag("--movie", opt.movie,
                 "with --frames: also DIR/movie.mp4 when ffmpeg is on the PATH");
+  cmd->add_option("--realisations", opt.realisations,
+                  "run N specimen seeds (specimen.seed, +1, ...) side by side, one thread each, "
+                  "into DIR/seed_<s>/, and write the statistics of what the procedure reports "
+                  "to DIR/ensemble.md and DIR/ensemble.csv")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--jobs", opt.jobs, "with --realisations: runs at a time (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace qs::app

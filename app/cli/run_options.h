@@ -24,6 +24,8 @@ struct RunOptions {
   bool section = false;      // --section: the vertical section of seed Fig. 11
   std::string range;         // --range LO:HI, the fixed colour range
   bool movie = false;
+  int realisations = 0;      // --realisations N: N specimen seeds side by side (0: one run)
+  int jobs = 0;              // with --realisations: runs at a time (0: one per core)
 };
 
 // Adds run's options to its subcommand, writing into `opt`.

@@ -25,7 +25,7 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
   const Snapshot& s = g.snap;
   const std::size_t n = s.sim.state.size();
   const double contacts = 0.5 * s.row.coordination * static_cast<double>(n);
-  const auto& fm = s.sim.scenario.cells;
+  const int cells = s.sim.model.fluid.grid.count();
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "t = %.4f s   |   %s steps/s   |   real time x %.3g   |   %s particles   |   "
@@ -33,7 +33,7 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
                 "steps/frame",
                 s.sim.state.time, withThousands(s.steps_per_second).c_str(), s.realtime_factor,
                 withThousands(static_cast<double>(n)).c_str(), withThousands(contacts).c_str(),
-                fm[0] * fm[1] * fm[2], s.row.r_u, g.fps, playing ? "playing" : "paused",
+                cells, s.row.r_u, g.fps, playing ? "playing" : "paused",
                 steps_per_frame);
   return buf;
 }
@@ -41,15 +41,36 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
 std::string captionLine(const Snapshot& s) {
   if (!s.error.empty()) return "Stopped: " + s.error;
   const Controller& c = s.sim.control;
-  const bool cyclic = s.sim.scenario.procedure == Procedure::kCyclicTorsion;
   char buf[256];
   switch (c.phase) {
     case Phase::kPacking:
       return "Packing: the grains settle through the water under gravity";
     case Phase::kConsolidating:
-      return cyclic ? "Consolidating: confining pressure and vertical stress applied, drained"
-                    : "Resting: the packed sand under its own weight, before the injection";
+      switch (s.sim.scenario.procedure) {
+        case Procedure::kCyclicTorsion:
+          return "Consolidating: confining pressure and vertical stress applied, drained";
+        case Procedure::kConsolidation:
+          return "Seating: the loading plate rests on the sand, the water drains through the top";
+        case Procedure::kSeepage:
+          return "Resting: the packed sand under its own weight, before the water flows up";
+        default:
+          return "Resting: the packed sand under its own weight, before the injection";
+      }
     case Phase::kLoading:
+      if (s.sim.scenario.procedure == Procedure::kSeepage) {
+        std::snprintf(buf, sizeof buf,
+                      "Upward seepage: the base's water pressure rises; at i = i_c the sand "
+                      "floats (quicksand): i/i_c = %.2f",
+                      s.row.critical_gradient > 0.0 ? s.row.gradient / s.row.critical_gradient : 0.0);
+        return buf;
+      }
+      if (s.sim.scenario.procedure == Procedure::kConsolidation) {
+        std::snprintf(buf, sizeof buf,
+                      "Consolidation: the step load squeezes the water out through the top "
+                      "(settlement %.3f mm, mean u = %.0f Pa)",
+                      s.row.settlement * 1e3, s.row.u_mean);
+        return buf;
+      }
       if (c.liquefied) {
         std::snprintf(buf, sizeof buf,
                       "LIQUEFIED: the pore water carries the load, the grains float apart "

@@ -13,7 +13,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '6'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '7'};
 constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '2'};
 
 struct Writer {
@@ -110,6 +110,7 @@ void controllerFields(IO& io, C& c) {
   io.pod(c.void_ratio0);
   io.pod(c.e0_test);
   io.pod(c.solid_volume0);
+  io.pod(c.critical_gradient);
   io.pod(c.specimen_top);
   io.pod(c.plate_level);
   io.vec(c.water_boundary_reference);
@@ -117,6 +118,9 @@ void controllerFields(IO& io, C& c) {
   io.pod(c.stress_lo);
   io.pod(c.stress_hi);
   io.pod(c.liquefied);
+  io.vec(c.gauge);
+  io.vec(c.gauge_z0);
+  io.vec(c.surface);
   io.vec(c.strip);
   io.vec(c.strip_travel0);
   io.vec(c.strip_x0);
@@ -136,25 +140,7 @@ void liveFields(Reader& r, LiveParameters& p) {
 
 template <class IO, class R>
 void rowFields(IO& io, R& r) {
-  io.pod(r.time);
-  io.pod(r.phase);
-  io.pod(r.shear_displacement);
-  io.pod(r.shear_stress_base);
-  io.pod(r.sigma_v_eff);
-  io.pod(r.p_eff);
-  io.pod(r.q);
-  io.pod(r.u_mean);
-  io.pod(r.r_u);
-  io.pod(r.sigma_v_eff0);
-  io.pod(r.void_ratio);
-  io.pod(r.settlement);
-  io.pod(r.kinetic_energy);
-  io.pod(r.water_volume);
-  io.pod(r.boundary_inflow);
-  io.pod(r.source_inflow);
-  io.pod(r.water_balance_error);
-  io.pod(r.coordination);
-  io.pod(r.strip_dz_mean);
+  forEachColumn(r, [&](const char*, auto& v) { io.pod(v); });
   io.vec(r.probe_u);
   io.vec(r.probe_e);
 }

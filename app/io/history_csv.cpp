@@ -9,10 +9,9 @@
 namespace qs::app {
 
 std::string historyHeader(const History& h) {
-  std::string s =
-      "time,phase,shear_displacement,shear_stress_base,sigma_v_eff,p_eff,q,u_mean,r_u,"
-      "sigma_v_eff0,void_ratio,settlement,kinetic_energy,water_volume,boundary_inflow,"
-      "source_inflow,water_balance_error,coordination,strip_dz_mean";
+  std::string s;
+  HistoryRow r;
+  forEachColumn(r, [&](const char* name, const auto&) { s += (s.empty() ? "" : ",") + std::string(name); });
   for (const std::string& n : h.probe_names) s += ",u_" + n;
   for (const std::string& n : h.probe_names) s += ",e_" + n;
   return s;
@@ -26,14 +25,7 @@ std::string historyLine(const HistoryRow& r) {
     if (!s.empty()) s += ',';
     s += buf;
   };
-  put(r.time);
-  s += "," + std::to_string(r.phase);
-  for (double v : {r.shear_displacement, r.shear_stress_base, r.sigma_v_eff, r.p_eff, r.q, r.u_mean, r.r_u,
-                   r.sigma_v_eff0, r.void_ratio, r.settlement, r.kinetic_energy, r.water_volume,
-                   r.boundary_inflow, r.source_inflow, r.water_balance_error, r.coordination,
-                   r.strip_dz_mean}) {
-    put(v);
-  }
+  forEachColumn(r, [&](const char*, const auto& v) { put(static_cast<double>(v)); });
   for (double v : r.probe_u) put(v);
   for (double v : r.probe_e) put(v);
   return s;

@@ -26,8 +26,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 enum class Kind {
-  kString, kDouble, kInt, kInt64, kBool, kInt3, kDouble3, kCell, kCells, kProcedure, kFaces,
-  kSources
+  kString, kDouble, kInt, kInt64, kBool, kAutoBool, kInt3, kDouble3, kCell, kCells, kProcedure,
+  kFaces, kSources
 };
 
 struct Key {
@@ -69,11 +69,11 @@ const std::vector<Key>& keys() {
       {"time.vtk_interval", Kind::kDouble, 0, 1e6, true, QS_FIELD(vtk_interval)},
       {"time.threads", Kind::kInt, 0, 1024, false, QS_FIELD(threads)},
 
-      {"water.cells", Kind::kInt3, 1, 200, false, QS_FIELD(cells)},
+      {"water.cells", Kind::kInt3, 0, 200, false, QS_FIELD(cells)},
       {"water.bulk_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(bulk_modulus)},
       {"water.density", Kind::kDouble, 0, 1e5, true, QS_FIELD(water_density)},
       {"water.permeability", Kind::kDouble3, 0, 1e3, false, QS_FIELD(permeability)},
-      {"water.kozeny_carman", Kind::kBool, 0, 0, false, QS_FIELD(kozeny_carman)},
+      {"water.kozeny_carman", Kind::kAutoBool, 0, 0, false, QS_FIELD(kozeny_carman)},
       {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
       {"water.sources", Kind::kSources, -1e3, 1e3, false, QS_FIELD(sources)},
 
@@ -95,6 +95,16 @@ const std::vector<Key>& keys() {
       {"cyclic.plate_thickness", Kind::kDouble, 0, 1, true, QS_FIELD(plate_thickness)},
       {"cyclic.consolidation_time", Kind::kDouble, 0, 1e6, false, QS_FIELD(consolidation_time)},
       {"cyclic.liquefied_r_u", Kind::kDouble, 0, 10, true, QS_FIELD(liquefied_r_u)},
+
+      {"seepage.rest_time", Kind::kDouble, 0, 1e6, false, QS_FIELD(seepage_rest_time)},
+      {"seepage.ramp_time", Kind::kDouble, 0, 1e6, true, QS_FIELD(seepage_ramp_time)},
+      {"seepage.final_gradient", Kind::kDouble, 0, 100, false, QS_FIELD(seepage_final_gradient)},
+
+      {"consolidation.seating_stress", Kind::kDouble, 0, 1e9, false, QS_FIELD(seating_stress)},
+      {"consolidation.load_stress", Kind::kDouble, 0, 1e9, false, QS_FIELD(load_stress)},
+      {"consolidation.load_time", Kind::kDouble, 0, 1e6, false, QS_FIELD(load_time)},
+      {"consolidation.plate_thickness", Kind::kDouble, 0, 1, true,
+       QS_FIELD(oedometer_plate_thickness)},
 
       {"boiling.injection_cell", Kind::kCell, 1, 200, false, QS_FIELD(injection)},
       {"boiling.injection_rate", Kind::kDouble, 0, 1e3, false, QS_FIELD(injection_rate)},
@@ -126,6 +136,8 @@ const char* procedureName(Procedure p) {
     case Procedure::kPacking: return "packing";
     case Procedure::kCyclicTorsion: return "cyclic-torsion";
     case Procedure::kSandBoiling: return "sand-boiling";
+    case Procedure::kSeepage: return "seepage";
+    case Procedure::kConsolidation: return "consolidation";
   }
   return "packing";
 }
@@ -231,11 +243,11 @@ History2 historyOf(const toml::node& n, const std::string& key, const std::strin
   return h;
 }
 
-// One face's condition: "closed", "drained", { drained = u }, { pressure = [[t, u], ...] } or
-// { inflow = [[t, q], ...] }.
+// One face's condition: "closed", "drained", "seepage", { drained = u }, { pressure = [[t, u],
+// ...] } or { inflow = [[t, q], ...] }.
 FaceSpec faceOf(const toml::node& n, const std::string& key, const std::string& src, double bound) {
   const std::string what =
-      "\"closed\", \"drained\", { drained = u }, { pressure = [[t, u], ...] } or "
+      "\"closed\", \"drained\", \"seepage\", { drained = u }, { pressure = [[t, u], ...] } or "
       "{ inflow = [[t, q], ...] } (u in Pa, q in m^3/s into the specimen)";
   FaceSpec f;
   f.given = true;
@@ -243,6 +255,10 @@ FaceSpec faceOf(const toml::node& n, const std::string& key, const std::string& 
     if (v->get() == "closed") return f;
     if (v->get() == "drained") {
       f.kind = FaceSpec::Kind::kDrained;
+      return f;
+    }
+    if (v->get() == "seepage") {
+      f.kind = FaceSpec::Kind::kSeepageRamp;
       return f;
     }
     fail(src, key, n, what);
@@ -288,13 +304,21 @@ void assign(Scenario& s, const Key& k, const toml::node& n, const std::string& s
       if (p == "packing") *static_cast<Procedure*>(f) = Procedure::kPacking;
       else if (p == "cyclic-torsion") *static_cast<Procedure*>(f) = Procedure::kCyclicTorsion;
       else if (p == "sand-boiling") *static_cast<Procedure*>(f) = Procedure::kSandBoiling;
-      else fail(src, k.name, n, "one of \"packing\", \"cyclic-torsion\", \"sand-boiling\"");
+      else if (p == "seepage") *static_cast<Procedure*>(f) = Procedure::kSeepage;
+      else if (p == "consolidation") *static_cast<Procedure*>(f) = Procedure::kConsolidation;
+      else fail(src, k.name, n, "one of \"packing\", \"cyclic-torsion\", \"sand-boiling\", \"seepage\", \"consolidation\"");
       break;
     }
     case Kind::kBool: {
       auto v = n.as_boolean();
       if (!v) fail(src, k.name, n, "true or false");
       *static_cast<bool*>(f) = v->get();
+      break;
+    }
+    case Kind::kAutoBool: {
+      auto v = n.as_boolean();
+      if (!v) fail(src, k.name, n, "true or false");
+      *static_cast<int*>(f) = v->get() ? 1 : 0;
       break;
     }
     case Kind::kDouble: *static_cast<double*>(f) = number(n, k, src, false); break;
@@ -392,15 +416,18 @@ std::string faceText(const FaceSpec& f) {
       return f.pressure == 0.0 ? "\"drained\"" : "{ drained = " + fmt(f.pressure) + " }";
     case FaceSpec::Kind::kPressure: return "{ pressure = " + historyText(f.history) + " }";
     case FaceSpec::Kind::kInflow: return "{ inflow = " + historyText(f.history) + " }";
+    case FaceSpec::Kind::kSeepageRamp: return "\"seepage\"";
   }
   return "\"closed\"";
 }
 
+std::string cellText(const Cell& c) {
+  return "[" + std::to_string(c.j) + ", " + std::to_string(c.k) + ", " + std::to_string(c.l) + "]";
+}
+
 std::string valueText(Scenario& s, const Key& k) {
   void* f = k.field(s);
-  auto cell = [](const Cell& c) {
-    return "[" + std::to_string(c.j) + ", " + std::to_string(c.k) + ", " + std::to_string(c.l) + "]";
-  };
+  const auto cell = cellText;
   switch (k.kind) {
     case Kind::kString: {
       std::ostringstream o;
@@ -410,6 +437,7 @@ std::string valueText(Scenario& s, const Key& k) {
     case Kind::kProcedure:
       return std::string("\"") + procedureName(*static_cast<Procedure*>(f)) + "\"";
     case Kind::kBool: return *static_cast<bool*>(f) ? "true" : "false";
+    case Kind::kAutoBool: return *static_cast<int*>(f) > 0 ? "true" : "false";
     case Kind::kDouble: return fmt(*static_cast<double*>(f));
     case Kind::kInt: return std::to_string(*static_cast<int*>(f));
     case Kind::kInt64:
@@ -507,17 +535,29 @@ void applySet(Scenario& s, const std::string& set) {
   applyTable(s, t, src);
 }
 
-// The faces a scenario leaves out: the consolidation (or rest) drains through the top; the
-// test is undrained in cyclic torsion and drains through the top in sand boiling.
-void defaultFaces(Scenario& s) {
-  constexpr int kTop = 3;
+// What a scenario leaves to its procedure. The faces: the consolidation (or rest) drains
+// through the top; the test is undrained in cyclic torsion and drains through the top
+// otherwise, the seepage's base ramping its pressure. Kozeny-Carman permeability where cells
+// can empty (docs/pore_water.md says why). The x and y cells about kCellRadii mean radii wide.
+void resolveDefaults(Scenario& s) {
+  if (s.kozeny_carman < 0) s.kozeny_carman = freeSurface(s.procedure) ? 1 : 0;
+  for (int a = 0; a < 2; ++a) {
+    const double length = 2.0 * s.lattice[a] * s.spacing;
+    if (s.cells[a] == 0) s.cells[a] = defaultCellCount(length, s.radius_mean);
+  }
+  constexpr int kBase = 2, kTop = 3;
   for (int i = 0; i < 4; ++i) {
     FaceSpec drained;
     drained.kind = FaceSpec::Kind::kDrained;
     FaceSpec& c = s.faces_consolidation[i];
     FaceSpec& t = s.faces_test[i];
     if (!c.given) c = i == kTop ? drained : FaceSpec{};
-    if (!t.given) t = i == kTop && s.procedure == Procedure::kSandBoiling ? drained : FaceSpec{};
+    // Sand boiling, seepage and the oedometer drain through the top in the test too.
+    const bool top_drained = s.procedure != Procedure::kCyclicTorsion;
+    if (!t.given) {
+      t = i == kTop && top_drained ? drained : FaceSpec{};
+      if (i == kBase && s.procedure == Procedure::kSeepage) t.kind = FaceSpec::Kind::kSeepageRamp;
+    }
     c.given = t.given = true;
   }
 }
@@ -536,17 +576,27 @@ void validate(const Scenario& s, const std::string& src) {
     bad("specimen.spacing", fmt(s.spacing),
         "at least 2 * specimen.radius_max = " + fmt(2.0 * s.radius_max) + " (placed elements must not overlap)");
   }
-  auto checkCell = [&](const std::string& key, const Cell& c) {
-    if (c.j > s.cells[0] || c.k > s.cells[1] || c.l > s.cells[2]) {
-      bad(key, "[" + std::to_string(c.j) + ", " + std::to_string(c.k) + ", " + std::to_string(c.l) + "]",
-          "a cell inside water.cells = [" + std::to_string(s.cells[0]) + ", " +
-              std::to_string(s.cells[1]) + ", " + std::to_string(s.cells[2]) + "]");
+  // z cells of 0 follow from the specimen's top when the test begins (beginTest checks the
+  // cells against them there).
+  std::string key;
+  Cell c;
+  const int nz = s.cells[2] > 0 ? s.cells[2] : std::numeric_limits<int>::max();
+  if (cellOutside(s, {s.cells[0], s.cells[1], nz}, key, c)) {
+    bad(key, cellText(c),
+        "a cell inside water.cells = [" + std::to_string(s.cells[0]) + ", " +
+            std::to_string(s.cells[1]) + ", " + std::to_string(s.cells[2]) + "]");
+  }
+  // The seepage ramp is the seepage test's base, nowhere else.
+  for (int i = 0; i < 4; ++i) {
+    const char* what = "the seepage ramp only at faces.test.base with procedure = \"seepage\"";
+    if (s.faces_consolidation[i].kind == FaceSpec::Kind::kSeepageRamp) {
+      bad(std::string("faces.consolidation.") + kFaceNames[i], "\"seepage\"", what);
     }
-  };
-  for (const Cell& c : s.probes) checkCell("output.probes", c);
-  for (const SourceSpec& sp : s.sources) checkCell("water.sources", sp.cell);
-  for (const Cell& c : s.strip) checkCell("boiling.strip", c);
-  checkCell("boiling.injection_cell", s.injection);
+    const bool ramp_ok = i == 2 && s.procedure == Procedure::kSeepage;
+    if (s.faces_test[i].kind == FaceSpec::Kind::kSeepageRamp && !ramp_ok) {
+      bad(std::string("faces.test.") + kFaceNames[i], "\"seepage\"", what);
+    }
+  }
   if (s.injection_end < s.injection_start) {
     bad("boiling.injection_end", fmt(s.injection_end), "not before boiling.injection_start");
   }
@@ -562,8 +612,11 @@ std::string assetsDir() {
 
 }  // namespace
 
+std::string assetPath(const std::string& relative) { return assetsDir() + "/" + relative; }
+
 std::vector<std::string> builtinScenarios() {
-  return {"packing", "cyclic-torsion", "cyclic-torsion-drained", "sand-boiling", "demo"};
+  return {"packing",      "cyclic-torsion",  "cyclic-torsion-drained", "sand-boiling",
+          "quick-condition", "consolidation", "demo"};
 }
 
 std::string builtinScenarioPath(const std::string& name) {
@@ -588,7 +641,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   Scenario s;
   applyTable(s, parseText(text, source), source);
   for (const std::string& set : sets) applySet(s, set);
-  defaultFaces(s);
+  resolveDefaults(s);
   validate(s, source);
   s.source = source;
   return s;
@@ -599,9 +652,10 @@ Scenario readScenario(const std::string& name_or_path, const std::vector<std::st
   if (path.empty()) path = name_or_path;
   std::ifstream in(path);
   if (!in) {
-    throw InputError(path + ": scenario file not found: expected a built-in name (packing, "
-                            "cyclic-torsion, cyclic-torsion-drained, sand-boiling, demo) or a "
-                            "readable .toml file");
+    std::string names;
+    for (const std::string& b : builtinScenarios()) names += (names.empty() ? "" : ", ") + b;
+    throw InputError(path + ": scenario file not found: expected a built-in name (" + names +
+                     ") or a readable .toml file");
   }
   std::stringstream buf;
   buf << in.rdbuf();

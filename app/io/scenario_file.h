@@ -10,7 +10,7 @@
 
 namespace qs::app {
 
-// The built-in names in assets/scenarios/ (packing, cyclic-torsion, sand-boiling, demo).
+// The built-in names in assets/scenarios/.
 std::vector<std::string> builtinScenarios();
 // Path of a built-in's file, or "" if there is none by that name.
 std::string builtinScenarioPath(const std::string& name);
@@ -24,6 +24,8 @@ Scenario parseScenario(const std::string& text, const std::string& source,
                        const std::vector<std::string>& sets = {});
 // Every key with its value, as TOML that parseScenario reads back to the same Scenario.
 std::string resolvedToml(const Scenario& s);
+// A file under the program's assets/ (QS_ASSETS_DIR overrides where they are).
+std::string assetPath(const std::string& relative);
 // Every documented key, "section.key", in file order.
 std::vector<std::string> scenarioKeys();
 

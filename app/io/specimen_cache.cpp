@@ -57,7 +57,6 @@ std::string specimenCacheFile(const Scenario& s) {
   k.add("packing.min_time", s.packing_min_time);
   k.add("packing.max_time", s.packing_max_time);
   k.add("time.dt", s.dt);
-  for (int a = 0; a < 3; ++a) k.add("water.cells", s.cells[a]);
   k.add("water.density", s.water_density);
   char buf[64];
   std::snprintf(buf, sizeof buf, "packed-%016llx.qs", static_cast<unsigned long long>(k.hash()));

@@ -16,28 +16,35 @@
 
 namespace qs::app {
 
-// The test grid: cells over [0,Lx] x [0,Ly] x [0, top + margin].
+// The test grid: cells over [0,Lx] x [0,Ly] x [0, top + margin]; water.cells' z of 0: cells
+// about kCellRadii mean radii high.
 core::CellGrid testGrid(const Scenario& s, double top) {
   const Box b = boxOf(s);
+  const double h = top + 0.5 * s.radius_mean;
+  const int nz = s.cells[2] > 0 ? s.cells[2] : defaultCellCount(h, s.radius_mean);
   core::CellGrid g;
   g.origin = Vec3::Zero();
-  g.n = core::Vec3i(s.cells[0], s.cells[1], s.cells[2]);
-  g.width = Vec3(b.lx / s.cells[0], b.ly / s.cells[1], (top + 0.5 * s.radius_mean) / s.cells[2]);
+  g.n = core::Vec3i(s.cells[0], s.cells[1], nz);
+  g.width = Vec3(b.lx / s.cells[0], b.ly / s.cells[1], h / nz);
   g.periodic = {true, false, false};
   return g;
 }
 
-// The packing grid: the same x and y cells, z cells of the x width up to the lattice top.
+// The packing grid: cells about kCellRadii mean radii wide whatever the test's (so that the
+// packed specimen does not depend on water.cells, and a study of the test's cell size starts
+// from the same specimens), z cells of the x width up to the lattice top.
 core::CellGrid packingGrid(const Scenario& s) {
   const Box b = boxOf(s);
   core::CellGrid g;
   g.origin = Vec3::Zero();
-  const double w = b.lx / s.cells[0];
+  const int nx = defaultCellCount(b.lx, s.radius_mean);
+  const int ny = defaultCellCount(b.ly, s.radius_mean);
+  const double w = b.lx / nx;
   // One cell of clear water above the highest placed element, so that the drained top face is
   // not right at the grains (a steep gradient there would lift the top layer).
   const int nz = std::max(1, static_cast<int>(std::ceil(b.lattice_top / w))) + 1;
-  g.n = core::Vec3i(s.cells[0], s.cells[1], nz);
-  g.width = Vec3(w, b.ly / s.cells[1], w);
+  g.n = core::Vec3i(nx, ny, nz);
+  g.width = Vec3(w, b.ly / ny, w);
   g.periodic = {true, false, false};
   return g;
 }
@@ -72,6 +79,7 @@ core::FaceBoundary coreFace(const FaceSpec& spec) {
       break;
     case FaceSpec::Kind::kPressure: f.condition = core::FaceCondition::kPressureHistory; break;
     case FaceSpec::Kind::kInflow: f.condition = core::FaceCondition::kInflowHistory; break;
+    case FaceSpec::Kind::kSeepageRamp: break;  // seepageRamp makes it (it needs the grid)
   }
   for (const auto& [t, v] : spec.history) {
     f.times.push_back(t);
@@ -82,7 +90,22 @@ core::FaceBoundary coreFace(const FaceSpec& spec) {
 
 // Does the water pass through this face (its pressure is fixed), or does it stop there?
 bool passesWater(const FaceSpec& spec) {
-  return spec.kind == FaceSpec::Kind::kDrained || spec.kind == FaceSpec::Kind::kPressure;
+  return spec.kind == FaceSpec::Kind::kDrained || spec.kind == FaceSpec::Kind::kPressure ||
+         spec.kind == FaceSpec::Kind::kSeepageRamp;
+}
+
+// The seepage's base: its excess pressure rises linearly from 0 when the rest ends to the head
+// of seepage.final_gradient over the grid's height (u = i gamma_w H) ramp_time later.
+core::FaceBoundary seepageRamp(const Simulation& sim, const core::CellGrid& grid) {
+  const Scenario& s = sim.scenario;
+  const double t0 = static_cast<double>(stepsOf(s.seepage_rest_time, s.dt)) * s.dt;
+  const double height = grid.n.z() * grid.width.z();
+  const double gamma_w = s.water_density * kGravity;
+  core::FaceBoundary f;
+  f.condition = core::FaceCondition::kPressureHistory;
+  f.times = {t0, t0 + s.seepage_ramp_time};
+  f.values = {0.0, s.seepage_final_gradient * gamma_w * height};
+  return f;
 }
 
 // The rigid loading plate's vertical travel since the test began (that of its first element;
@@ -102,11 +125,11 @@ void configureModel(Simulation& sim) {
   m = core::Model{};
   m.n_threads = s.threads;
   m.dt = s.dt;
-  m.gravity = Vec3(0.0, 0.0, -9.81);
+  m.gravity = Vec3(0.0, 0.0, -kGravity);
   m.skin = 0.2 * s.radius_mean;
   // Region: periodic x; y and z bounded with room for the sides to move and elements to rise.
   m.domain.lo = Vec3(0.0, -2.0 * s.spacing, 0.0 - s.spacing);
-  m.domain.hi = Vec3(b.lx, b.ly + 2.0 * s.spacing, packingGrid(s).n.z() * (b.lx / s.cells[0]) + 4.0 * s.spacing);
+  m.domain.hi = Vec3(b.lx, b.ly + 2.0 * s.spacing, packingGrid(s).n.z() * packingGrid(s).width.z() + 4.0 * s.spacing);
   m.domain.periodic = {true, false, false};
 
   core::ContactLaw& law = m.contact;
@@ -137,7 +160,9 @@ void configureModel(Simulation& sim) {
   core::FluidModel& f = m.fluid;
   f.enabled = true;
   f.density = s.water_density;
-  f.kozeny_carman = s.kozeny_carman;
+  // The packing keeps its own constant permeability (packing.permeability), so that a cached
+  // specimen does not depend on which test packed it.
+  f.kozeny_carman = c.phase != Phase::kPacking && s.kozeny_carman > 0;
   f.scheme = s.implicit ? core::FluidModel::Scheme::kImplicit : core::FluidModel::Scheme::kExplicit;
   for (auto& face : f.faces) face = core::FaceBoundary{};
   if (c.phase == Phase::kPacking) {
@@ -153,7 +178,11 @@ void configureModel(Simulation& sim) {
                           sim.live.permeability[2]);
     // Each face as the scenario gives it for this phase ([faces]).
     const FaceSet& faces = phaseFaces(s, c.phase);
-    for (int i = 0; i < 4; ++i) f.faces[kFaceIndex[i]] = coreFace(faces[i]);
+    for (int i = 0; i < 4; ++i) {
+      f.faces[kFaceIndex[i]] = faces[i].kind == FaceSpec::Kind::kSeepageRamp
+                                   ? seepageRamp(sim, f.grid)
+                                   : coreFace(faces[i]);
+    }
     for (const SourceSpec& sp : s.sources) {
       core::WaterSource src;
       src.cell = core::Vec3i(sp.cell.j - 1, sp.cell.k - 1, sp.cell.l - 1);
@@ -193,6 +222,14 @@ void configureModel(Simulation& sim) {
     bm.plate_prescribed_x = c.phase == Phase::kLoading;
     bm.plate_rigid = true;
     bm.water_boundary_reference = c.water_boundary_reference;
+  }
+  if (s.procedure == Procedure::kConsolidation && testPhase(c.phase)) {
+    // The oedometer's loading plate: a rigid raft of the top grains, inside the grid's drained
+    // top cells (the water leaves through it as through a porous platen), its weight raised for
+    // the vertical stress (Inputs::plate_weight_factor); the rigid walls confine the bed.
+    bm.plate_area = b.lx * b.ly;
+    bm.plate_projected_area = core::projectedArea(sim.state, core::ElementType::kLoadingPlate);
+    bm.plate_rigid = true;
   }
 
   const double limit = core::stableTimeStep(m.contact, sim.state.radius, sim.state.mass);

@@ -11,6 +11,7 @@ enum ExitCode : int {
   kExitFailure = 1,   // anything unexpected
   kExitBadInput = 2,  // a malformed or invalid scenario, data file or option
   kExitDiverged = 3,  // the simulation blew up (NaN, particles escaping)
+  kExitCheckFailed = 4,  // quicksand validate: a check missed its tolerance (the report says which)
 };
 
 // Bad input: names the file, the key (or line) and the value, and what was expected.

@@ -27,9 +27,53 @@ struct HistoryRow {
   double water_balance_error = 0.0; // stored - initial - inflows, m^3 (round-off)
   double coordination = 0.0;        // mean contacts per element, -
   double strip_dz_mean = 0.0;       // sand boiling: mean vertical displacement of the strip, m
+  // Seepage and the oedometer (0 in the other procedures):
+  double gradient = 0.0;            // mean upward hydraulic gradient over the grid's height, -
+  double critical_gradient = 0.0;   // i_c = (G_s - 1)/(1 + e) of the bed when the test began, -
+  double base_stress = 0.0;         // the grains' normal force on the base / plan area, Pa
+  double buoyant_weight = 0.0;      // the grains' weight in water / plan area, Pa
+  double seepage_force = 0.0;       // the excess pressure's upward force on the grains / plan area, Pa
+  double bed_height = 0.0;          // twice the grains' volume-weighted mean height, m
+  double max_lift = 0.0;            // the largest upward displacement of a grain since the test began, m
+  double surface_lift = 0.0;        // seepage: the same over the grains at the surface when it began, m
+  double gauge_strain = 0.0;        // the oedometer: the interior's vertical strain since the test began (compression +), -
   std::vector<double> probe_u;      // excess pore pressure per probe cell, Pa
   std::vector<double> probe_e;      // void ratio per probe cell, -
 };
+
+// Every column of a row but the probes', in the CSV's order, as (name, member): the CSV writer
+// and the checkpoint both walk it, so a new column is added here once.
+template <class Row, class F>
+void forEachColumn(Row& r, F&& f) {
+  f("time", r.time);
+  f("phase", r.phase);
+  f("shear_displacement", r.shear_displacement);
+  f("shear_stress_base", r.shear_stress_base);
+  f("sigma_v_eff", r.sigma_v_eff);
+  f("p_eff", r.p_eff);
+  f("q", r.q);
+  f("u_mean", r.u_mean);
+  f("r_u", r.r_u);
+  f("sigma_v_eff0", r.sigma_v_eff0);
+  f("void_ratio", r.void_ratio);
+  f("settlement", r.settlement);
+  f("kinetic_energy", r.kinetic_energy);
+  f("water_volume", r.water_volume);
+  f("boundary_inflow", r.boundary_inflow);
+  f("source_inflow", r.source_inflow);
+  f("water_balance_error", r.water_balance_error);
+  f("coordination", r.coordination);
+  f("strip_dz_mean", r.strip_dz_mean);
+  f("gradient", r.gradient);
+  f("critical_gradient", r.critical_gradient);
+  f("base_stress", r.base_stress);
+  f("buoyant_weight", r.buoyant_weight);
+  f("seepage_force", r.seepage_force);
+  f("bed_height", r.bed_height);
+  f("max_lift", r.max_lift);
+  f("surface_lift", r.surface_lift);
+  f("gauge_strain", r.gauge_strain);
+}
 
 struct History {
   std::vector<std::string> probe_names;  // "j_k_l" per probe cell (1-based)

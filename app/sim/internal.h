@@ -13,6 +13,8 @@ namespace qs::app {
 
 using core::Vec3;
 
+constexpr double kGravity = 9.81;  // |g|, m/s^2
+
 // Geometry of the packing region (fixed by the scenario).
 struct Box {
   double lx, ly, lattice_top;
@@ -26,8 +28,8 @@ std::int64_t outputSteps(const Scenario& s);
 
 inline bool testPhase(Phase p) { return p != Phase::kPacking; }
 
-// The test grid: cells over [0,Lx] x [0,Ly] x [0, top + margin]; the packing grid: the same x
-// and y cells and cubic-ish cells in z up to one cell above the placed grid.
+// The test grid: water.cells over [0,Lx] x [0,Ly] x [0, top + margin]; the packing grid: cells
+// about kCellRadii mean radii wide whatever the test's, up to one cell above the placed grid.
 core::CellGrid testGrid(const Scenario& s, double top);
 core::CellGrid packingGrid(const Scenario& s);
 
@@ -47,6 +49,20 @@ bool passesWater(const FaceSpec& spec);
 // The rigid loading plate's vertical travel since the test began (that of its first element;
 // they all move together), m. 0 without a plate.
 double plateTravel(const core::State& st);
+
+// The seepage's base pressure ramp as a face of the grid (configure.cpp).
+core::FaceBoundary seepageRamp(const Simulation& sim, const core::CellGrid& grid);
+
+// Throws InputError naming water.cells when the test's cells are narrower than a grain, or the
+// key of a cell the scenario names outside them (the z cells may follow from the specimen's top).
+void checkCellsInGrid(const Simulation& sim);
+
+// The bed's void ratio over the whole grid (the grains' volume against the grid's), -.
+double bedVoidRatio(const Simulation& sim);
+
+// How long the test's first phase lasts (cyclic torsion's consolidation, the rest before the
+// injection or the seepage, the oedometer's seating), s.
+double firstPhaseTime(const Scenario& s);
 
 // Cells that hold the specimen (measure.cpp explains the sets).
 bool specimenCell(const Simulation& sim, int c);

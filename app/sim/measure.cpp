@@ -11,24 +11,111 @@
 #include "app/sim/error.h"
 #include "app/sim/internal.h"
 #include "core/measure.h"
+#include "core/pore_water.h"
 #include "core/stress.h"
 
 namespace qs::app {
 
 // Cells that hold the specimen. In the test: the cells whose centres lie below the loading plate
-// (cyclic torsion) or wholly below the packed top (sand boiling), a fixed set, so that the averages do
+// (cyclic torsion, the oedometer) or wholly below the packed top (sand boiling, seepage), a fixed set, so that the averages do
 // not jump as a cell's porosity crosses a threshold. While packing: solid fraction above 20 %.
 bool specimenCell(const Simulation& sim, int c) {
   const core::FluidModel& fm = sim.model.fluid;
   const Controller& ctl = sim.control;
   if (!testPhase(ctl.phase)) return core::cellPorosity(fm, sim.state.fluid, c) < 0.8;
   const core::CellGrid& g = fm.grid;
-  if (sim.scenario.procedure == Procedure::kCyclicTorsion) {
+  if (hasPlate(sim.scenario.procedure)) {
     return g.origin.z() + (g.cell(c).z() + 0.5) * g.width.z() < ctl.plate_level;
   }
-  // Sand boiling: cells wholly below the packed top (grains lifted above it leave the set).
+  // A free surface: cells wholly below the packed top (grains lifted above it leave the set).
   return g.origin.z() + (g.cell(c).z() + 1.0) * g.width.z() <= ctl.specimen_top;
 }
+
+double bedVoidRatio(const Simulation& sim) {
+  const core::CellGrid& g = sim.model.fluid.grid;
+  const double total = g.cellVolume() * g.count();
+  const double solid = core::solidVolume(sim.state);
+  return solid > 0.0 ? (total - solid) / solid : 0.0;
+}
+
+namespace {
+
+// The mean upward hydraulic gradient over the grid: the head from the base to the top, over
+// the height between where each is taken (a face that fixes its pressure at the face, else the
+// mean of its layer of cells at their centres), -.
+double meanGradient(const Simulation& sim) {
+  const core::FluidModel& fm = sim.model.fluid;
+  const core::CellGrid& g = fm.grid;
+  const std::vector<double>& u = sim.state.fluid.pressure;
+  if (static_cast<int>(u.size()) != g.count()) return 0.0;
+  const int layer = g.n.x() * g.n.y();
+  const auto end = [&](int face, int l, double& u_end, double& z_end) {
+    if (core::fixesPressure(fm.faces[face])) {
+      u_end = core::facePressure(fm.faces[face], sim.state.time);
+      z_end = g.origin.z() + (face == 5 ? g.n.z() : 0) * g.width.z();
+      return;
+    }
+    double sum = 0.0;
+    for (int i = 0; i < layer; ++i) sum += u[l * layer + i];
+    u_end = sum / layer;
+    z_end = g.origin.z() + (l + 0.5) * g.width.z();
+  };
+  double u_base, z_base, u_top, z_top;
+  end(4, 0, u_base, z_base);
+  end(5, g.n.z() - 1, u_top, z_top);
+  const double gamma_w = fm.density * sim.model.gravity.norm();
+  return z_top > z_base ? (u_base - u_top) / (gamma_w * (z_top - z_base)) : 0.0;
+}
+
+// The columns of a bed on its base (the seepage's and the oedometer's, measured in every test):
+// the gradient, the base's load, the grains' weight in water, the water's push on them, the
+// bed's height and the largest rise of a grain.
+void bedColumns(const Simulation& sim, HistoryRow& r) {
+  const core::State& st = sim.state;
+  const core::Model& m = sim.model;
+  const Box b = boxOf(sim.scenario);
+  const double area = b.lx * b.ly;
+  const double g = m.gravity.norm();
+  r.gradient = meanGradient(sim);
+  r.critical_gradient = sim.control.critical_gradient;
+  r.base_stress = core::wallNormalForce(m, st, 0) / area;
+  double weight = 0.0, volume = 0.0, moment = 0.0, lift = 0.0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const double rad = st.radius[i];
+    const double v = 4.0 / 3.0 * std::numbers::pi * rad * rad * rad;
+    weight += (st.mass[i] - m.fluid.density * v) * g;
+    volume += v;
+    moment += v * st.x[i].z();
+    lift = std::max(lift, st.travel[i].z());
+  }
+  r.buoyant_weight = weight / area;
+  r.seepage_force = core::excessWaterForce(m, st, sim.ws).z() / area;
+  r.bed_height = volume > 0.0 ? 2.0 * moment / volume : 0.0;
+  r.max_lift = lift;
+  double surface = 0.0;
+  for (std::uint32_t i : sim.control.surface) surface = std::max(surface, st.travel[i].z());
+  r.surface_lift = surface;
+  const Controller& c = sim.control;
+  if (c.gauge.size() > 1) {
+    // Least squares of the displacement against the height: strain = -cov(z0, dz) / var(z0).
+    double mz = 0.0, md = 0.0;
+    for (std::size_t k = 0; k < c.gauge.size(); ++k) {
+      mz += c.gauge_z0[k];
+      md += st.travel[c.gauge[k]].z();
+    }
+    mz /= static_cast<double>(c.gauge.size());
+    md /= static_cast<double>(c.gauge.size());
+    double cov = 0.0, var = 0.0;
+    for (std::size_t k = 0; k < c.gauge.size(); ++k) {
+      const double a = c.gauge_z0[k] - mz;
+      cov += a * (st.travel[c.gauge[k]].z() - md);
+      var += a * a;
+    }
+    r.gauge_strain = var > 0.0 ? -cov / var : 0.0;
+  }
+}
+
+}  // namespace
 
 HistoryRow latestHistory(const Simulation& sim) {
   const core::State& st = sim.state;
@@ -82,7 +169,7 @@ HistoryRow latestHistory(const Simulation& sim) {
     r.probe_u.assign(sim.scenario.probes.size(), 0.0);
     r.probe_e.assign(sim.scenario.probes.size(), 0.0);
   }
-  if (sim.scenario.procedure == Procedure::kCyclicTorsion && testPhase(c.phase)) {
+  if (hasPlate(sim.scenario.procedure) && testPhase(c.phase)) {
     // The specimen between the base, the plate and the side membranes, as the laboratory
     // follows it (by its boundaries' motion, or the water it takes in): its volume changes by
     // the plate's travel over the plate area and the sides' outward travel over their pass-on
@@ -103,6 +190,7 @@ HistoryRow latestHistory(const Simulation& sim) {
   r.sigma_v_eff0 = c.sigma_v0_measured;
   r.kinetic_energy = core::kineticEnergy(st);
   r.coordination = core::coordinationNumber(st, sim.ws);
+  if (testPhase(c.phase)) bedColumns(sim, r);
   if (!c.strip.empty()) {
     double dz = 0.0;
     for (std::size_t k = 0; k < c.strip.size(); ++k) dz += st.travel[c.strip[k]].z() - c.strip_travel0[k].z();
@@ -112,13 +200,19 @@ HistoryRow latestHistory(const Simulation& sim) {
 }
 
 std::string phaseCaption(const Simulation& sim) {
-  const Scenario& s = sim.scenario;
+  const Procedure p = sim.scenario.procedure;
   switch (sim.control.phase) {
     case Phase::kPacking: return "packing: elements settle into water";
     case Phase::kConsolidating:
-      return s.procedure == Procedure::kCyclicTorsion ? "consolidating under P_c and the vertical stress"
-                                                      : "resting before injection";
+      switch (p) {
+        case Procedure::kCyclicTorsion: return "consolidating under P_c and the vertical stress";
+        case Procedure::kConsolidation: return "seating the loading plate, drained";
+        case Procedure::kSeepage: return "resting before the seepage";
+        default: return "resting before injection";
+      }
     case Phase::kLoading:
+      if (p == Procedure::kSeepage) return "seepage: the base's water pressure rising";
+      if (p == Procedure::kConsolidation) return "consolidating under the step load, drained through the top";
       return sim.control.liquefied ? "liquefied: effective stress lost, pore pressure carries the load"
                                    : "loading: undrained cyclic shear, pore pressure rising";
     case Phase::kInjecting: return "boiling: water injected, seepage lifts the grains";

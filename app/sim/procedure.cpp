@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -17,30 +18,39 @@
 
 namespace qs::app {
 
-// Fraction (0..1) of the test loads applied: ramped over the first half of consolidation so
-// the specimen is not hit by a step load.
+// Fraction (0..1) of the first phase's loads applied: ramped over its first half so the
+// specimen is not hit by a step load (cyclic torsion's consolidation, the oedometer's seating).
 double loadRamp(const Simulation& sim) {
   if (sim.control.phase != Phase::kConsolidating) return 1.0;
-  const double t_ramp = 0.5 * sim.scenario.consolidation_time;
+  const Scenario& s = sim.scenario;
+  const double t_phase =
+      s.procedure == Procedure::kConsolidation ? s.load_time : s.consolidation_time;
+  const double t_ramp = 0.5 * t_phase;
   if (t_ramp <= 0.0) return 1.0;
   return std::min(1.0, sim.state.time / t_ramp);
 }
 
 // The loads of the coming step that depend on time: the confining pressure and the plate's
-// weight, ramped up over the first half of consolidation (core::Inputs).
+// weight (core::Inputs). Cyclic torsion ramps both up over the first half of consolidation; the
+// oedometer ramps its seating stress up over the first half of the seating, then adds the step.
 void setTimeDependentLoads(Simulation& sim) {
   core::Inputs& in = sim.inputs;
-  if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) {
-    in.confining_pressure = 0.0;
-    in.plate_weight_factor = 1.0;
-    return;
-  }
+  const Scenario& s = sim.scenario;
+  in.confining_pressure = 0.0;
+  in.plate_weight_factor = 1.0;
+  if (!hasPlate(s.procedure) || !testPhase(sim.control.phase)) return;
   const double ramp = loadRamp(sim);
-  in.confining_pressure = ramp * sim.live.confining_pressure;
+  double sigma_v = 0.0;
+  if (s.procedure == Procedure::kCyclicTorsion) {
+    in.confining_pressure = ramp * sim.live.confining_pressure;
+    sigma_v = ramp * sim.live.vertical_stress;
+  } else {
+    sigma_v = ramp * s.seating_stress;
+    if (sim.control.phase != Phase::kConsolidating) sigma_v += s.load_stress;
+  }
   const double g = sim.model.gravity.norm();
   const double a = sim.model.boundary.plate_area;
-  in.plate_weight_factor = core::plateWeightFactor(sim.state, ramp * sim.live.vertical_stress, a,
-                                                   g, sim.model.fluid.density);
+  in.plate_weight_factor = core::plateWeightFactor(sim.state, sigma_v, a, g, sim.model.fluid.density);
 }
 
 // From a phase whose faces are `before` to one whose faces are `after`: a boundary whose face
@@ -60,6 +70,7 @@ void closeWaterBoundaries(Simulation& sim, const FaceSet& before, const FaceSet&
   }
 }
 
+// The test's loading begins: cyclic torsion's shear, the oedometer's step, the seepage's ramp.
 void beginLoading(Simulation& sim) {
   Controller& c = sim.control;
   const Scenario& s = sim.scenario;
@@ -70,18 +81,36 @@ void beginLoading(Simulation& sim) {
     closeWaterBoundaries(sim, s.faces_consolidation, s.faces_test);
   }
   configureModel(sim);
-  // r_u's basis: the applied vertical effective stress now (the plate's vertical stress less
-  // the excess pore pressure that consolidation has left), as the laboratory takes it.
   const HistoryRow r = latestHistory(sim);
   c.u0 = r.u_mean;
-  c.sigma_v0 = sim.live.vertical_stress - r.u_mean;
   c.sigma_v0_measured = r.sigma_v_eff;
   c.void_ratio0 = r.void_ratio;
-  char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "t = %.4f s: cyclic loading begins (applied sigma'_v0 = %.4g kPa, measured %.4g kPa, "
-                "e = %.4f)",
-                sim.state.time, c.sigma_v0 / 1e3, r.sigma_v_eff / 1e3, r.void_ratio);
+  char buf[240];
+  switch (s.procedure) {
+    case Procedure::kCyclicTorsion:
+      // r_u's basis: the applied vertical effective stress now (the plate's vertical stress
+      // less the excess pore pressure that consolidation has left), as the laboratory takes it.
+      c.sigma_v0 = sim.live.vertical_stress - r.u_mean;
+      std::snprintf(buf, sizeof buf,
+                    "t = %.4f s: cyclic loading begins (applied sigma'_v0 = %.4g kPa, measured "
+                    "%.4g kPa, e = %.4f)",
+                    sim.state.time, c.sigma_v0 / 1e3, r.sigma_v_eff / 1e3, r.void_ratio);
+      break;
+    case Procedure::kConsolidation:
+      // r_u = (u - u0) / the step: 1 while the water carries all of it, 1 - U as it drains.
+      c.sigma_v0 = s.load_stress;
+      std::snprintf(buf, sizeof buf,
+                    "t = %.4f s: step load of %.4g kPa on the plate (seated at %.4g kPa, e = %.4f)",
+                    sim.state.time, s.load_stress / 1e3, s.seating_stress / 1e3, r.void_ratio);
+      break;
+    default:
+      c.sigma_v0 = 0.0;
+      std::snprintf(buf, sizeof buf,
+                    "t = %.4f s: the base's water pressure starts to rise (i_c = %.4f, the bed's "
+                    "e = %.4f over the grid)",
+                    sim.state.time, c.critical_gradient, bedVoidRatio(sim));
+      break;
+  }
   sim.log.push_back(buf);
 }
 
@@ -97,6 +126,33 @@ void finishPacking(Simulation& sim) {
   sim.packed_pending = true;
   sim.packing_history = sim.history;
   beginTest(sim);
+}
+
+void checkCellsInGrid(const Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  const core::CellGrid& g = sim.model.fluid.grid;
+  const core::Vec3i n = g.n;
+  char buf[320];
+  double r_max = 0.0;
+  for (double r : sim.state.radius) r_max = std::max(r_max, r);
+  if (2.0 * r_max > g.width.minCoeff()) {
+    // The pore-volume stage shares a sphere among the cells it overlaps, at most two per axis.
+    std::snprintf(buf, sizeof buf,
+                  "%s: key 'water.cells' = [%d, %d, %d]: expected cells at least one grain "
+                  "diameter (%.4g m) wide; the test's %d x %d x %d cells are %.4g x %.4g x %.4g m",
+                  s.source.c_str(), s.cells[0], s.cells[1], s.cells[2], 2.0 * r_max, n.x(), n.y(),
+                  n.z(), g.width.x(), g.width.y(), g.width.z());
+    throw InputError(buf);
+  }
+  std::string key;
+  Cell c;
+  if (!cellOutside(s, {n.x(), n.y(), n.z()}, key, c)) return;
+  std::snprintf(buf, sizeof buf,
+                "%s: key '%s' = [%d, %d, %d]: expected a cell inside the test's %d x %d x %d "
+                "cells (water.cells = [%d, %d, %d]; a z of 0 follows the specimen's top)",
+                s.source.c_str(), key.c_str(), c.j, c.k, c.l, n.x(), n.y(), n.z(), s.cells[0],
+                s.cells[1], s.cells[2]);
+  throw InputError(buf);
 }
 
 void beginTest(Simulation& sim) {
@@ -120,23 +176,47 @@ void beginTest(Simulation& sim) {
   c.water_boundary_reference.assign(st.size(), 0.0);
   c.side_entry.assign(st.size(), 0.0);
   c.u0 = c.sigma_v0 = c.sigma_v0_measured = c.void_ratio0 = 0.0;
-  if (s.procedure == Procedure::kCyclicTorsion) {
-    core::assignElementTypes(st, typeRule(sim));
-    c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
+  switch (s.procedure) {
+    case Procedure::kCyclicTorsion:
+      core::assignElementTypes(st, typeRule(sim));
+      c.phase = s.consolidation_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
+      break;
+    case Procedure::kConsolidation: {
+      // The oedometer: the top grains form the plate; no base or side types (the rigid walls
+      // hold the bed).
+      c.plate_level = c.specimen_top - s.oedometer_plate_thickness;
+      core::TypeRule rule;
+      rule.base_tolerance = -std::numeric_limits<double>::infinity();
+      rule.plate_level = c.plate_level;
+      rule.y_low = -std::numeric_limits<double>::infinity();
+      rule.y_high = std::numeric_limits<double>::infinity();
+      core::assignElementTypes(st, rule);
+      c.phase = s.load_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
+      break;
+    }
+    case Procedure::kSeepage:
+      std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
+      c.phase = s.seepage_rest_time > 0.0 ? Phase::kConsolidating : Phase::kLoading;
+      break;
+    default:
+      std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
+      c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
+      break;
+  }
+  if (hasPlate(s.procedure)) {
     // The whole width: the y sides carry less of the vertical load than the interior (their
     // elements are held by a force, not by a wall), so only the whole cross-section's average
     // is the plate's load.
     c.stress_lo = Vec3(0.0, 0.0, 3.0 * s.radius_mean);
     c.stress_hi = Vec3(b.lx, b.ly, c.plate_level - s.radius_mean);
   } else {
-    std::fill(st.type.begin(), st.type.end(), core::ElementType::kInterior);
-    c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
     c.stress_lo = Vec3(0.0, m, 3.0 * s.radius_mean);
     c.stress_hi = Vec3(b.lx, b.ly - m, c.specimen_top - 2.0 * s.radius_mean);
   }
   sim.history.rows.clear();
   sim.ws = core::Workspace{};
   configureModel(sim);
+  checkCellsInGrid(sim);
   if (s.procedure == Procedure::kSandBoiling) {
     // The strip: elements whose centres lie in the strip's cells.
     const core::CellGrid& g = sim.model.fluid.grid;
@@ -169,6 +249,33 @@ void beginTest(Simulation& sim) {
     }
     c.e0_test = solid > 0.0 ? pv / solid : 0.0;
     c.solid_volume0 = solid;
+  }
+  c.surface.clear();
+  c.gauge.clear();
+  c.gauge_z0.clear();
+  if (s.procedure == Procedure::kConsolidation) {
+    for (std::uint32_t i = 0; i < st.size(); ++i) {
+      const double z = st.x[i].z();
+      if (z > 0.2 * c.plate_level && z < 0.8 * c.plate_level) {
+        c.gauge.push_back(i);
+        c.gauge_z0.push_back(z);
+      }
+    }
+  }
+  c.critical_gradient = 0.0;
+  if (s.procedure == Procedure::kSeepage) {
+    const double e = bedVoidRatio(sim);
+    c.critical_gradient = (s.grain_density / s.water_density - 1.0) / (1.0 + e);
+    c.surface = core::surfaceElements(st, sim.model.domain);
+  }
+  {
+    const core::CellGrid& g = sim.model.fluid.grid;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "water cells: %d x %d x %d, %.3g x %.3g x %.3g mm (%.1f mean radii wide)",
+                  g.n.x(), g.n.y(), g.n.z(), g.width.x() * 1e3, g.width.y() * 1e3,
+                  g.width.z() * 1e3, g.width.x() / s.radius_mean);
+    sim.log.push_back(buf);
   }
   sim.log.push_back(std::string("test begins from the packed specimen: ") + phaseCaption(sim));
   if (c.phase == Phase::kLoading) beginLoading(sim);
@@ -215,6 +322,15 @@ void joinSides(Simulation& sim) {
   configureModel(sim);
 }
 
+double firstPhaseTime(const Scenario& s) {
+  switch (s.procedure) {
+    case Procedure::kCyclicTorsion: return s.consolidation_time;
+    case Procedure::kSeepage: return s.seepage_rest_time;
+    case Procedure::kConsolidation: return s.load_time;
+    default: return s.injection_start;
+  }
+}
+
 void controlAfterStep(Simulation& sim) {
   joinSides(sim);
   const Scenario& s = sim.scenario;
@@ -248,9 +364,8 @@ void controlAfterStep(Simulation& sim) {
   if (!testPhase(c.phase)) return;
   // Phase ends on step counts (exact, the same for every path through the run).
   if (c.phase == Phase::kConsolidating) {
-    const double t_end = s.procedure == Procedure::kCyclicTorsion ? s.consolidation_time : s.injection_start;
-    if (st.step >= stepsOf(t_end, s.dt)) {
-      if (s.procedure == Procedure::kCyclicTorsion) {
+    if (st.step >= stepsOf(firstPhaseTime(s), s.dt)) {
+      if (s.procedure != Procedure::kSandBoiling) {
         beginLoading(sim);
       } else {
         c.phase = Phase::kInjecting;

@@ -5,15 +5,35 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace qs::app {
 
-enum class Procedure { kPacking, kCyclicTorsion, kSandBoiling };
+enum class Procedure { kPacking, kCyclicTorsion, kSandBoiling, kSeepage, kConsolidation };
 
-struct Cell { int j = 1, k = 1, l = 1; };  // 1-based cell indices, as in the seed paper
+// Procedures whose specimen has a free surface, where cells can empty (sand boiling, seepage).
+inline bool freeSurface(Procedure p) {
+  return p == Procedure::kSandBoiling || p == Procedure::kSeepage;
+}
+// Procedures with a loading plate on top of the specimen (a rigid raft of its top grains).
+inline bool hasPlate(Procedure p) {
+  return p == Procedure::kCyclicTorsion || p == Procedure::kConsolidation;
+}
+
+struct Cell { int j = 1, k = 1, l = 1; };
+
+// The cell width water.cells aims at when the file leaves it out, in mean radii: wide enough to
+// hold several grains (the cell's porosity is a mean over them: at least a diameter), narrow
+// enough to resolve the pressure field over a specimen a few dozen grains high.
+inline constexpr double kCellRadii = 4.5;
+// Cells of about kCellRadii mean radii over a length (at least one).
+inline int defaultCellCount(double length, double radius_mean) {
+  const int n = static_cast<int>(std::lround(length / (kCellRadii * radius_mean)));
+  return n < 1 ? 1 : n;
+}  // 1-based cell indices, as in the seed paper
 
 // A time history: [t, value] points, t ascending (two equal times make a step), linear between
 // them and held at the end values outside them (core/pore_model.h, historyValue).
@@ -21,7 +41,8 @@ using History2 = std::vector<std::array<double, 2>>;
 
 // The water's condition at one face of the grid during one phase ([faces] in docs/scenario.md).
 struct FaceSpec {
-  enum class Kind { kClosed, kDrained, kPressure, kInflow };
+  // kSeepageRamp: the [seepage] ramp of the base's pressure (Scenario::seepage_ramp_time).
+  enum class Kind { kClosed, kDrained, kPressure, kInflow, kSeepageRamp };
   Kind kind = Kind::kClosed;
   double pressure = 0.0;  // kDrained: the face's fixed excess pressure, Pa
   History2 history;       // kPressure: [t, u] (s, Pa); kInflow: [t, q] into the specimen (s, m^3/s)
@@ -73,11 +94,15 @@ struct Scenario {
   int threads = 1;                    // worker threads; 0 = all cores (1: the machine is shared)
 
   // [water]: the test's water.
-  std::array<int, 3> cells = {6, 6, 6};  // pore-water cells over the specimen per axis
+  // Pore-water cells over the specimen per axis; 0: cells about kCellRadii mean radii wide (x
+  // and y resolved when the scenario is read, z when the test begins from the specimen's top).
+  std::array<int, 3> cells = {0, 0, 0};
   double bulk_modulus = 2.2e9;        // E_w, Pa
   double water_density = 1000.0;      // kg/m^3
   std::array<double, 3> permeability = {1.0e-4, 1.0e-4, 1.0e-4};  // K_x,K_y,K_z, m/s
-  bool kozeny_carman = false;
+  // Kozeny-Carman permeability; -1: the procedure's default (on where cells can empty:
+  // freeSurface), resolved when the scenario is read.
+  int kozeny_carman = -1;
   bool implicit = true;               // backward Euler (true) or the seed's explicit update
   std::vector<SourceSpec> sources;    // sources in cells during the test
 
@@ -107,6 +132,21 @@ struct Scenario {
   double consolidation_time = 0.03;   // drained consolidation under P_c, sigma_v before loading, s
   double liquefied_r_u = 0.9;         // r_u that the caption calls liquefied, -
 
+  // [seepage]: upward seepage through a settled bed (the quick condition). The base face
+  // "seepage" (its default in this procedure) raises its excess pressure linearly from 0 when
+  // the rest ends to final_gradient's head over the grid (u = i gamma_w H, H the grid's
+  // height) ramp_time later, and holds it there.
+  double seepage_rest_time = 0.02;    // rest before the ramp, s
+  double seepage_ramp_time = 0.4;     // s
+  double seepage_final_gradient = 1.5;  // i at the end of the ramp, -
+
+  // [consolidation]: a step load on the loading plate over a laterally confined bed (the
+  // oedometer), drained through the top.
+  double seating_stress = 20.0e3;     // vertical stress before the step (ramped over the first half), Pa
+  double load_stress = 20.0e3;        // the step added at load_time, Pa
+  double load_time = 0.04;            // s
+  double oedometer_plate_thickness = 5.0e-3;  // centres within this of the top form the plate, m
+
   // [boiling]
   Cell injection = {3, 3, 2};         // 1-based injection cell
   double injection_rate = 2.0e-7;     // water volume injected per second, m^3/s
@@ -118,5 +158,29 @@ struct Scenario {
   // [output]
   std::vector<Cell> probes = {{3, 3, 2}, {3, 3, 3}, {3, 3, 4}};  // history columns u_/e_j_k_l
 };
+
+// The first cell a scenario names (output.probes, water.sources, boiling.strip,
+// boiling.injection_cell, in that order) outside a grid of n cells per axis: its key and cell;
+// false when every one lies inside.
+inline bool cellOutside(const Scenario& s, const std::array<int, 3>& n, std::string& key,
+                        Cell& cell) {
+  const auto outside = [&](const Cell& c) { return c.j > n[0] || c.k > n[1] || c.l > n[2]; };
+  const auto check = [&](const char* name, const Cell& c) {
+    if (!outside(c)) return false;
+    key = name;
+    cell = c;
+    return true;
+  };
+  for (const Cell& c : s.probes) {
+    if (check("output.probes", c)) return true;
+  }
+  for (const SourceSpec& sp : s.sources) {
+    if (check("water.sources", sp.cell)) return true;
+  }
+  for (const Cell& c : s.strip) {
+    if (check("boiling.strip", c)) return true;
+  }
+  return check("boiling.injection_cell", s.injection);
+}
 
 }  // namespace qs::app

@@ -27,7 +27,9 @@ namespace qs::app {
 // The phases a scenario goes through, in order. Packing ends on the kinetic-energy and
 // excess-pressure thresholds (then the packing scenario is done); cyclic torsion consolidates
 // under P_c and the vertical stress (drained), then loads undrained; sand boiling rests, then
-// injects. kDone: the scenario's end time or end condition was reached.
+// injects; seepage rests, then loads by raising the base's pressure; the oedometer seats its
+// plate (kConsolidating), then loads by the step. kDone: the scenario's end time or end
+// condition was reached.
 enum class Phase : int {
   kPacking = 0,
   kConsolidating = 1,
@@ -54,6 +56,10 @@ struct Controller {
   // its void ratio over the specimen cells when the test began, and their solid volume, m^3.
   double e0_test = 0.0;
   double solid_volume0 = 0.0;
+  // Seepage: i_c = (G_s - 1)/(1 + e) of the bed over the grid when the test began (e over the
+  // grid's whole height, the height the gradient is taken over, so that i = i_c is exactly the
+  // head whose seepage force carries the grains' buoyant weight), -.
+  double critical_gradient = 0.0;
   double specimen_top = 0.0;      // top of the packed specimen (highest z + r), m
   double plate_level = 0.0;       // z above which centres belong to the loading plate, m
   // Per element: its travel along its face's outward axis when that face last closed (from
@@ -65,6 +71,14 @@ struct Controller {
   core::Vec3 stress_lo = core::Vec3::Zero();  // Love-Weber averaging region, m
   core::Vec3 stress_hi = core::Vec3::Zero();
   bool liquefied = false;         // r_u has reached the liquefaction threshold
+  // The oedometer's strain gauge, as local gauges on a laboratory specimen: the elements whose
+  // centres lay between a fifth and four fifths of the plate level when the test began, and
+  // their heights then, m. The strain is the slope of their vertical displacement against that
+  // height (least squares): the skeleton's, clear of the base and of the bedding under the plate.
+  std::vector<std::uint32_t> gauge;
+  std::vector<double> gauge_z0;
+  // Seepage: the elements at the bed's surface when the test began (core::surfaceElements).
+  std::vector<std::uint32_t> surface;
   std::vector<std::uint32_t> strip;      // sand boiling: elements whose centres lie in the strip
   std::vector<core::Vec3> strip_travel0; // their unwrapped displacement when the test began, m
   std::vector<core::Vec3> strip_x0;      // their positions when the test began, m

@@ -24,7 +24,8 @@ TEST(Cli, ScenariosListsTheBuiltins) {
   const std::string dir = scratch("cli-scenarios");
   ASSERT_EQ(shell(program() + " scenarios", dir + "/out.txt"), 0);
   const std::string out = slurp(dir + "/out.txt");
-  for (const char* name : {"packing", "cyclic-torsion", "cyclic-torsion-drained", "sand-boiling", "demo"}) {
+  for (const char* name : {"packing", "cyclic-torsion", "cyclic-torsion-drained", "sand-boiling",
+                           "quick-condition", "consolidation", "demo"}) {
     EXPECT_NE(out.find(name), std::string::npos) << name;
   }
 }

@@ -2,6 +2,8 @@
 // scenario.toml, and bad input of each kind names the key (exit code 2 is checked in cli_test).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <sstream>
 
@@ -28,7 +30,7 @@ std::string errorOf(const std::string& text, const std::vector<std::string>& set
 }
 
 TEST(Scenario, BuiltinsParse) {
-  ASSERT_EQ(builtinScenarios().size(), 5u);
+  ASSERT_EQ(builtinScenarios().size(), 7u);
   for (const std::string& name : builtinScenarios()) {
     SCOPED_TRACE(name);
     const Scenario s = readScenario(name, {});
@@ -38,6 +40,37 @@ TEST(Scenario, BuiltinsParse) {
   EXPECT_EQ(readScenario("cyclic-torsion", {}).procedure, Procedure::kCyclicTorsion);
   EXPECT_EQ(readScenario("sand-boiling", {}).procedure, Procedure::kSandBoiling);
   EXPECT_EQ(readScenario("demo", {}).procedure, Procedure::kCyclicTorsion);
+  EXPECT_EQ(readScenario("quick-condition", {}).procedure, Procedure::kSeepage);
+  EXPECT_EQ(readScenario("consolidation", {}).procedure, Procedure::kConsolidation);
+}
+
+// Kozeny-Carman permeability by default where cells can empty (a free surface: sand boiling,
+// seepage), constant elsewhere; a file's choice is kept.
+TEST(Scenario, KozenyCarmanDefaultsOnWhereCellsCanEmpty) {
+  EXPECT_EQ(readScenario("sand-boiling", {}).kozeny_carman, 1);
+  EXPECT_EQ(readScenario("quick-condition", {}).kozeny_carman, 1);
+  EXPECT_EQ(readScenario("cyclic-torsion", {}).kozeny_carman, 0);
+  EXPECT_EQ(readScenario("consolidation", {}).kozeny_carman, 0);
+  EXPECT_EQ(readScenario("sand-boiling", {"water.kozeny_carman=false"}).kozeny_carman, 0);
+  EXPECT_EQ(readScenario("demo", {"water.kozeny_carman=true"}).kozeny_carman, 1);
+}
+
+// water.cells left out: x and y cells about kCellRadii mean radii wide (whole cells over the
+// length), z from the specimen's top when the test begins (0 here); given, kept.
+TEST(Scenario, WaterCellsFollowTheGrainSizeWhenLeftOut) {
+  const Scenario a = parseScenario("[specimen]\nlattice = [10, 5, 12]\n", "a.toml");
+  const double lx = 2 * 10 * a.spacing, ly = 2 * 5 * a.spacing;
+  EXPECT_EQ(a.cells[0], static_cast<int>(std::lround(lx / (kCellRadii * a.radius_mean))));
+  EXPECT_EQ(a.cells[1], static_cast<int>(std::lround(ly / (kCellRadii * a.radius_mean))));
+  EXPECT_EQ(a.cells[0], 12);
+  EXPECT_EQ(a.cells[1], 6);
+  EXPECT_EQ(a.cells[2], 0);
+  const double width = lx / a.cells[0];
+  EXPECT_GE(width, 2.0 * a.radius_mean);  // at least a diameter
+  const Scenario b = parseScenario("[specimen]\nradius_mean = 0.5e-3\nradius_min = 0.3e-3\n"
+                                   "radius_max = 0.7e-3\n", "b.toml");
+  EXPECT_EQ(b.cells[0], static_cast<int>(std::lround(2 * 5 * b.spacing / (kCellRadii * 0.5e-3))));
+  EXPECT_EQ(readScenario("cyclic-torsion", {}).cells, (std::array<int, 3>{6, 6, 6}));
 }
 
 TEST(Scenario, ResolvedTomlRoundTripsEveryKey) {
@@ -108,6 +141,13 @@ TEST(Scenario, FacesDefaultByProcedureAndChangeOneByOne) {
   EXPECT_EQ(sb.faces_test[2].kind, K::kClosed);
   const Scenario drained = readScenario("cyclic-torsion-drained", {});
   EXPECT_EQ(drained.faces_test[3].kind, K::kDrained);
+  const Scenario qc = readScenario("quick-condition", {});
+  EXPECT_EQ(qc.faces_test[2].kind, K::kSeepageRamp);
+  EXPECT_EQ(qc.faces_test[3].kind, K::kDrained);
+  EXPECT_EQ(qc.faces_consolidation[2].kind, K::kClosed);
+  const Scenario oed = readScenario("consolidation", {});
+  EXPECT_EQ(oed.faces_test[3].kind, K::kDrained);
+  EXPECT_EQ(oed.faces_test[2].kind, K::kClosed);
   const Scenario one = readScenario("cyclic-torsion", {"faces.test.base=drained"});
   EXPECT_EQ(one.faces_test[2].kind, K::kDrained);
   EXPECT_EQ(one.faces_test[3].kind, K::kClosed);
@@ -177,6 +217,10 @@ TEST(Scenario, BadInputNamesFileKeyValueAndExpectation) {
       {"[faces.consolidation]\nbase = { drained = \"zero\" }\n", "faces.consolidation.base.drained",
        "a pressure in Pa"},
       {"[faces]\ntest = 3\n", "faces.test", "a table of faces"},
+      {"[faces.test]\ntop = \"seepage\"\n", "faces.test.top", "only at faces.test.base"},
+      {"[scenario]\nprocedure = \"seepage\"\n[faces.consolidation]\nbase = \"seepage\"\n",
+       "faces.consolidation.base", "only at faces.test.base"},
+      {"[faces.test]\nbase = \"seepage\"\n", "faces.test.base", "procedure = \"seepage\""},
       {"[water]\nsources = [{ cell = [9, 1, 1], rate = [[0.0, 1e-8]] }]\n", "water.sources",
        "inside water.cells"},
       {"[water]\nsources = [{ cell = [1, 1, 1] }]\n", "water.sources", "rate = [[t, q], ...]"},
