@@ -155,27 +155,13 @@ void checkCellsInGrid(const Simulation& sim) {
   throw InputError(buf);
 }
 
-void beginTest(Simulation& sim) {
+namespace {
+
+// The element types and the first phase of each procedure.
+void assignTypesAndPhase(Simulation& sim) {
   const Scenario& s = sim.scenario;
   core::State& st = sim.state;
-  const Box b = boxOf(s);
   Controller& c = sim.control;
-  c.specimen_top = core::specimenTop(st);
-  c.plate_level = c.specimen_top - s.plate_thickness;
-  // Love-Weber region (history.h): the interior, a grain layer or more clear of the base (whose
-  // wall contacts are not pairs), the loading plate and the sides, where the pair estimate is
-  // unbiased.
-  const double m = 2.0 * s.radius_mean;
-  // The test's clock starts at zero from the packed specimen.
-  st.time = 0.0;
-  st.step = 0;
-  st.fluid = core::FluidState{};
-  // Displacements count from the packed specimen (the water's boundary follows them, boundary.h).
-  std::fill(st.travel.begin(), st.travel.end(), Vec3::Zero());
-  c.phase_start_step = 0;
-  c.water_boundary_reference.assign(st.size(), 0.0);
-  c.side_entry.assign(st.size(), 0.0);
-  c.u0 = c.sigma_v0 = c.sigma_v0_measured = c.void_ratio0 = 0.0;
   switch (s.procedure) {
     case Procedure::kCyclicTorsion:
       core::assignElementTypes(st, typeRule(sim));
@@ -203,6 +189,15 @@ void beginTest(Simulation& sim) {
       c.phase = s.injection_start > 0.0 ? Phase::kConsolidating : Phase::kInjecting;
       break;
   }
+}
+
+// The Love-Weber region (history.h): the interior, a grain layer or more clear of the base
+// (whose wall contacts are not pairs), the loading plate and the sides, where the pair
+// estimate is unbiased.
+void setStressRegion(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  const Box b = boxOf(s);
+  Controller& c = sim.control;
   if (hasPlate(s.procedure)) {
     // The whole width: the y sides carry less of the vertical load than the interior (their
     // elements are held by a force, not by a wall), so only the whole cross-section's average
@@ -210,19 +205,27 @@ void beginTest(Simulation& sim) {
     c.stress_lo = Vec3(0.0, 0.0, 3.0 * s.radius_mean);
     c.stress_hi = Vec3(b.lx, b.ly, c.plate_level - s.radius_mean);
   } else {
+    const double m = 2.0 * s.radius_mean;
     c.stress_lo = Vec3(0.0, m, 3.0 * s.radius_mean);
     c.stress_hi = Vec3(b.lx, b.ly - m, c.specimen_top - 2.0 * s.radius_mean);
   }
-  sim.history.rows.clear();
-  sim.ws = core::Workspace{};
-  configureModel(sim);
-  checkCellsInGrid(sim);
+}
+
+// The elements each procedure follows: sand boiling's strip (centres in the strip's cells), the
+// consolidation's gauge (centres between 0.2 and 0.8 of the plate level, clear of the plate and
+// the base), the seepage's surface (nothing above them).
+void pickFollowedElements(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  const core::State& st = sim.state;
+  Controller& c = sim.control;
+  c.strip.clear();
+  c.strip_travel0.clear();
+  c.strip_x0.clear();
+  c.surface.clear();
+  c.gauge.clear();
+  c.gauge_z0.clear();
   if (s.procedure == Procedure::kSandBoiling) {
-    // The strip: elements whose centres lie in the strip's cells.
     const core::CellGrid& g = sim.model.fluid.grid;
-    c.strip.clear();
-    c.strip_travel0.clear();
-    c.strip_x0.clear();
     for (std::uint32_t i = 0; i < st.size(); ++i) {
       const core::Vec3i ci = g.cellOf(st.x[i]);
       for (const Cell& sc : s.strip) {
@@ -235,24 +238,6 @@ void beginTest(Simulation& sim) {
       }
     }
   }
-  setTimeDependentLoads(sim);
-  core::evaluateForces(sim.model, st, sim.ws, sim.inputs);
-  // The specimen's void ratio and solid volume now, over its cells (latestHistory follows its
-  // volume from here).
-  {
-    const core::FluidModel& fm = sim.model.fluid;
-    double pv = 0.0, solid = 0.0;
-    for (int cell = 0; cell < fm.grid.count(); ++cell) {
-      if (!specimenCell(sim, cell)) continue;
-      pv += st.fluid.pore_volume[cell];
-      solid += fm.grid.cellVolume() - st.fluid.pore_volume[cell];
-    }
-    c.e0_test = solid > 0.0 ? pv / solid : 0.0;
-    c.solid_volume0 = solid;
-  }
-  c.surface.clear();
-  c.gauge.clear();
-  c.gauge_z0.clear();
   if (s.procedure == Procedure::kConsolidation) {
     for (std::uint32_t i = 0; i < st.size(); ++i) {
       const double z = st.x[i].z();
@@ -262,21 +247,68 @@ void beginTest(Simulation& sim) {
       }
     }
   }
+  if (s.procedure == Procedure::kSeepage) c.surface = core::surfaceElements(st, sim.model.domain);
+}
+
+// The specimen's void ratio and solid volume now, over its cells (latestHistory follows its
+// volume from here), and the seepage's critical gradient from the bed's void ratio.
+void setReferences(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  const core::State& st = sim.state;
+  Controller& c = sim.control;
+  const core::FluidModel& fm = sim.model.fluid;
+  double pv = 0.0, solid = 0.0;
+  for (int cell = 0; cell < fm.grid.count(); ++cell) {
+    if (!specimenCell(sim, cell)) continue;
+    pv += st.fluid.pore_volume[cell];
+    solid += fm.grid.cellVolume() - st.fluid.pore_volume[cell];
+  }
+  c.e0_test = solid > 0.0 ? pv / solid : 0.0;
+  c.solid_volume0 = solid;
   c.critical_gradient = 0.0;
   if (s.procedure == Procedure::kSeepage) {
-    const double e = bedVoidRatio(sim);
-    c.critical_gradient = (s.grain_density / s.water_density - 1.0) / (1.0 + e);
-    c.surface = core::surfaceElements(st, sim.model.domain);
+    c.critical_gradient = (s.grain_density / s.water_density - 1.0) / (1.0 + bedVoidRatio(sim));
   }
-  {
-    const core::CellGrid& g = sim.model.fluid.grid;
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "water cells: %d x %d x %d, %.3g x %.3g x %.3g mm (%.1f mean radii wide)",
-                  g.n.x(), g.n.y(), g.n.z(), g.width.x() * 1e3, g.width.y() * 1e3,
-                  g.width.z() * 1e3, g.width.x() / s.radius_mean);
-    sim.log.push_back(buf);
-  }
+}
+
+void logGrid(Simulation& sim) {
+  const core::CellGrid& g = sim.model.fluid.grid;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "water cells: %d x %d x %d, %.3g x %.3g x %.3g mm (%.1f mean radii wide)",
+                g.n.x(), g.n.y(), g.n.z(), g.width.x() * 1e3, g.width.y() * 1e3, g.width.z() * 1e3,
+                g.width.x() / sim.scenario.radius_mean);
+  sim.log.push_back(buf);
+}
+
+}  // namespace
+
+void beginTest(Simulation& sim) {
+  const Scenario& s = sim.scenario;
+  core::State& st = sim.state;
+  Controller& c = sim.control;
+  c.specimen_top = core::specimenTop(st);
+  c.plate_level = c.specimen_top - s.plate_thickness;
+  // The test's clock starts at zero from the packed specimen.
+  st.time = 0.0;
+  st.step = 0;
+  st.fluid = core::FluidState{};
+  // Displacements count from the packed specimen (the water's boundary follows them, boundary.h).
+  std::fill(st.travel.begin(), st.travel.end(), Vec3::Zero());
+  c.phase_start_step = 0;
+  c.water_boundary_reference.assign(st.size(), 0.0);
+  c.side_entry.assign(st.size(), 0.0);
+  c.u0 = c.sigma_v0 = c.sigma_v0_measured = c.void_ratio0 = 0.0;
+  assignTypesAndPhase(sim);
+  setStressRegion(sim);
+  sim.history.rows.clear();
+  sim.ws = core::Workspace{};
+  configureModel(sim);
+  checkCellsInGrid(sim);
+  pickFollowedElements(sim);
+  setTimeDependentLoads(sim);
+  core::evaluateForces(sim.model, st, sim.ws, sim.inputs);
+  setReferences(sim);
+  logGrid(sim);
   sim.log.push_back(std::string("test begins from the packed specimen: ") + phaseCaption(sim));
   if (c.phase == Phase::kLoading) beginLoading(sim);
   sim.history.rows.push_back(latestHistory(sim));
