@@ -18,6 +18,7 @@ endfunction()
 qs_test_binary(core_tests core qs::core)
 qs_test_binary(sim_tests sim qs::io)      # the procedures, run from scenario files
 qs_test_binary(io_tests io qs::io)
+qs_test_binary(study_tests study qs::study)
 qs_test_binary(cli_tests cli qs::io)      # runs build/quicksand
 add_dependencies(cli_tests quicksand)
 if(QS_WITH_RENDER)

@@ -15,5 +15,6 @@ void addBenchCommand(CLI::App& cli, Action& action);
 void addRunCommand(CLI::App& cli, Action& action);
 void addGuiCommand(CLI::App& cli, Action& action);
 void addScenariosCommand(CLI::App& cli, Action& action);
+void addValidateCommand(CLI::App& cli, Action& action);
 
 }  // namespace qs::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   addGuiCommand(cli, action);
   addBenchCommand(cli, action);
   addScenariosCommand(cli, action);
+  addValidateCommand(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

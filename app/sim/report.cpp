@@ -89,9 +89,32 @@ void seepageMetrics(const Simulation& sim, std::vector<Metric>& out) {
   out.push_back({"onset_ratio", "-",
                  ratioAt(firstRow(rows, t0, [](const HistoryRow& r) { return r.base_stress <= 0.01 * r.buoyant_weight; })),
                  "i/i_c when the grains' force on the base first fell below 1 % of their weight in water"});
-  out.push_back({"expansion_ratio", "-",
+  // The bed lifts as a piston fed through its base: its rise rate is the inflow the excess
+  // gradient drives, k (i - i_c), so under a steady ramp the rise grows as (i - i_c)^2 and
+  // sqrt(rise) is linear in i. The onset is that line's root, fitted over rises of 0.05 to 0.5
+  // mean radii: clear of the bed's settling before it and of the boil after it, and free of
+  // the lag that a rise threshold alone would add at a faster ramp.
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  int n_fit = 0;
+  for (const HistoryRow& r : rows) {
+    const double rise = r.bed_height - h0;
+    if (r.time < t0 - 1e-12 || rise < 0.05 * rb || rise > 0.5 * rb || !std::isfinite(ratio(r))) continue;
+    const double x = ratio(r), y = std::sqrt(rise);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++n_fit;
+  }
+  const double det = n_fit * sxx - sx * sx;
+  const double slope = n_fit >= 2 && det > 0.0 ? (n_fit * sxy - sx * sy) / det : kNaN;
+  const double icept = n_fit >= 2 ? (sy - slope * sx) / n_fit : kNaN;
+  out.push_back({"expansion_ratio", "-", slope > 0.0 ? -icept / slope : kNaN,
+                 "i/i_c where the bed began to rise: sqrt(rise) against i/i_c (a parabola after onset) "
+                 "fitted over rises of 0.05-0.5 mean radii and extrapolated to zero"});
+  out.push_back({"expansion_rise_ratio", "-",
                  ratioAt(firstRow(rows, t0, [&](const HistoryRow& r) { return r.bed_height > h0 + 0.05 * rb; })),
-                 "i/i_c when the bed's height first rose by 5 % of a mean radius"});
+                 "i/i_c when the bed's height first rose by 5 % of a mean radius (lags the onset by the ramp)"});
   out.push_back({"surface_lift_ratio", "-",
                  ratioAt(firstRow(rows, t0, [&](const HistoryRow& r) { return r.surface_lift > 0.5 * rb; })),
                  "i/i_c when a surface grain first rose by half a mean radius"});
@@ -108,18 +131,38 @@ void seepageMetrics(const Simulation& sim, std::vector<Metric>& out) {
                  "the largest rise of a surface grain while i < 0.9 i_c"});
   out.push_back({"max_lift_below_0.9", "m", below([](const HistoryRow& r) { return r.max_lift; }),
                  "the largest rise of any grain while i < 0.9 i_c"});
-  out.push_back({"balance_error", "-",
+  // The balance holds for the bed at rest; while it rearranges (stick-slip as the effective
+  // stress falls) the difference is the rate of change of the grains' momentum, which averages
+  // out over a stretch of the ramp that begins and ends at rest. So it is judged over bins of
+  // 0.1 i_c, each mean over its rows; the largest single row is reported beside it.
+  constexpr double kBin = 0.1;
+  std::vector<double> bin_sum(static_cast<std::size_t>(0.9 / kBin + 0.5), 0.0), bin_w(bin_sum.size(), 0.0);
+  for (const HistoryRow& r : rows) {
+    const double x = ratio(r);
+    if (r.time < t0 - 1e-12 || !(x >= 0.0 && x < 0.9) || !(r.buoyant_weight > 0.0)) continue;
+    const auto b = std::min(bin_sum.size() - 1, static_cast<std::size_t>(x / kBin));
+    bin_sum[b] += r.base_stress + r.seepage_force - r.buoyant_weight;
+    bin_w[b] += r.buoyant_weight;
+  }
+  double bin_error = kNaN;
+  for (std::size_t b = 0; b < bin_sum.size(); ++b) {
+    if (bin_w[b] > 0.0) bin_error = std::isnan(bin_error) ? std::abs(bin_sum[b]) / bin_w[b] : std::max(bin_error, std::abs(bin_sum[b]) / bin_w[b]);
+  }
+  out.push_back({"balance_error", "-", bin_error,
+                 "the largest |base force + seepage force - buoyant weight| / buoyant weight, each a mean over 0.1 i_c of the ramp, while i < 0.9 i_c"});
+  out.push_back({"balance_error_row", "-",
                  below([](const HistoryRow& r) {
                    return std::abs(r.base_stress + r.seepage_force - r.buoyant_weight) / r.buoyant_weight;
                  }),
-                 "the largest |base force + seepage force - buoyant weight| / buoyant weight while i < 0.9 i_c"});
+                 "the same in a single output row (the bed's momentum changes carry it while it rearranges)"});
 }
 
 // The oedometer. The plate's settlement over H gives the specimen's mean strain, as the
-// laboratory's dial gauge does; but the grains right under the rigid raft compress several
-// times more than the rest (the bedding of a rigid platen on loose grains), so the modulus
-// that governs the consolidation of the layer is the gauge's, measured clear of the plate and
-// the base (Controller::gauge), and c_v and T_v are taken from it.
+// laboratory's dial gauge does; but the grains right under a rigid raft can compress more than
+// the rest (the bedding of a rigid platen on loose grains: up to 3 times in the small demo
+// specimens, within 10 % on average in the default ones), so the modulus that governs the
+// layer is the gauge's, measured clear of the plate and the base (Controller::gauge), and c_v
+// and T_v are taken from it.
 void consolidationMetrics(const Simulation& sim, std::vector<Metric>& out) {
   const Scenario& s = sim.scenario;
   const Controller& c = sim.control;
@@ -195,6 +238,10 @@ std::vector<Metric> runMetrics(const Simulation& sim) {
     case Procedure::kPacking: break;
   }
   const HistoryRow& last = rows.back();
+  if (sim.scenario.procedure != Procedure::kPacking) {
+    out.push_back({"load_start", "s", loadStart(sim.scenario),
+                   "the time on the test clock when the loading began (after the rest or the seating)"});
+  }
   out.push_back({"void_ratio_end", "-", last.void_ratio, "the specimen's void ratio at the end"});
   out.push_back({"coordination_end", "-", last.coordination, "contacts per element at the end"});
   return out;

@@ -18,8 +18,7 @@ std::string num(double v, const char* f = "%.4g") {
 
 }  // namespace
 
-Ensemble runEnsemble(const EnsembleRequest& q, std::ostream& progress) {
-  Ensemble e;
+std::vector<RunJob> ensembleJobs(const EnsembleRequest& q) {
   std::vector<RunJob> jobs;
   for (int k = 0; k < q.realisations; ++k) {
     const std::uint64_t seed = q.first_seed + static_cast<std::uint64_t>(k);
@@ -29,12 +28,24 @@ Ensemble runEnsemble(const EnsembleRequest& q, std::ostream& progress) {
     j.sets.push_back("specimen.seed=" + std::to_string(seed));
     j.extra = q.extra;
     j.out = q.out + "/seed_" + std::to_string(seed);
-    j.label = "seed " + std::to_string(seed);
-    e.seeds.push_back(seed);
-    e.dirs.push_back(j.out);
+    j.label = (q.name.empty() ? std::string() : q.name + " ") + "seed " + std::to_string(seed);
     jobs.push_back(j);
   }
-  e.runs = runJobs(jobs, q.workers, progress);
+  return jobs;
+}
+
+Ensemble runEnsemble(const EnsembleRequest& q, std::ostream& progress) {
+  return summariseEnsemble(q, runJobs(ensembleJobs(q), q.workers, progress));
+}
+
+Ensemble summariseEnsemble(const EnsembleRequest& q, std::vector<RunOutcome> runs) {
+  Ensemble e;
+  for (int k = 0; k < q.realisations; ++k) {
+    const std::uint64_t seed = q.first_seed + static_cast<std::uint64_t>(k);
+    e.seeds.push_back(seed);
+    e.dirs.push_back(q.out + "/seed_" + std::to_string(seed));
+  }
+  e.runs = std::move(runs);
   // The metrics, by name in the order of the first run that reported them.
   for (const RunOutcome& r : e.runs) {
     for (const Metric& m : r.metrics) {

@@ -37,6 +37,13 @@ struct Ensemble {
   std::vector<Row> rows;
 };
 
+// The realisations as jobs (for running them together with others, as the validation does).
+std::vector<RunJob> ensembleJobs(const EnsembleRequest& request);
+
+// The statistics of the finished jobs (runs in ensembleJobs' order); writes
+// DIR/ensemble.csv and DIR/ensemble.md as runEnsemble does.
+Ensemble summariseEnsemble(const EnsembleRequest& request, std::vector<RunOutcome> runs);
+
 // Runs the realisations and writes DIR/ensemble.csv (a row per realisation: seed, exit code,
 // wall time, each metric) and DIR/ensemble.md (the statistics table), atomically.
 Ensemble runEnsemble(const EnsembleRequest& request, std::ostream& progress);

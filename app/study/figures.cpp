@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #include "app/io/atomic_file.h"
@@ -30,8 +31,15 @@ std::string numbers(const std::vector<double>& v) {
   return o + "]";
 }
 
+// An axis range; an open end (NaN) is JSON's null, which matplotlib leaves to the data.
 std::string pair(const std::array<double, 2>& a) {
-  return numbers({a[0], a[1]});
+  std::string o = "[";
+  for (int k = 0; k < 2; ++k) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", a[k]);
+    o += (k ? "," : "") + (std::isfinite(a[k]) ? std::string(buf) : std::string("null"));
+  }
+  return o + "]";
 }
 
 std::string seriesJson(const Series& s) {
@@ -73,7 +81,10 @@ void drawFigures(const std::vector<Figure>& figures, const std::string& manifest
   }
   j += "\n]}\n";
   writeFileAtomically(manifest, j);
-  const std::string cmd = "python3 '" + script + "' '" + manifest + "'";
+  // Debian's own interpreter where there is one: python3-matplotlib is installed for it, and
+  // a python3 earlier on the PATH (a pyenv or a virtual environment) may lack it.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = python + " '" + script + "' '" + manifest + "'";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     throw std::runtime_error(

@@ -19,6 +19,7 @@ struct ValidateOptions {
   std::string work;               // the runs' folders (default: out/validation-runs[-quick])
   std::string cache = "out/specimens";  // the packed specimens (specimen.cache_dir)
   int jobs = 0;                   // runs at a time (0: one per core)
+  bool report_only = false;       // run nothing: the report from the runs' folders as they are
 };
 
 // Returns kExitOk when every check held, kExitCheckFailed when one did not (the report is

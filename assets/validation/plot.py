@@ -17,8 +17,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def finite(v):
+    return v is not None and v == v and abs(v) != float("inf")
+
+
 def draw_series(ax, s):
     kind = s.get("kind", "line")
+    if not any(finite(x) and finite(y) for x, y in zip(s["x"], s["y"])):
+        return  # nothing to draw (a case whose runs did not finish)
     style = dict(label=s.get("label"))
     if "color" in s:
         style["color"] = s["color"]
