@@ -38,7 +38,7 @@ Ensemble runEnsemble(const EnsembleRequest& q, std::ostream& progress) {
   return summariseEnsemble(q, runJobs(ensembleJobs(q), q.workers, progress));
 }
 
-Ensemble summariseEnsemble(const EnsembleRequest& q, std::vector<RunOutcome> runs) {
+Ensemble summariseEnsemble(const EnsembleRequest& q, std::vector<RunOutcome> runs, bool write) {
   Ensemble e;
   for (int k = 0; k < q.realisations; ++k) {
     const std::uint64_t seed = q.first_seed + static_cast<std::uint64_t>(k);
@@ -66,6 +66,7 @@ Ensemble summariseEnsemble(const EnsembleRequest& q, std::vector<RunOutcome> run
     }
     row.stats = statistics(row.values);
   }
+  if (!write) return e;
   std::string csv = "seed,exit_code,wall_seconds";
   for (const Ensemble::Row& row : e.rows) csv += "," + row.metric.name;
   csv += "\n";

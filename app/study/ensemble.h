@@ -41,8 +41,8 @@ struct Ensemble {
 std::vector<RunJob> ensembleJobs(const EnsembleRequest& request);
 
 // The statistics of the finished jobs (runs in ensembleJobs' order); writes
-// DIR/ensemble.csv and DIR/ensemble.md as runEnsemble does.
-Ensemble summariseEnsemble(const EnsembleRequest& request, std::vector<RunOutcome> runs);
+// DIR/ensemble.csv and DIR/ensemble.md as runEnsemble does unless `write` is false.
+Ensemble summariseEnsemble(const EnsembleRequest& request, std::vector<RunOutcome> runs, bool write = true);
 
 // Runs the realisations and writes DIR/ensemble.csv (a row per realisation: seed, exit code,
 // wall time, each metric) and DIR/ensemble.md (the statistics table), atomically.

@@ -119,7 +119,7 @@ class Plan {
         Group& g = groups_[key];
         std::vector<RunOutcome> mine(outcomes.begin() + static_cast<long>(g.job0),
                                      outcomes.begin() + static_cast<long>(g.job0) + g.request.realisations);
-        g.result = summariseEnsemble(g.request, std::move(mine));
+        g.result = summariseEnsemble(g.request, std::move(mine), !o_.report_only);
       }
     }
   }
