@@ -611,6 +611,22 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
                     : "they differ by more than their 95 % intervals: the raft's inertia matters at the lower permeability.") +
              "\n\n");
   }
+  if (plan.has("consolidation-fine")) {
+    const Group& fg = plan["consolidation-fine"];
+    // With the plate's modulus, whose spread between seeds is a tenth of the gauge's, the
+    // comparison of the grids is the sharper one.
+    const Statistics f2 = statistics(plateU(fg, 0.2)), f5 = statistics(plateU(fg, 0.5));
+    const bool agree = std::abs(f2.mean - p2.mean) <= std::hypot(f2.ci95, p2.ci95) &&
+                       std::abs(f5.mean - p5.mean) <= std::hypot(f5.ci95, p5.ci95);
+    rep.text("The grid: on 9³ cells (two thirds of the default width) U_p at T_v = 0.2 and 0.5 is " +
+             meanSd(fg.stats("U_p_0.2")) + " and " + meanSd(fg.stats("U_p_0.5")) + " with the gauge's modulus (" +
+             meanSd(fg.stats("modulus"), "%.3g") + " Pa), " + meanSd(f2) + " and " + meanSd(f5) +
+             " with the plate's (" + meanSd(fg.stats("modulus_plate"), "%.3g") + " Pa; on the default grid " +
+             num(p2.mean) + " and " + num(p5.mean) + "). " +
+             (agree ? "The two grids agree within the 95 % intervals, so the cells' size does not set the curve."
+                    : "The finer grid moves the curve beyond the 95 % intervals: the cells' size is part of the cause.") +
+             "\n\n");
+  }
   Figure f;
   f.file = "consolidation.png";
   f.columns = 2;
@@ -1007,6 +1023,7 @@ int runValidation(const ValidateOptions& o, std::ostream& log) {
     plan.add("quick-condition-constant-k", "quick-condition", {"water.kozeny_carman=false"}, 1);
     plan.add("consolidation", "consolidation", {"water.permeability=[3e-5,3e-5,3e-5]"}, 5);
     plan.add("consolidation-permeable", "consolidation", {"water.permeability=[1e-4,1e-4,1e-4]"}, 5);
+    plan.add("consolidation-fine", "consolidation", {"water.cells=[9,9,9]"}, 5);
     plan.add("packing", "packing", {}, 1, false, {"--frames", "--view", "y", "--color-by", "single", "--fps", "20"});
     plan.add("sand-boiling", "sand-boiling", {}, 1, false, {"--frames", "--view", "z", "--fps", "20"});
     plan.add("sand-boiling-constant-k", "sand-boiling", {"water.kozeny_carman=false"}, 1);
