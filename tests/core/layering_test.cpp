@@ -113,6 +113,9 @@ const std::vector<AppFolder>& appFolders() {
       {"app/gui", {"core/", "app/sim/", "app/io/", "app/view/", "app/gui/", "render/"}, {"osmesa"}},
       {"bench", {"core/", "app/sim/", "app/io/", "app/view/", "app/headless/", "bench/", "render/"},
        {"glfw", "imgui"}},
+      // Several runs side by side: child processes of the program, their files and the plots'
+      // manifest; no picture of its own.
+      {"app/study", {"core/", "app/sim/", "app/io/", "app/study/"}, {"gl", "glfw", "osmesa", "imgui", "vtk"}},
   };
   return f;
 }
