@@ -40,10 +40,15 @@ void Progress::update(double t, std::int64_t steps, const std::string& caption, 
   const double sim_rate = wall > 0 ? (t - sim0_) / wall : 0.0;
   const double eta = sim_rate > 0 ? (end_time_ - t) / sim_rate : NAN;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "\r  t = %.4f / %.4f s   %.0f steps/s   ETA %s   %s\033[K", t, end_time_, rate,
-                formatDuration(eta).c_str(), caption.c_str());
+  std::snprintf(buf, sizeof buf, "\r  t = %.4f / %.4f s   %.0f steps/s   ETA %s%s   %s\033[K", t, end_time_, rate,
+                at_most_ ? "at most " : "", formatDuration(eta).c_str(), caption.c_str());
   out_ << buf << std::flush;
   drawn_ = true;
+}
+
+void Progress::setEnd(double end_time, bool at_most) {
+  end_time_ = end_time;
+  at_most_ = at_most;
 }
 
 void Progress::finish() {

@@ -14,11 +14,15 @@ class Progress {
   Progress(std::ostream& out, double end_time, double min_interval_s = 0.5);
   // Reports the simulated time t (s) after `steps` steps of this run; `caption` names the phase.
   void update(double t, std::int64_t steps, const std::string& caption, bool force = false);
+  // The end of the clock the run is on now: a packing before a test runs on its own clock, up
+  // to packing.max_time (`at_most`: it may settle sooner), then the test's from zero.
+  void setEnd(double end_time, bool at_most);
   void finish();
 
  private:
   std::ostream& out_;
   double end_time_;
+  bool at_most_ = false;
   double min_interval_;
   std::chrono::steady_clock::time_point t0_, last_;
   std::int64_t steps0_ = -1;

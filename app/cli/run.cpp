@@ -232,6 +232,8 @@ int runScenario(const RunOptions& opt) {
         progress.finish();
         std::cerr << "  " << sim.log[logged] << "\n";
       }
+      const bool packing = sim.control.phase == Phase::kPacking && scenario.procedure != Procedure::kPacking;
+      progress.setEnd(packing ? scenario.packing_max_time : scenario.end_time, packing);
       progress.update(sim.state.time, steps_run, phaseCaption(sim));
     }
   } catch (const DivergedError& e) {

@@ -56,8 +56,9 @@ pid_t spawn(const RunJob& job) {
   return pid;
 }
 
-// The fraction of a running job done: its progress line's "t = A / B s" (the test's clock;
-// while it packs first, the packing's), 0 when there is none yet.
+// The fraction of a running job done: its progress line's "t = A / B s" on the test's clock;
+// 0 when there is none yet, and -1 while it packs its specimen first (the packing's clock runs
+// to packing.max_time "at most", so it says nothing of the test's share).
 double fractionDone(const RunJob& job) {
   std::ifstream in(job.out + "/log.txt", std::ios::binary | std::ios::ate);
   if (!in) return 0.0;
@@ -70,6 +71,7 @@ double fractionDone(const RunJob& job) {
   if (at == std::string::npos) return 0.0;
   double a = 0.0, b = 0.0;
   if (std::sscanf(tail.c_str() + at, "t = %lf / %lf", &a, &b) != 2 || !(b > 0.0)) return 0.0;
+  if (tail.find("ETA at most", at) != std::string::npos) return -1.0;
   return std::clamp(a / b, 0.0, 1.0);
 }
 
@@ -146,9 +148,10 @@ std::vector<RunOutcome> runJobs(const std::vector<RunJob>& jobs, int workers, st
       std::string each;
       for (const Running& r : running) {
         const double f = fractionDone(jobs[r.job]);
-        work += f;
+        work += std::max(f, 0.0);
         char buf[64];
-        std::snprintf(buf, sizeof buf, "  %s %.0f %%", jobs[r.job].label.c_str(), 100.0 * f);
+        if (f < 0.0) std::snprintf(buf, sizeof buf, "  %s packing", jobs[r.job].label.c_str());
+        else std::snprintf(buf, sizeof buf, "  %s %.0f %%", jobs[r.job].label.c_str(), 100.0 * f);
         each += buf;
       }
       const double elapsed = std::chrono::duration<double>(now - t0).count();
