@@ -594,10 +594,18 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
                      "Δσ U_p against the plate's strain) is " + meanSd(me, "%.3g") + " Pa early and " +
                      meanSd(ml, "%.3g") + " Pa late, a change far smaller than that of the implied c_v, "
                      "so a stiffening skeleton does not explain it; nor does the water model (the diffusion "
-                     "case) or the raft's inertia (the permeability's variation below). A late decay "
-                     "that fast is what a drainage length of " + num(1.0 / std::sqrt(sl.mean), "%.2f") +
-                     " H would give: how the drained face above the raft meets the soil below it is the "
-                     "open question.") +
+                     "case) or the raft's inertia (the permeability's variation below). What the cell "
+                     "model does predict is a factor of 1 + e = " + num(1.0 + g.stats("void_ratio_end").mean, "%.2f") +
+                     ": its flow between cells is the water's flux through the fixed cell faces, while "
+                     "Darcy's law gives the flux relative to the moving grains; with the base closed the "
+                     "water's flux through a fixed plane is (1 − n) times Darcy's, so a gradient that "
+                     "drives Darcy's flux in the model drains the soil 1/(1 − n) = 1 + e times too fast "
+                     "(`docs/pore_water.md`, where the remedy is described). The late decay " +
+                     (std::abs(sl.mean - 1.0 - g.stats("void_ratio_end").mean) <= sl.sd
+                          ? std::string("agrees with that factor within its spread between seeds")
+                          : std::string("differs from that factor by more than its spread between seeds")) +
+                     "; the early curve starts from the step's overshoot of the mean excess pressure "
+                     "(`initial_u_ratio` above 1).") +
            "\n\n");
   if (plan.has("consolidation-permeable")) {
     const Group& pg = plan["consolidation-permeable"];
