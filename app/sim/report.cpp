@@ -94,22 +94,15 @@ void seepageMetrics(const Simulation& sim, std::vector<Metric>& out) {
   // sqrt(rise) is linear in i. The onset is that line's root, fitted over rises of 0.05 to 0.5
   // mean radii: clear of the bed's settling before it and of the boil after it, and free of
   // the lag that a rise threshold alone would add at a faster ramp.
-  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-  int n_fit = 0;
+  std::vector<double> fx, fy;
   for (const HistoryRow& r : rows) {
     const double rise = r.bed_height - h0;
     if (r.time < t0 - 1e-12 || rise < 0.05 * rb || rise > 0.5 * rb || !std::isfinite(ratio(r))) continue;
-    const double x = ratio(r), y = std::sqrt(rise);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-    ++n_fit;
+    fx.push_back(ratio(r));
+    fy.push_back(std::sqrt(rise));
   }
-  const double det = n_fit * sxx - sx * sx;
-  const double slope = n_fit >= 2 && det > 0.0 ? (n_fit * sxy - sx * sy) / det : kNaN;
-  const double icept = n_fit >= 2 ? (sy - slope * sx) / n_fit : kNaN;
-  out.push_back({"expansion_ratio", "-", slope > 0.0 ? -icept / slope : kNaN,
+  const LineFit fit = fitLine(fx, fy);
+  out.push_back({"expansion_ratio", "-", fit.slope > 0.0 ? -fit.intercept / fit.slope : kNaN,
                  "i/i_c where the bed began to rise: sqrt(rise) against i/i_c (a parabola after onset) "
                  "fitted over rises of 0.05-0.5 mean radii and extrapolated to zero"});
   out.push_back({"expansion_rise_ratio", "-",
@@ -205,6 +198,28 @@ void consolidationMetrics(const Simulation& sim, std::vector<Metric>& out) {
 }
 
 }  // namespace
+
+LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y) {
+  LineFit f;
+  const std::size_t n = std::min(x.size(), y.size());
+  if (n < 2) return f;
+  double mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  double sxy = 0.0, sxx = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  if (!(sxx > 0.0)) return f;
+  f.slope = sxy / sxx;
+  f.intercept = my - f.slope * mx;
+  return f;
+}
 
 double terzaghiU(double time_factor) {
   if (!(time_factor > 0.0)) return 0.0;

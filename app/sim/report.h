@@ -5,6 +5,7 @@
 // realisations gives their statistics.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,14 @@ struct Metric {
 };
 
 std::vector<Metric> runMetrics(const Simulation& sim);
+
+// The least-squares line y = intercept + slope x through the points (about their means); NaN
+// for fewer than two points or no spread in x.
+struct LineFit {
+  double slope = std::numeric_limits<double>::quiet_NaN();
+  double intercept = std::numeric_limits<double>::quiet_NaN();
+};
+LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y);
 
 // Terzaghi's average degree of one-dimensional consolidation under a uniform initial excess
 // pressure, one drained face: U(T) = 1 - sum_m 2/M^2 exp(-M^2 T), M = pi (2m + 1)/2, -.

@@ -37,6 +37,26 @@ std::string num(double v, const char* f = "%.3g") {
   return buf;
 }
 
+// A history column, empty if the file or the column is missing.
+struct History {
+  CsvTable t;
+  bool ok = false;
+  std::vector<double> col(const std::string& name) const {
+    return ok && t.col(name) >= 0 ? t.column(name) : std::vector<double>{};
+  }
+};
+
+History readHistory(const std::string& path) {
+  History h;
+  try {
+    h.t = readCsvTable(path);
+    h.ok = true;
+  } catch (const std::exception&) {
+    h.ok = false;
+  }
+  return h;
+}
+
 // ---- the runs ----------------------------------------------------------------------------
 
 // One setting run over a set of specimen seeds (an ensemble of one for the single runs).
@@ -63,6 +83,13 @@ struct Group {
     return n;
   }
   const std::string& dir(std::size_t k) const { return result.dirs[k]; }
+  // Realisation k's history.csv, read once.
+  const History& history(std::size_t k) const {
+    auto it = histories.find(k);
+    if (it == histories.end()) it = histories.emplace(k, readHistory(dir(k) + "/history.csv")).first;
+    return it->second;
+  }
+  mutable std::map<std::size_t, History> histories;
   std::size_t size() const { return result.runs.size(); }
 };
 
@@ -242,25 +269,6 @@ Series points(std::vector<double> x, std::vector<double> y, const std::string& l
   return s;
 }
 
-// A history column, empty if the file or the column is missing.
-struct History {
-  CsvTable t;
-  bool ok = false;
-  std::vector<double> col(const std::string& name) const {
-    return ok && t.col(name) >= 0 ? t.column(name) : std::vector<double>{};
-  }
-};
-
-History readHistory(const std::string& path) {
-  History h;
-  try {
-    h.t = readCsvTable(path);
-    h.ok = true;
-  } catch (const std::exception&) {
-    h.ok = false;
-  }
-  return h;
-}
 
 // "cell (3,3,2)" for the probe column's suffix "3_3_2".
 std::string cellLabel(std::string c) {
@@ -281,20 +289,8 @@ std::string meanSd(const Statistics& s, const char* f = "%.3g") {
 bool allFinite(const std::vector<double>& v) {
   return !v.empty() && std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
-double maxOf(const std::vector<double>& v) {
-  double m = kNaN;
-  for (double x : v) {
-    if (std::isfinite(x)) m = std::isnan(m) ? x : std::max(m, x);
-  }
-  return m;
-}
-double minOf(const std::vector<double>& v) {
-  double m = kNaN;
-  for (double x : v) {
-    if (std::isfinite(x)) m = std::isnan(m) ? x : std::min(m, x);
-  }
-  return m;
-}
+double maxOf(const std::vector<double>& v) { return statistics(v).max; }
+double minOf(const std::vector<double>& v) { return statistics(v).min; }
 
 // ---- the cases ---------------------------------------------------------------------------
 
@@ -413,7 +409,7 @@ void quickCondition(Report& rep, const Plan& plan) {
   const double rb = 1.0e-3;
   for (std::size_t k = 0; k < g.size() && k < 3; ++k) {
     if (!g.finished(k)) continue;
-    const History h = readHistory(g.dir(k) + "/history.csv");
+    const History& h = g.history(k);
     const std::vector<double> grad = h.col("gradient"), ic = h.col("critical_gradient"), b = h.col("base_stress"),
                               w = h.col("buoyant_weight"), sf = h.col("seepage_force"), hb = h.col("bed_height"),
                               su = h.col("surface_lift"), mx = h.col("max_lift");
@@ -486,7 +482,7 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
       const double cv = grp.value(k, "c_v") * grp.value(k, "modulus_plate") / grp.value(k, "modulus");
       double u = kNaN;
       if (grp.finished(k) && std::isfinite(cv) && cv > 0.0) {
-        const History h = readHistory(grp.dir(k) + "/history.csv");
+        const History& h = grp.history(k);
         const std::vector<double> time = h.col("time"), ru = h.col("r_u");
         const double t = t0 + tv * H * H / cv;
         for (std::size_t r = 1; r < time.size(); ++r) {
@@ -520,68 +516,39 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
   // 1 - U = 8/pi^2 exp(-pi^2 T_v/4). The c_v each stage implies, over that measured from the
   // modulus: one number for both when the soil has one c_v.
   std::vector<double> early, late, m_early, m_late;
-  // The tangent modulus d(sigma')/d(strain), sigma' = load U_p and the strain the plate's, over U.
-  const auto tangent = [](const std::vector<double>& eps, const std::vector<double>& sig) {
-    const double n = static_cast<double>(eps.size());
-    if (eps.size() < 3) return kNaN;
-    double mx = 0.0, my = 0.0;
-    for (std::size_t i = 0; i < eps.size(); ++i) {
-      mx += eps[i] / n;
-      my += sig[i] / n;
-    }
-    double sxy = 0.0, sxx = 0.0;
-    for (std::size_t i = 0; i < eps.size(); ++i) {
-      sxy += (eps[i] - mx) * (sig[i] - my);
-      sxx += (eps[i] - mx) * (eps[i] - mx);
-    }
-    return sxx > 0.0 ? sxy / sxx : kNaN;
-  };
   for (std::size_t k = 0; k < g.size(); ++k) {
     if (!g.finished(k)) continue;
     const double t0 = g.value(k, "load_start"), H = g.value(k, "drainage_height"), cv = g.value(k, "c_v");
     const double load = readScenario(g.dir(k) + "/scenario.toml", {}).load_stress;
-    const History h = readHistory(g.dir(k) + "/history.csv");
+    const History& h = g.history(k);
     const std::vector<double> time = h.col("time"), ru = h.col("r_u"), st = h.col("settlement");
     const std::size_t k0 = firstAtOrAfter(time, t0);
     if (k0 >= time.size()) continue;
-    std::vector<double> eps_e, sig_e, eps_l, sig_l;
+    // Per stage: the plate's strain and the effective stress load U_p (the tangent modulus is
+    // the slope), and early the c_v each row implies, late ln(1 - U) against t.
+    std::vector<double> eps_e, sig_e, eps_l, sig_l, t_l, log_l, ce;
     for (std::size_t r = k0 + 1; r < time.size(); ++r) {
-      const double u = 1.0 - ru[r], eps = (st[r] - st[k0]) / H;
+      const double u = 1.0 - ru[r], t = time[r] - t0, eps = (st[r] - st[k0]) / H;
       if (u >= 0.15 && u <= 0.35) {
         eps_e.push_back(eps);
         sig_e.push_back(load * u);
+        if (t > 0.0) ce.push_back(std::numbers::pi * u * u * H * H / (4.0 * t) / cv);
       }
       if (u >= 0.6 && u <= 0.9) {
         eps_l.push_back(eps);
         sig_l.push_back(load * u);
+        t_l.push_back(t);
+        log_l.push_back(std::log(1.0 - u));
       }
     }
-    m_early.push_back(tangent(eps_e, sig_e));
-    m_late.push_back(tangent(eps_l, sig_l));
-    std::vector<double> ce;
-    double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-    int n = 0;
-    for (std::size_t r = firstAtOrAfter(time, t0) + 1; r < time.size(); ++r) {
-      const double u = 1.0 - ru[r], t = time[r] - t0;
-      if (u >= 0.15 && u <= 0.35 && t > 0.0) ce.push_back(std::numbers::pi * u * u * H * H / (4.0 * t) / cv);
-      if (u >= 0.6 && u <= 0.9) {
-        const double y = std::log(1.0 - u);
-        sx += t;
-        sy += y;
-        sxx += t * t;
-        sxy += t * y;
-        ++n;
-      }
-    }
+    m_early.push_back(eps_e.size() >= 3 ? fitLine(eps_e, sig_e).slope : kNaN);
+    m_late.push_back(eps_l.size() >= 3 ? fitLine(eps_l, sig_l).slope : kNaN);
     if (!ce.empty()) {
       std::sort(ce.begin(), ce.end());
       early.push_back(ce[ce.size() / 2]);
     }
-    const double det = n * sxx - sx * sx;
-    if (n >= 3 && det > 0.0) {
-      const double slope = (n * sxy - sx * sy) / det;
-      late.push_back(-4.0 * slope * H * H / (std::numbers::pi * std::numbers::pi) / cv);
-    }
+    const double slope = t_l.size() >= 3 ? fitLine(t_l, log_l).slope : kNaN;
+    if (std::isfinite(slope)) late.push_back(-4.0 * slope * H * H / (std::numbers::pi * std::numbers::pi) / cv);
   }
   const Statistics se = statistics(early), sl = statistics(late);
   const Statistics me = statistics(m_early), ml = statistics(m_late);
@@ -643,7 +610,7 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
   const auto curves = [&](const Group& grp, const std::string& color, const std::string& label) {
     for (std::size_t k = 0; k < grp.size(); ++k) {
       if (!grp.finished(k)) continue;
-      const History h = readHistory(grp.dir(k) + "/history.csv");
+      const History& h = grp.history(k);
       const double t0 = grp.value(k, "load_start"), cv = grp.value(k, "c_v"), H = grp.value(k, "drainage_height");
       const double ds = grp.value(k, "settlement");
       const std::vector<double> time = h.col("time"), ru = h.col("r_u"), st = h.col("settlement");
@@ -701,7 +668,7 @@ SeedFit seedFit(const Group& g, double alpha) {
     const double nl = g.value(k, "N_L"), t0 = g.value(k, "load_start");
     if (!g.finished(k) || !std::isfinite(nl) || !(nl > 0.0)) continue;
     const Scenario s = readScenario(g.dir(k) + "/scenario.toml", {});
-    const History h = readHistory(g.dir(k) + "/history.csv");
+    const History& h = g.history(k);
     const std::vector<double> time = h.col("time"), ru = h.col("r_u");
     if (time.empty()) continue;
     ++fit.realisations;
@@ -770,7 +737,7 @@ void cyclicCase(Report& rep, const Plan& plan, const std::string& undrained, con
     for (std::size_t k = 0; k < grp.size(); ++k) {
       if (!grp.finished(k)) continue;
       const Scenario s = readScenario(grp.dir(k) + "/scenario.toml", {});
-      const History h = readHistory(grp.dir(k) + "/history.csv");
+      const History& h = grp.history(k);
       const double t0 = grp.value(k, "load_start");
       const std::vector<double> time = h.col("time"), ru = h.col("r_u"), e = h.col("void_ratio");
       const std::size_t k0 = firstAtOrAfter(time, t0);
@@ -872,8 +839,7 @@ void paperFigures(Report& rep, const Plan& plan) {
   // Fig. 4: packing histories.
   const Group& pk = plan["packing"];
   if (pk.finished(0)) {
-    const History h = readHistory(pk.dir(0) + "/history.csv");
-    const std::vector<double> t = h.col("time");
+    const History& h = pk.history(0);
     Figure f;
     f.file = "fig4_packing.png";
     Panel pu{"(a) excess pore pressure during packing", "time (s)", "u (Pa)", "", {NAN, NAN}, {NAN, NAN}, {}};
@@ -896,7 +862,7 @@ void paperFigures(Report& rep, const Plan& plan) {
   // Fig. 8: the cyclic test's histories, seed 1.
   const Group& ct = plan["cyclic-torsion"];
   if (ct.finished(0)) {
-    const History h = readHistory(ct.dir(0) + "/history.csv");
+    const History& h = ct.history(0);
     const std::vector<double> t = h.col("time");
     Figure f;
     f.file = "fig8_cyclic.png";
@@ -926,7 +892,7 @@ void paperFigures(Report& rep, const Plan& plan) {
       rep.image(names[n / 3], "fig9a_boil.png", "Fig. 9, early: seen from above, coloured by excess pressure.");
       rep.image(names[n - 1], "fig9b_boil.png", "Fig. 9, at the end of the injection window shown.");
     }
-    const History h = readHistory(sb.dir(0) + "/history.csv");
+    const History& h = sb.history(0);
     const std::vector<double> t = h.col("time");
     Figure f10;
     f10.file = "fig10_boiling.png";
@@ -939,7 +905,7 @@ void paperFigures(Report& rep, const Plan& plan) {
              "grains are lifted.\n");
     rep.figure(f10, "Fig. 10 with this program (`quicksand run sand-boiling`).");
     if (plan.has("sand-boiling-constant-k") && plan["sand-boiling-constant-k"].finished(0)) {
-      const History c = readHistory(plan["sand-boiling-constant-k"].dir(0) + "/history.csv");
+      const History& c = plan["sand-boiling-constant-k"].history(0);
       Figure fv;
       fv.file = "boil_vents.png";
       Panel vu{"injection cell (3,3,2): excess pressure", "time (s)", "u (Pa)", "", {NAN, NAN}, {NAN, NAN},
