@@ -40,29 +40,6 @@ namespace qs::core {
 
 namespace {
 
-// Beyond an open (drained or prescribed) face the water is at its face pressure and at rest:
-// a sphere wholly beyond one (a grain thrown out of the bed above the drained top) feels
-// buoyancy only. (The outer cells reach to infinity for the volumes, so without this it would
-// keep the top cell's seepage force however far it rose.)
-struct OpenFaces {
-  Vec3 lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  Vec3 hi = Vec3::Constant(std::numeric_limits<double>::infinity());
-  bool beyond(const Vec3& x, double r) const {
-    return (x.array() - r >= hi.array()).any() || (x.array() + r <= lo.array()).any();
-  }
-};
-
-OpenFaces openFaces(const FluidModel& fm) {
-  const CellGrid& g = fm.grid;
-  OpenFaces o;
-  for (int a = 0; a < 3; ++a) {
-    if (g.periodic[a]) continue;
-    if (fixesPressure(fm.faces[2 * a])) o.lo[a] = g.origin[a];
-    if (fixesPressure(fm.faces[2 * a + 1])) o.hi[a] = g.origin[a] + g.n[a] * g.width[a];
-  }
-  return o;
-}
-
 // The excess pressure's force on one sphere of volume v: its cut faces' pressure differences
 // (part 1; with the centre rule the gradient over its volume) and its share of its cells' drag.
 [[gnu::always_inline]] inline Vec3 excessForce(const SpherePieces& sp, const FluidState& fs,
@@ -93,7 +70,7 @@ Vec3 excessWaterForce(const Model& model, const State& state, const Workspace& w
   Vec3 sum = Vec3::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     const double r = state.radius[i];
-    if (open.beyond(state.x[i], r)) continue;
+    if (open.beyond(state.x[i], r) || fm.dry(state.type[i])) continue;
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     sum += excessForce(fw.pieces[i], state.fluid, fw, v, fm.centre_rule);
   }
@@ -129,12 +106,13 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     }
   }
 
-  const auto beyond = [&](std::size_t i) { return open.beyond(state.x[i], state.radius[i]); };
+  const auto beyond = [&](std::size_t i) {
+    return open.beyond(state.x[i], state.radius[i]) || fm.dry(state.type[i]);
+  };
   // The cell's Kozeny-Carman factor (1 without), by which an inflow face's gradient is divided.
   const auto kc = [&](int c) {
     return fm.kozeny_carman ? fw.cell_permeability_factor[c] : 1.0;
   };
-  const double solid_min = (1.0 - fm.force_porosity_max) * vc;
   const double rho_w = fm.density;
   const Vec3 gravity = model.gravity;
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
@@ -190,7 +168,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
           if (++p[1] == g.n[1]) p[1] = 0, ++p[2];
         }
         fw.gradient[c] = grad;
-        const double solid = std::max(vc - fs.pore_volume[c], solid_min);
+        const double solid = dragSharingVolume(fm, fs.pore_volume[c]);
         if (centre_rule) part1 = -grad * (vc - fs.pore_volume[c]);
         fw.force_factor[c] = (-grad * vc - part1) / solid;
       }

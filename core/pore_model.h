@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
+#include "core/boundary.h"
 #include "core/domain.h"
 #include "core/pore_workspace.h"
 #include "core/vec.h"
@@ -135,7 +137,40 @@ struct FluidModel {
   // The drag share of the fluid force scales with 1/(1 - n); in nearly empty cells (water above
   // the bed) n is capped here so that a lone grain does not carry a whole cell's gradient, -.
   double force_porosity_max = 0.9;
+
+  // Darcy's law gives the water's discharge relative to the grains. true: the flow through a
+  // fixed cell face is that discharge plus the water the grains carry through it, the face's
+  // fluid area times the mean velocity of the two cells' grains (pore_pressure.cpp); false: the
+  // seed's eq. 3 alone, which drains a consolidating soil 1 + e times too fast.
+  bool grain_advection = true;
+
+  // Element types that are not in the water (bit t for ElementType t): a free-draining porous
+  // plate above an open top face, as the oedometer's. Their volume is in no cell, they feel
+  // buoyancy only and carry no water, so the water drains from the soil's top at the face's
+  // pressure instead of through the plate at the soil's permeability.
+  std::uint8_t dry_types = 0;
+  bool dry(ElementType t) const { return (dry_types >> static_cast<int>(t)) & 1u; }
 };
+
+// The solid volume among which a cell's drag is shared (pore_force.cpp): the solid in the cell,
+// floored at (1 - force_porosity_max) of its volume for cells that are mostly water, m^3.
+inline double dragSharingVolume(const FluidModel& fluid, double pore_volume) {
+  const double vc = fluid.grid.cellVolume();
+  return std::max(vc - pore_volume, (1.0 - fluid.force_porosity_max) * vc);
+}
+
+// Beyond an open (drained or prescribed) face of the region the water is at the face's pressure
+// and at rest: a sphere wholly beyond one (a grain thrown out of the bed above a drained top)
+// feels buoyancy only and carries no water, as a dry type's element does. (The outer cells reach to infinity for the volumes,
+// so without this it would keep the top cell's seepage force however far it rose.)
+struct OpenFaces {
+  Vec3 lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(std::numeric_limits<double>::infinity());
+  bool beyond(const Vec3& x, double r) const {
+    return (x.array() - r >= hi.array()).any() || (x.array() + r <= lo.array()).any();
+  }
+};
+OpenFaces openFaces(const FluidModel& fluid);
 
 // Per cell, plain data (checkpointed with State). Cell vectors have grid.count() entries.
 struct FluidState {
@@ -148,6 +183,10 @@ struct FluidState {
   // Inflow across the -x, -y, -z face of the region into each first-layer cell during the last
   // step, m^3/s, positive along +a; zero elsewhere and on periodic axes.
   std::array<std::vector<double>, 3> low_face_flow;
+  // Per cell, per axis a: the spheres' solid area in its +a face at the positions of the last
+  // pore-volume stage whose step the water completed, m^2. The water the grains carry over a
+  // step takes the mean of the face's area at the step's two ends (pore_pressure.cpp).
+  std::vector<Vec3> face_solid_area;
   double boundary_inflow = 0.0;  // water in through drained faces since initFluid, m^3
   double source_inflow = 0.0;    // water in from sources since initFluid, m^3
   double initial_water = 0.0;    // total water content at initFluid, m^3

@@ -23,6 +23,31 @@
 // decides how close that u is to the solver's (to max |residual_c| E_w/PV_c), never whether water
 // is conserved.
 //
+// The water the grains carry (FluidModel::grain_advection). Darcy's K gives the discharge relative
+// to the grains, n (v_w - v_s) = -(K/gamma_w) grad u; through a fixed face the water's flux is
+// that plus n v_s. Without it a consolidating soil over a closed base, whose mixture does not
+// cross a fixed plane ((1 - n) v_s + n v_w = 0), drains 1/(1 - n) = 1 + e times too fast. The
+// flux the grains carry through face f between cells c and d along axis a is
+//     C_f = (A - S_f) (m_c + m_d)_a / 2,
+// S_f the face's solid area (the pore-volume stage's), m_c the velocity of cell c's grains
+// weighted as its drag is shared (their volume moments over the drag's sharing volume,
+// pore_force.cpp). That is the transpose of the drag: the drag on cell c is
+// -(1/2) sum over its two a-faces of (A - S_f)(u_hi - u_lo), so sum_c drag_c . m_c =
+// -sum_f C_f (u_d - u_c), and the power the drag puts into the grains is what the carried water
+// takes from the water's stored energy (the coupling stays energy-conserving). Through a drained
+// face, where the drag takes the gradient to the face half a cell away, the carried flux is
+// A m_c (with the centre rule, whose drag is -grad u PV, the porosity times those). C is
+// explicit in the grains' velocity (v^{n+1/2}, the one that moved them over the step): it goes
+// to the right-hand side and the matrix stays as it is.
+// Over a step S_f is the mean of its values at the step's two ends (the start's kept in
+// FluidState::face_solid_area). The pore volumes change by the solid's exact flux, the integral
+// of S v over the step; the carried water has to match it to the step's second order, or a bed
+// moving undrained through the cells would leave a first-order error in h v dS behind every
+// step, which E_w turns into pressure (a bed translating 5 um a step through nearly impermeable
+// water swung by 1.9 MPa with the end's area, by 6.5 kPa with the mean, and by a quarter of that
+// at half the step: GrainAdvection.RigidlyTranslatingBedCarriesItsWater). The drag takes the
+// end's area, so the two are each other's transpose to first order in h.
+//
 // The seed's explicit update is the same with u taken at the start of each sub-step; it is stable
 // while h_sub * max_c (2 sum_d T + sum_b 2T)/(PV_c/E_w) <= 2 (Gershgorin), so the step is split
 // into that many sub-steps automatically.
@@ -61,6 +86,51 @@ inline double boundaryConductance(const FluidModel& fm, const FluidWorkspace& fw
   return fm.kozeny_carman ? t * fw.cell_permeability_factor[c] : t;
 }
 
+// The velocity each cell carries its water at, and the flux the grains carry through each
+// internal face (the header above; fw.carried_velocity, fw.face_advection). Serial: a few
+// operations per cell, against the solve's hundreds.
+void computeCarriedWater(const FluidModel& fm, FluidWorkspace& fw, const FluidState& fs) {
+  const CellGrid& g = fm.grid;
+  const int n = g.count();
+  for (int c = 0; c < n; ++c) {
+    fw.carried_velocity[c] = fw.cell_moment[c] / dragSharingVolume(fm, fs.pore_volume[c]);
+  }
+  const int n_faces = static_cast<int>(fw.faces.size());
+  const double vc = g.cellVolume();
+  std::fill(fw.carried_net.begin(), fw.carried_net.end(), 0.0);
+  // The face's solid area at the step's start (a state from before the first pore-volume stage
+  // has none: the end's then).
+  const std::vector<Vec3>& start_area =
+      fs.face_solid_area.size() == fw.face_solid_area.size() ? fs.face_solid_area : fw.face_solid_area;
+  for (int f = 0; f < n_faces; ++f) {
+    const CellFace& cf = fw.faces[f];
+    const int a = cf.axis;
+    const double area = g.faceArea(a);
+    const double mc = fw.carried_velocity[cf.c][a], md = fw.carried_velocity[cf.d][a];
+    const double solid_area = 0.5 * (start_area[cf.c][a] + fw.face_solid_area[cf.c][a]);
+    const double q =
+        fm.centre_rule
+            ? 0.5 * area * (fs.pore_volume[cf.c] / vc * mc + fs.pore_volume[cf.d] / vc * md)
+            : (area - solid_area) * (0.5 * (mc + md));
+    fw.face_advection[f] = q;
+    fw.carried_net[cf.c] += q;
+    fw.carried_net[cf.d] -= q;
+  }
+}
+
+// The flux the grains carry out of cell c through the open region face f (2a: -a, 2a + 1: +a),
+// m^3/s.
+inline double boundaryAdvection(const FluidModel& fm, const FluidWorkspace& fw,
+                                const FluidState& fs, int c, int f) {
+  const CellGrid& g = fm.grid;
+  const int a = f / 2;
+  const double m = fw.carried_velocity[c][a];
+  const double out = (f & 1) ? m : -m;
+  const double area = fm.centre_rule ? g.faceArea(a) * (fs.pore_volume[c] / g.cellVolume())
+                                     : g.faceArea(a);
+  return area * out;
+}
+
 // Is cell c (at grid position p) in the layer touching region face f?
 inline bool onFace(const CellGrid& g, const Vec3i& p, int f) {
   const int a = f / 2;
@@ -72,9 +142,11 @@ inline bool onFace(const CellGrid& g, const Vec3i& p, int f) {
 void applyFlows(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs,
                 const Eigen::VectorXd& u, const std::array<double, 6>& u_face, double h,
                 double* inflow) {
+  const bool advect = fm.grain_advection;
   for (std::size_t f = 0; f < fw.faces.size(); ++f) {
     const CellFace& cf = fw.faces[f];
-    const double q = h * faceConductance(fm, fw, f) * (u[cf.c] - u[cf.d]);
+    double q = h * faceConductance(fm, fw, f) * (u[cf.c] - u[cf.d]);
+    if (advect) q += h * fw.face_advection[f];
     fs.water_volume[cf.c] -= q;
     fs.water_volume[cf.d] += q;
     fs.face_flow[cf.axis][cf.c] += q;
@@ -86,7 +158,8 @@ void applyFlows(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs,
     const int a = f / 2;
     for (int c = 0; c < n; ++c) {
       if (!onFace(g, g.cell(c), f)) continue;
-      const double q = h * boundaryConductance(fm, fw, c, f) * (u_face[f] - u[c]);  // into c
+      double q = h * boundaryConductance(fm, fw, c, f) * (u_face[f] - u[c]);  // into c
+      if (advect) q -= h * boundaryAdvection(fm, fw, fs, c, f);
       fs.water_volume[c] += q;
       *inflow += q;
       if (f & 1) {
@@ -341,8 +414,15 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
   std::array<double, kSumChunks> part_inflow{};
   int iterations = 0;
 
+  const bool advect = fm.grain_advection;
+  // The water the grains carry out of cell c over the step through an open region face f, m^3
+  // (through the internal faces: h fw.carried_net[c] in all).
+  const auto carried_out = [&](int c, int f) { return h * boundaryAdvection(fm, fw, fs, c, f); };
+
 #pragma omp parallel num_threads(n_threads)
   {
+#pragma omp single
+    if (advect) computeCarriedWater(fm, fw, fs);
     // Matrix and right-hand side, row by row. A face's h T is computed alike in both its cells'
     // rows (the same operations on the same numbers), so the matrix is symmetric bit for bit.
 #pragma omp for schedule(static)
@@ -355,6 +435,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
         const double t = h * boundaryConductance(fm, fw, c, f);
         diag += t;
         rhs += t * u_face[f];
+        if (advect) rhs -= carried_out(c, f);
       }
       for (int k = 0; k < 6; ++k) {
         const std::int32_t f = fw.face_of[k][c];
@@ -362,6 +443,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
         fw.coupling[k][c] = t;
         diag += t;
       }
+      if (advect) rhs -= h * fw.carried_net[c];
       const double dt = diag / kSsorOmega;
       const double idt = 1.0 / dt;
       fw.diagonal[c] = diag;
@@ -396,10 +478,18 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
           net -= v;
           if (dir & 1) up[dir / 2] = v;
         }
+        if (advect) {
+          net -= h * fw.carried_net[c];
+          for (int a = 0; a < 3; ++a) {
+            const std::int32_t f = fw.face_of[2 * a + 1][c];
+            if (f >= 0) up[a] += h * fw.face_advection[f];
+          }
+        }
         const unsigned on = fw.on_region_face[c] & open;
         for (int f = 0; f < 6; ++f) {
           if (!((on >> f) & 1u)) continue;
-          const double v = h * boundaryConductance(fm, fw, c, f) * (u_face[f] - x[c]);  // into c
+          double v = h * boundaryConductance(fm, fw, c, f) * (u_face[f] - x[c]);  // into c
+          if (advect) v -= carried_out(c, f);
           net += v;
           in_k += v;
           if (f & 1) {
@@ -459,6 +549,7 @@ void explicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, doub
   const int n_sub = lambda > 0.0 ? std::max(1, static_cast<int>(std::ceil(h / h_max))) : 1;
   const double hs = h / n_sub;
 
+  if (fm.grain_advection) computeCarriedWater(fm, fw, fs);
   Eigen::VectorXd& u = fw.solution;
   std::array<double, 6> u_face{};
   for (int s = 0; s < n_sub; ++s) {
@@ -504,9 +595,12 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.split_order.assign(state.size(), 0);
   fw.passing_on.assign(state.size(), 0);
   fw.moved_fraction.assign(state.size(), 0.0);
-  fw.chunk_solid.assign(static_cast<std::size_t>(kSumChunks) * n, 0.0);
+  fw.chunk_content.assign(static_cast<std::size_t>(kSumChunks) * n, Eigen::Vector4d::Zero());
   fw.chunk_face_area.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
   fw.face_solid_area.assign(n, Vec3::Zero());
+  fw.cell_moment.assign(n, Vec3::Zero());
+  fw.carried_velocity.assign(n, Vec3::Zero());
+  fw.carried_net.assign(n, 0.0);
   fw.cell_permeability_factor.assign(n, 1.0);
   fw.force_factor.assign(n, Vec3::Zero());
   fw.gradient.assign(n, Vec3::Zero());
@@ -535,6 +629,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
       const auto f = static_cast<std::int32_t>(fw.faces.size());
       fw.faces.push_back(cf);
       fw.face_conductance.push_back(g.faceArea(a) / g.width[a]);
+      fw.face_advection.push_back(0.0);
       fw.neighbour[2 * a + 1][cf.c] = cf.d;
       fw.face_of[2 * a + 1][cf.c] = f;
       fw.neighbour[2 * a][cf.d] = cf.c;
@@ -594,17 +689,21 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_t
     if (fm.scheme == FluidModel::Scheme::kImplicit) {
       // Writes every face flow, and derives the pressures itself.
       implicitStep(fm, n_threads, fw, fs, t0, t1, &fs.boundary_inflow);
-      return;
+    } else {
+      for (int a = 0; a < 3; ++a) {
+        std::fill(fs.face_flow[a].begin(), fs.face_flow[a].end(), 0.0);
+        std::fill(fs.low_face_flow[a].begin(), fs.low_face_flow[a].end(), 0.0);
+      }
+      explicitStep(fm, fw, fs, t0, t1, &fs.boundary_inflow);
     }
-    for (int a = 0; a < 3; ++a) {
-      std::fill(fs.face_flow[a].begin(), fs.face_flow[a].end(), 0.0);
-      std::fill(fs.low_face_flow[a].begin(), fs.low_face_flow[a].end(), 0.0);
+  }
+  if (t1 <= t0 || fm.scheme != FluidModel::Scheme::kImplicit) {
+    for (int c = 0; c < n; ++c) {
+      fs.pressure[c] = derivedPressure(fm.bulk_modulus, fs.water_volume[c], fs.pore_volume[c]);
     }
-    explicitStep(fm, fw, fs, t0, t1, &fs.boundary_inflow);
   }
-  for (int c = 0; c < n; ++c) {
-    fs.pressure[c] = derivedPressure(fm.bulk_modulus, fs.water_volume[c], fs.pore_volume[c]);
-  }
+  // The next step's start (kept in the state, so that a resumed run carries the same water).
+  fs.face_solid_area = fw.face_solid_area;
 }
 
 }  // namespace qs::core

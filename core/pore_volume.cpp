@@ -147,12 +147,18 @@ void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& 
 // particle order, over the elements the chunks listed (only boundary elements do anything).
 void addMovedBoundaryVolume(const Model& model, State& state, FluidWorkspace& fw) {
   const BoundaryModel& b = model.boundary;
+  const bool advect = model.fluid.grain_advection;
+  const OpenFaces open = openFaces(model.fluid);
   std::vector<double>& pv = state.fluid.pore_volume;
   for (int k = 0; k < kSumChunks; ++k) {
     const std::size_t at = chunkBegin(state.size(), k);
     const std::int32_t* listed = fw.passing_on.data() + at;
     for (std::int32_t j = 0; j < fw.n_passing_on[k]; ++j) {
       const std::size_t i = static_cast<std::size_t>(listed[j]);
+      if (model.fluid.dry(state.type[i])) {
+        fw.moved_fraction[at + j] = 0.0;
+        continue;
+      }
       const PassOn p = pressurePassOn(b, state.type[i], state.radius[i], i);
       const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
       const SpherePieces& sp = fw.pieces[i];
@@ -163,6 +169,10 @@ void addMovedBoundaryVolume(const Model& model, State& state, FluidWorkspace& fw
       forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
         fw.face_solid_area[sp.cell[m_lo]][a] -= f * area;
       });
+      if (advect && !open.beyond(state.x[i], state.radius[i])) {
+        const Vec3 carried = f * state.v[i];
+        forEachPiece(sp, [&](int m) { fw.cell_moment[sp.cell[m]] -= sp.volume[m] * carried; });
+      }
       fw.moved_fraction[at + j] = f;
     }
   }
@@ -184,6 +194,11 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   const int n_cells = g.count();
   const bool centre_rule = fm.centre_rule;
   const bool list_passing_on = model.boundary.moving_water_boundary;
+  // The grains' velocities for the water they carry (pore_pressure.cpp): v^{n+1/2}, the one
+  // that moved them over the step.
+  const bool advect = fm.grain_advection;
+  const OpenFaces open = openFaces(fm);
+  const bool any_dry = fm.dry_types != 0;
   const Vec3 inv_width = g.width.cwiseInverse();
   const double vc = g.cellVolume();
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
@@ -297,16 +312,24 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         }
       }
       // 4. The chunk's solid per cell, and its solid area in each cell's + faces (for the
-      // water's forces: pore_force.cpp), in particle order.
-      double* const solid = fw.chunk_solid.data() + static_cast<std::size_t>(k) * n_cells;
-      Vec3* const face = fw.chunk_face_area.data() + static_cast<std::size_t>(k) * n_cells;
+      // water's forces: pore_force.cpp), and its grains' velocity moments (for the water they
+      // carry), in particle order.
+      const std::size_t part = static_cast<std::size_t>(k) * n_cells;
+      Eigen::Vector4d* const content = fw.chunk_content.data() + part;
+      Vec3* const face = fw.chunk_face_area.data() + part;
       const std::array<std::int32_t, 2> cells = {std::min(cell_lo, cell_hi + 1), cell_hi + 1};
       fw.chunk_cells[k] = cells;
-      std::fill(solid + cells[0], solid + cells[1], 0.0);
+      std::fill(content + cells[0], content + cells[1], Eigen::Vector4d::Zero());
       std::fill(face + cells[0], face + cells[1], Vec3::Zero());
       for (std::size_t i = begin; i < end; ++i) {
+        if (any_dry && fm.dry(state.type[i])) continue;  // not in the water
         const SpherePieces& sp = fw.pieces[i];
-        forEachPiece(sp, [&](int m) { solid[sp.cell[m]] += sp.volume[m]; });
+        // (1, v): a piece adds its volume and its velocity moment in one go.
+        Eigen::Vector4d unit_moment(1.0, 0.0, 0.0, 0.0);
+        if (advect && !open.beyond(state.x[i], state.radius[i])) {
+          unit_moment.tail<3>() = state.v[i];
+        }
+        forEachPiece(sp, [&](int m) { content[sp.cell[m]] += sp.volume[m] * unit_moment; });
         forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
           face[sp.cell[m_lo]][a] += area;
         });
@@ -328,9 +351,13 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
 #pragma omp for schedule(static)
     for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
       const int c1 = std::min(n_cells, c0 + kCellBlock);
-      std::array<double, kCellBlock> solid{};
-      addChunkPartials(fw.chunk_solid, fw.chunk_cells, n_cells, c0, c1, solid.data());
-      for (int c = c0; c < c1; ++c) fs.pore_volume[c] = vc - solid[c - c0];
+      std::array<Eigen::Vector4d, kCellBlock> content;
+      std::fill(content.begin(), content.end(), Eigen::Vector4d::Zero());
+      addChunkPartials(fw.chunk_content, fw.chunk_cells, n_cells, c0, c1, content.data());
+      for (int c = c0; c < c1; ++c) {
+        fs.pore_volume[c] = vc - content[c - c0][0];
+        fw.cell_moment[c] = content[c - c0].tail<3>();
+      }
       std::fill(fw.face_solid_area.begin() + c0, fw.face_solid_area.begin() + c1, Vec3::Zero());
       addChunkPartials(fw.chunk_face_area, fw.chunk_cells, n_cells, c0, c1,
                        fw.face_solid_area.data() + c0);

@@ -99,6 +99,17 @@ double waterBalanceError(const FluidState& state) {
          state.source_inflow;
 }
 
+OpenFaces openFaces(const FluidModel& fm) {
+  const CellGrid& g = fm.grid;
+  OpenFaces o;
+  for (int a = 0; a < 3; ++a) {
+    if (g.periodic[a]) continue;
+    if (fixesPressure(fm.faces[2 * a])) o.lo[a] = g.origin[a];
+    if (fixesPressure(fm.faces[2 * a + 1])) o.hi[a] = g.origin[a] + g.n[a] * g.width[a];
+  }
+  return o;
+}
+
 double waterUnitWeight(const Model& model) { return model.fluid.density * model.gravity.norm(); }
 
 double permeabilityFactor(const FluidModel& fluid, double porosity) {
@@ -156,6 +167,7 @@ void initFluid(const Model& model, State& state, Workspace& ws) {
   ws.fluid = FluidWorkspace{};
   computePoreVolumes(model, state, ws);
   fs.water_volume = fs.pore_volume;
+  fs.face_solid_area = ws.fluid.face_solid_area;
   fs.time = state.time;
   resetWaterBalance(fs);
 }

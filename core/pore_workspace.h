@@ -159,8 +159,11 @@ struct FluidWorkspace {
   // dv / V (pore_volume.cpp, addMovedBoundaryVolume), -.
   std::vector<double> moved_fraction;
   std::array<std::array<std::int32_t, 2>, kSumChunks> chunk_cells{};  // per chunk: cells [lo, hi)
-  std::vector<double> chunk_solid;     // per chunk per cell: solid volume, m^3
-  std::vector<Vec3> chunk_face_area;   // per chunk per cell: solid area in its + faces, m^2
+  // Per chunk per cell: the solid volume (m^3) and the pieces' velocity moments, the sum of
+  // V_m v_i (m^4/s), in one 4-vector (one packed add for all four), and the solid area in its
+  // + faces, m^2.
+  std::vector<Eigen::Vector4d> chunk_content;
+  std::vector<Vec3> chunk_face_area;
   BlockDealer chunks;                  // the chunks, dealt to the threads (pore volume)
   BlockDealer sphere_blocks;           // the fluid forces' blocks of spheres
 
@@ -199,6 +202,15 @@ struct FluidWorkspace {
   std::vector<CellInflow> inflows;
 
   std::vector<Vec3> face_solid_area;  // per cell, per axis a: the spheres' area in its +a face, m^2
+  // Per cell: the grains' volume-weighted velocity sum, V_m v_i over the pieces in it (boundary
+  // elements at their net volume, none beyond an open face), m^4/s; and that over the volume
+  // that shares the cell's drag (pore_force.cpp), the velocity the water is carried at, m/s.
+  std::vector<Vec3> cell_moment;
+  std::vector<Vec3> carried_velocity;
+  // Per internal face: the water the grains carry through it, along +axis, m^3/s; per cell,
+  // what they carry out of it through its internal faces, m^3/s.
+  std::vector<double> face_advection;
+  std::vector<double> carried_net;
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
   std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step

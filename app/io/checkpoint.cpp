@@ -13,8 +13,8 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '7'};
-constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '2'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '8'};
+constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '3'};
 
 struct Writer {
   std::string out;
@@ -92,6 +92,7 @@ void stateFields(IO& io, S& s) {
   io.vec(f.water_volume);
   for (auto& ff : f.face_flow) io.vec(ff);
   for (auto& ff : f.low_face_flow) io.vec(ff);
+  io.vec(f.face_solid_area);
   io.pod(f.boundary_inflow);
   io.pod(f.source_inflow);
   io.pod(f.initial_water);

@@ -75,6 +75,7 @@ const std::vector<Key>& keys() {
       {"water.permeability", Kind::kDouble3, 0, 1e3, false, QS_FIELD(permeability)},
       {"water.kozeny_carman", Kind::kAutoBool, 0, 0, false, QS_FIELD(kozeny_carman)},
       {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
+      {"water.grain_advection", Kind::kAutoBool, 0, 0, false, QS_FIELD(grain_advection)},
       {"water.sources", Kind::kSources, -1e3, 1e3, false, QS_FIELD(sources)},
 
       {"packing.water", Kind::kBool, 0, 0, false, QS_FIELD(packing_water)},
@@ -541,6 +542,9 @@ void applySet(Scenario& s, const std::string& set) {
 // can empty (docs/pore_water.md says why). The x and y cells about kCellRadii mean radii wide.
 void resolveDefaults(Scenario& s) {
   if (s.kozeny_carman < 0) s.kozeny_carman = freeSurface(s.procedure) ? 1 : 0;
+  // The membrane of cyclic torsion's side elements holds a liquefied specimen only while the
+  // water does not follow the grains (docs/pore_water.md): there the seed's flux stays.
+  if (s.grain_advection < 0) s.grain_advection = s.procedure == Procedure::kCyclicTorsion ? 0 : 1;
   for (int a = 0; a < 2; ++a) {
     const double length = 2.0 * s.lattice[a] * s.spacing;
     if (s.cells[a] == 0) s.cells[a] = defaultCellCount(length, s.radius_mean);

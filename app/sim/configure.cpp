@@ -16,11 +16,10 @@
 
 namespace qs::app {
 
-// The test grid: cells over [0,Lx] x [0,Ly] x [0, top + margin]; water.cells' z of 0: cells
-// about kCellRadii mean radii high.
-core::CellGrid testGrid(const Scenario& s, double top) {
+// The test grid: cells over [0,Lx] x [0,Ly] x [0, h]; water.cells' z of 0: cells about
+// kCellRadii mean radii high.
+core::CellGrid testGrid(const Scenario& s, double h) {
   const Box b = boxOf(s);
-  const double h = top + 0.5 * s.radius_mean;
   const int nz = s.cells[2] > 0 ? s.cells[2] : defaultCellCount(h, s.radius_mean);
   core::CellGrid g;
   g.origin = Vec3::Zero();
@@ -160,10 +159,11 @@ void configureModel(Simulation& sim) {
   core::FluidModel& f = m.fluid;
   f.enabled = true;
   f.density = s.water_density;
-  // The packing keeps its own constant permeability (packing.permeability), so that a cached
-  // specimen does not depend on which test packed it.
+  // The packing keeps its own constant permeability (packing.permeability) and the carried
+  // water, so that a cached specimen does not depend on which test packed it.
   f.kozeny_carman = c.phase != Phase::kPacking && s.kozeny_carman > 0;
   f.scheme = s.implicit ? core::FluidModel::Scheme::kImplicit : core::FluidModel::Scheme::kExplicit;
+  f.grain_advection = c.phase == Phase::kPacking || s.grain_advection > 0;
   for (auto& face : f.faces) face = core::FaceBoundary{};
   if (c.phase == Phase::kPacking) {
     f.enabled = s.packing_water;
@@ -172,7 +172,18 @@ void configureModel(Simulation& sim) {
     f.permeability = Vec3::Constant(s.packing_permeability);
     f.faces[5].condition = core::FaceCondition::kDrained;
   } else {
-    f.grid = testGrid(s, c.specimen_top);
+    // The oedometer's plate drained at its top is a porous stone that drains freely: the
+    // water's grid ends at the soil's top (the plate level), drained there, and the plate's
+    // elements are not in the water. (Through the plate's cells at the soil's K the water would
+    // meet a layer as thick as the plate that the laboratory's stone does not have, and the
+    // soil would consolidate as if drained through an extra quarter of its height.) Elsewhere
+    // the grid reaches half a radius above the specimen.
+    const bool free_draining_plate =
+        s.procedure == Procedure::kConsolidation && passesWater(s.faces_test[3]);
+    f.grid = testGrid(s, free_draining_plate ? c.plate_level : c.specimen_top + 0.5 * s.radius_mean);
+    if (free_draining_plate) {
+      f.dry_types = static_cast<std::uint8_t>(1u << static_cast<int>(core::ElementType::kLoadingPlate));
+    }
     f.bulk_modulus = sim.live.bulk_modulus;
     f.permeability = Vec3(sim.live.permeability[0], sim.live.permeability[1],
                           sim.live.permeability[2]);

@@ -28,9 +28,9 @@ std::int64_t outputSteps(const Scenario& s);
 
 inline bool testPhase(Phase p) { return p != Phase::kPacking; }
 
-// The test grid: water.cells over [0,Lx] x [0,Ly] x [0, top + margin]; the packing grid: cells
-// about kCellRadii mean radii wide whatever the test's, up to one cell above the placed grid.
-core::CellGrid testGrid(const Scenario& s, double top);
+// The test grid: water.cells over [0,Lx] x [0,Ly] x [0, h]; the packing grid: cells about
+// kCellRadii mean radii wide whatever the test's, up to one cell above the placed grid.
+core::CellGrid testGrid(const Scenario& s, double h);
 core::CellGrid packingGrid(const Scenario& s);
 
 // The element types of cyclic torsion (seed Fig. 7): the base, the plate above its level, the

@@ -104,6 +104,8 @@ struct Scenario {
   // freeSurface), resolved when the scenario is read.
   int kozeny_carman = -1;
   bool implicit = true;               // backward Euler (true) or the seed's explicit update
+  int grain_advection = -1;           // the water the grains carry through the cell faces
+                                      // (-1: by procedure, off for cyclic torsion)
   std::vector<SourceSpec> sources;    // sources in cells during the test
 
   // [faces]: the water's conditions at the grid's faces in each phase of the test (the first
