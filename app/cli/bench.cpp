@@ -16,7 +16,7 @@ void addBenchCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--bed", opt->bed, "LAMMPS/LIGGGHTS data file of the bed (required unless --render)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--threads", opt->threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(threadCount());
   cmd->add_option("--steps", opt->steps, "timed steps")->check(CLI::PositiveNumber);
   cmd->add_option("--warmup", opt->warmup, "untimed steps before timing")
       ->check(CLI::NonNegativeNumber);

@@ -10,6 +10,12 @@ namespace qs::app {
 
 using Action = std::function<int()>;
 
+// Checks shared by the subcommands' options (run_options.cpp): a simulated time in (0, 1e6] s,
+// and a thread count of 0 (all cores) up to this machine's cores. Either names the value it
+// refuses and what it expects.
+CLI::Validator simulatedTime();
+CLI::Validator threadCount();
+
 // Adds the subcommand to `cli`; when parsing chose it, `action` is set to what runs it.
 void addBenchCommand(CLI::App& cli, Action& action);
 void addRunCommand(CLI::App& cli, Action& action);

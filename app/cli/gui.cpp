@@ -18,7 +18,8 @@ void addGuiCommand(CLI::App& cli, Action& action) {
   cmd->add_option("scenario", opt->scenario, "built-in name or scenario file (default: demo)");
   cmd->add_option("--set", opt->sets, "override a scenario key, key=value (repeatable)");
   cmd->add_option("--threads", opt->threads,
-                  "physics threads (default: all cores but one, so drawing keeps a core)");
+                  "physics threads (default: all cores but one, so drawing keeps a core)")
+      ->check(threadCount());
   cmd->add_option("--size", [opt](const CLI::results_t& r) {
        return std::sscanf(r[0].c_str(), "%dx%d", &opt->width, &opt->height) == 2 &&
               opt->width > 0 && opt->height > 0;

@@ -20,6 +20,19 @@ int main(int argc, char** argv) {
   addBenchCommand(cli, action);
   addScenariosCommand(cli, action);
   addValidateCommand(cli, action);
+  // A first word that is neither an option nor a subcommand is named (CLI11 would only say that
+  // a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-' && cli.get_subcommands([&](const CLI::App* sub) {
+                                         return sub->check_name(argv[1]);
+                                       }).empty()) {
+    std::string names;
+    for (const CLI::App* sub : cli.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    std::cerr << "quicksand: unknown subcommand '" << argv[1] << "': expected one of " << names
+              << " (quicksand --help)\n";
+    return kExitBadInput;
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,39 @@
 #include "app/cli/run_options.h"
 
+#include "app/cli/command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <thread>
+
 namespace qs::app {
+
+CLI::Validator simulatedTime() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double t = 0.0;
+        if (!CLI::detail::lexical_cast(text, t) || !std::isfinite(t) || !(t > 0.0) || t > 1e6) {
+          return "'" + text + "': expected a simulated time in seconds, greater than 0 and at most 1e6";
+        }
+        return {};
+      },
+      "SECONDS in (0, 1e6]");
+}
+
+CLI::Validator threadCount() {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return CLI::Validator(
+      [cores](std::string& text) -> std::string {
+        int n = -1;
+        if (text.empty() || !CLI::detail::lexical_cast(text, n) || n < 0 || n > cores) {
+          return "'" + text + "': expected 0 (all cores) or a thread count from 1 to " +
+                 std::to_string(cores) + " (this machine's cores; more only slows the run)";
+        }
+        return {};
+      },
+      "0.." + std::to_string(cores));
+}
 
 void addRunOptions(CLI::App* cmd, RunOptions& opt) {
   cmd->add_option("scenario", opt.scenario, "built-in name (see `quicksand scenarios`) or path")
@@ -10,8 +43,10 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
                   "override a key: --set water.bulk_modulus=2.2e9 (repeatable)");
   cmd->add_option("--until", opt.until,
                   "end the test at this simulated time, s (the packing, when it runs first, "
-                  "always completes)");
-  cmd->add_option("--threads", opt.threads, "worker threads (0 = all cores)");
+                  "always completes)")
+      ->check(simulatedTime());
+  cmd->add_option("--threads", opt.threads, "worker threads (0 = all cores)")
+      ->check(threadCount());
   cmd->add_flag("--vtk", opt.vtk, "write a ParaView series (particles .vtp, cells .vti, .pvd)");
   cmd->add_flag("--resume", opt.resume, "continue from DIR/checkpoint.qs");
   cmd->add_flag("--frames", opt.frames,

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -130,6 +131,37 @@ const Key* findKey(const std::string& name) {
     if (name == k.name) return &k;
   }
   return nullptr;
+}
+
+// Levenshtein distance between a and b (single-character inserts, deletes and substitutions).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// What an unknown key is told: the nearest known key when it is a slip of a few characters
+// (at most a quarter of its length), else where the keys are listed.
+std::string unknownKeyHint(const std::string& name) {
+  const Key* best = nullptr;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const Key& k : keys()) {
+    const std::size_t d = editDistance(name, k.name);
+    if (d < best_d) best = &k, best_d = d;
+  }
+  if (best && best_d <= std::max<std::size_t>(1, name.size() / 4)) {
+    return "did you mean '" + std::string(best->name) + "'? (the keys: docs/scenario.md)";
+  }
+  return "expected one of the keys in docs/scenario.md";
 }
 
 const char* procedureName(Procedure p) {
@@ -491,8 +523,8 @@ void applyTable(Scenario& s, const toml::table& root, const std::string& src) {
       const std::string name = std::string(section.str()) + "." + std::string(key.str());
       const Key* k = findKey(name);
       if (!k) {
-        throw InputError(src + ": unknown key '" + name + "' = " + nodeText(value) +
-                         ": expected one of the keys in docs/scenario.md");
+        throw InputError(src + ": unknown key '" + name + "' = " + nodeText(value) + ": " +
+                         unknownKeyHint(name));
       }
       assign(s, *k, value, src);
     }
@@ -520,8 +552,7 @@ void applySet(Scenario& s, const std::string& set) {
   const Key* table = dot == std::string::npos ? nullptr : findKey(key.substr(0, dot));
   const bool face = table && table->kind == Kind::kFaces;
   if (dot == std::string::npos || (!findKey(key) && !face) || key.find('.') == 0) {
-    throw InputError(src + ": unknown key '" + key + "' = " + value +
-                     ": expected one of the keys in docs/scenario.md");
+    throw InputError(src + ": unknown key '" + key + "' = " + value + ": " + unknownKeyHint(key));
   }
   const std::string head = "[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + " = ";
   toml::table t;
@@ -654,6 +685,10 @@ Scenario parseScenario(const std::string& text, const std::string& source,
 Scenario readScenario(const std::string& name_or_path, const std::vector<std::string>& sets) {
   std::string path = builtinScenarioPath(name_or_path);
   if (path.empty()) path = name_or_path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path + ": is a folder: expected a built-in name or a scenario .toml file");
+  }
   std::ifstream in(path);
   if (!in) {
     std::string names;

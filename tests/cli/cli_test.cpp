@@ -62,6 +62,38 @@ TEST(Cli, BadInputExitsWithCode2NamingTheKey) {
   }
 }
 
+// Nonsense on the command line is refused before anything runs, with exit 2 and a message
+// that names the word or the value: an unknown subcommand, a simulated time that is not one, a
+// thread count this machine cannot use, a folder given as the scenario.
+TEST(Cli, NonsenseOnTheCommandLineExitsWithCode2NamingIt) {
+  const std::string dir = scratch("cli-nonsense");
+  struct Case {
+    std::string args, needle;
+  };
+  const std::vector<Case> cases = {
+      {"frobnicate demo", "unknown subcommand 'frobnicate'"},
+      {"run demo --until -1", "'-1'"},
+      {"run demo --until 0", "'0'"},
+      {"run demo --until nan", "'nan'"},
+      {"run demo --until -inf", "'-inf'"},
+      {"run demo --until inf", "'inf'"},
+      {"run demo --until 1e300", "'1e300'"},
+      {"run demo --until ''", "''"},
+      {"run demo --threads -1", "'-1'"},
+      {"run demo --threads ''", "''"},
+      {"run demo --threads 1024", "'1024'"},
+      {"bench --render --threads 1024", "'1024'"},
+      {"run " + dir, "is a folder"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const std::string log = dir + "/log.txt";
+    const std::string out = c.args.rfind("run ", 0) == 0 ? " --out " + dir + "/run" : "";
+    EXPECT_EQ(shell(program() + " " + c.args + out, log), 2);
+    EXPECT_NE(slurp(log).find(c.needle), std::string::npos) << slurp(log);
+  }
+}
+
 // `bench --near compare` alternates the pair pass without and with its near list on one run;
 // both ways give the same bits, so the run ends in the state of a run without it.
 TEST(Cli, BenchComparingTheNearListKeepsTheBits) {

@@ -171,6 +171,13 @@ TEST(Scenario, BadInputNamesFileKeyValueAndExpectation) {
   EXPECT_NE(e.find("bad.toml"), std::string::npos) << e;
   EXPECT_NE(e.find("water.bulk_modulos"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'water.bulk_modulus'?"), std::string::npos) << e;
+  // A slip of a few characters is told the nearest key; a word far from every key is not.
+  e = errorOf("[cyclic]\namplitud = 0.1\n");
+  EXPECT_NE(e.find("did you mean 'cyclic.amplitude'?"), std::string::npos) << e;
+  e = errorOf("[water]\ncolour = 3\n");
+  EXPECT_EQ(e.find("did you mean"), std::string::npos) << e;
+  EXPECT_NE(e.find("docs/scenario.md"), std::string::npos) << e;
 
   e = errorOf("[water]\nbulk_modulus = \"stiff\"\n");
   EXPECT_NE(e.find("water.bulk_modulus"), std::string::npos) << e;
