@@ -573,9 +573,11 @@ void applySet(Scenario& s, const std::string& set) {
 // can empty (docs/pore_water.md says why). The x and y cells about kCellRadii mean radii wide.
 void resolveDefaults(Scenario& s) {
   if (s.kozeny_carman < 0) s.kozeny_carman = freeSurface(s.procedure) ? 1 : 0;
-  // The membrane of cyclic torsion's side elements holds a liquefied specimen only while the
-  // water does not follow the grains (docs/pore_water.md): there the seed's flux stays.
-  if (s.grain_advection < 0) s.grain_advection = s.procedure == Procedure::kCyclicTorsion ? 0 : 1;
+  // The carried water where it is validated, the oedometer; elsewhere the seed's flux stays
+  // (docs/pore_water.md): cyclic torsion's membrane lets grains out of a liquefied specimen that
+  // flows with its water, and the seepage's bed, lifting off the base, takes water in through
+  // the base's pressure face at its cells' velocity although the grains at the wall are still.
+  if (s.grain_advection < 0) s.grain_advection = s.procedure == Procedure::kConsolidation ? 1 : 0;
   for (int a = 0; a < 2; ++a) {
     const double length = 2.0 * s.lattice[a] * s.spacing;
     if (s.cells[a] == 0) s.cells[a] = defaultCellCount(length, s.radius_mean);

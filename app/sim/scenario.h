@@ -105,7 +105,7 @@ struct Scenario {
   int kozeny_carman = -1;
   bool implicit = true;               // backward Euler (true) or the seed's explicit update
   int grain_advection = -1;           // the water the grains carry through the cell faces
-                                      // (-1: by procedure, off for cyclic torsion)
+                                      // (-1: by procedure, on for the oedometer)
   std::vector<SourceSpec> sources;    // sources in cells during the test
 
   // [faces]: the water's conditions at the grid's faces in each phase of the test (the first

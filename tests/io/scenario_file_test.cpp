@@ -54,7 +54,8 @@ TEST(Scenario, KozenyCarmanDefaultsOnWhereCellsCanEmpty) {
   EXPECT_EQ(readScenario("sand-boiling", {"water.kozeny_carman=false"}).kozeny_carman, 0);
   EXPECT_EQ(readScenario("demo", {"water.kozeny_carman=true"}).kozeny_carman, 1);
   EXPECT_EQ(readScenario("consolidation", {}).grain_advection, 1);
-  EXPECT_EQ(readScenario("sand-boiling", {}).grain_advection, 1);
+  EXPECT_EQ(readScenario("sand-boiling", {}).grain_advection, 0);
+  EXPECT_EQ(readScenario("quick-condition", {}).grain_advection, 0);
   EXPECT_EQ(readScenario("cyclic-torsion", {}).grain_advection, 0);
   EXPECT_EQ(readScenario("cyclic-torsion", {"water.grain_advection=true"}).grain_advection, 1);
 }
