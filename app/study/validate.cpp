@@ -515,65 +515,123 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
   // The curve's shape against a single c_v: early on U = 2 sqrt(T_v/pi) (the half-space), late
   // 1 - U = 8/pi^2 exp(-pi^2 T_v/4). The c_v each stage implies, over that measured from the
   // modulus: one number for both when the soil has one c_v.
-  std::vector<double> early, late, m_early, m_late;
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    if (!g.finished(k)) continue;
-    const double t0 = g.value(k, "load_start"), H = g.value(k, "drainage_height"), cv = g.value(k, "c_v");
-    const double load = readScenario(g.dir(k) + "/scenario.toml", {}).load_stress;
-    const History& h = g.history(k);
-    const std::vector<double> time = h.col("time"), ru = h.col("r_u"), st = h.col("settlement");
-    const std::size_t k0 = firstAtOrAfter(time, t0);
-    if (k0 >= time.size()) continue;
-    // Per stage: the plate's strain and the effective stress load U_p (the tangent modulus is
-    // the slope), and early the c_v each row implies, late ln(1 - U) against t.
-    std::vector<double> eps_e, sig_e, eps_l, sig_l, t_l, log_l, ce;
-    for (std::size_t r = k0 + 1; r < time.size(); ++r) {
-      const double u = 1.0 - ru[r], t = time[r] - t0, eps = (st[r] - st[k0]) / H;
-      if (u >= 0.15 && u <= 0.35) {
-        eps_e.push_back(eps);
-        sig_e.push_back(load * u);
-        if (t > 0.0) ce.push_back(std::numbers::pi * u * u * H * H / (4.0 * t) / cv);
+  struct Shape {
+    Statistics early, late, m_early, m_late;  // implied c_v ratios; tangent moduli, Pa
+  };
+  const auto shape = [](const Group& grp) {
+    std::vector<double> early, late, m_early, m_late;
+    for (std::size_t k = 0; k < grp.size(); ++k) {
+      if (!grp.finished(k)) continue;
+      const double t0 = grp.value(k, "load_start"), H = grp.value(k, "drainage_height"), cv = grp.value(k, "c_v");
+      const double load = readScenario(grp.dir(k) + "/scenario.toml", {}).load_stress;
+      const History& h = grp.history(k);
+      const std::vector<double> time = h.col("time"), ru = h.col("r_u"), st = h.col("settlement");
+      const std::size_t k0 = firstAtOrAfter(time, t0);
+      if (k0 >= time.size()) continue;
+      // Per stage: the plate's strain and the effective stress load U_p (the tangent modulus is
+      // the slope), and early the c_v each row implies, late ln(1 - U) against t.
+      std::vector<double> eps_e, sig_e, eps_l, sig_l, t_l, log_l, ce;
+      for (std::size_t r = k0 + 1; r < time.size(); ++r) {
+        const double u = 1.0 - ru[r], t = time[r] - t0, eps = (st[r] - st[k0]) / H;
+        if (u >= 0.15 && u <= 0.35) {
+          eps_e.push_back(eps);
+          sig_e.push_back(load * u);
+          if (t > 0.0) ce.push_back(std::numbers::pi * u * u * H * H / (4.0 * t) / cv);
+        }
+        if (u >= 0.6 && u <= 0.9) {
+          eps_l.push_back(eps);
+          sig_l.push_back(load * u);
+          t_l.push_back(t);
+          log_l.push_back(std::log(1.0 - u));
+        }
       }
-      if (u >= 0.6 && u <= 0.9) {
-        eps_l.push_back(eps);
-        sig_l.push_back(load * u);
-        t_l.push_back(t);
-        log_l.push_back(std::log(1.0 - u));
+      m_early.push_back(eps_e.size() >= 3 ? fitLine(eps_e, sig_e).slope : kNaN);
+      m_late.push_back(eps_l.size() >= 3 ? fitLine(eps_l, sig_l).slope : kNaN);
+      if (!ce.empty()) {
+        std::sort(ce.begin(), ce.end());
+        early.push_back(ce[ce.size() / 2]);
       }
+      const double slope = t_l.size() >= 3 ? fitLine(t_l, log_l).slope : kNaN;
+      if (std::isfinite(slope)) late.push_back(-4.0 * slope * H * H / (std::numbers::pi * std::numbers::pi) / cv);
     }
-    m_early.push_back(eps_e.size() >= 3 ? fitLine(eps_e, sig_e).slope : kNaN);
-    m_late.push_back(eps_l.size() >= 3 ? fitLine(eps_l, sig_l).slope : kNaN);
-    if (!ce.empty()) {
-      std::sort(ce.begin(), ce.end());
-      early.push_back(ce[ce.size() / 2]);
-    }
-    const double slope = t_l.size() >= 3 ? fitLine(t_l, log_l).slope : kNaN;
-    if (std::isfinite(slope)) late.push_back(-4.0 * slope * H * H / (std::numbers::pi * std::numbers::pi) / cv);
-  }
-  const Statistics se = statistics(early), sl = statistics(late);
-  const Statistics me = statistics(m_early), ml = statistics(m_late);
+    return Shape{statistics(early), statistics(late), statistics(m_early), statistics(m_late)};
+  };
+  const Shape sh = shape(g);
+  const Statistics &se = sh.early, &sl = sh.late, &me = sh.m_early, &ml = sh.m_late;
   const bool one_cv = std::abs(se.mean - 1.0) <= 0.1 && std::abs(sl.mean - 1.0) <= 0.1;
+  const bool stiffens = ml.mean > 1.05 * me.mean;
   rep.text("The shape: the c_v the early curve implies (U = 2 √(T_v/π) over U = 0.15–0.35) is " + meanSd(se) +
            " times the modulus's, the c_v of the late decay (1 − U ∝ exp(−π² T_v/4) over U = 0.6–0.9) " +
            meanSd(sl) + " times. " +
-           (one_cv ? "One c_v describes both stages."
+           (one_cv ? std::string("One c_v describes both stages.")
                    : "No single c_v describes both. The skeleton's tangent modulus (the effective stress "
                      "Δσ U_p against the plate's strain) is " + meanSd(me, "%.3g") + " Pa early and " +
-                     meanSd(ml, "%.3g") + " Pa late, a change far smaller than that of the implied c_v, "
-                     "so a stiffening skeleton does not explain it; nor does the water model (the diffusion "
-                     "case) or the raft's inertia (the permeability's variation below). What the cell "
-                     "model does predict is a factor of 1 + e = " + num(1.0 + g.stats("void_ratio_end").mean, "%.2f") +
-                     ": its flow between cells is the water's flux through the fixed cell faces, while "
-                     "Darcy's law gives the flux relative to the moving grains; with the base closed the "
-                     "water's flux through a fixed plane is (1 − n) times Darcy's, so a gradient that "
-                     "drives Darcy's flux in the model drains the soil 1/(1 − n) = 1 + e times too fast "
-                     "(`docs/pore_water.md`, where the remedy is described). The late decay " +
-                     (std::abs(sl.mean - 1.0 - g.stats("void_ratio_end").mean) <= sl.sd
-                          ? std::string("agrees with that factor within its spread between seeds")
-                          : std::string("differs from that factor by more than its spread between seeds")) +
-                     "; the early curve starts from the step's overshoot of the mean excess pressure "
-                     "(`initial_u_ratio` above 1).") +
+                     meanSd(ml, "%.3g") + " Pa late" +
+                     (stiffens ? std::string(": the skeleton stiffens as the step's effective stress reaches "
+                                             "it, by " + num(ml.mean / me.mean, "%.2f") + " times, and speeds "
+                                             "the late decay by about as much. Terzaghi's series assumes one "
+                                             "modulus; a sand's grows with its effective stress.")
+                               : std::string(", a change far smaller than that of the implied c_v."))) +
            "\n\n");
+  // The isochrone's shape late in the consolidation: the excess pressure near the base and near
+  // the top over that at mid-height (the probes at 0.1, 0.5 and 0.9 H of the default grid) when
+  // U_p first reaches 0.7, beside Terzaghi's at the same U (T_v = 0.403).
+  {
+    std::vector<double> low, high;
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      if (!g.finished(k)) continue;
+      const History& h = g.history(k);
+      const std::vector<double> time = h.col("time"), ru = h.col("r_u"), ub = h.col("u_3_3_1"),
+                                um = h.col("u_3_3_3"), ut = h.col("u_3_3_5");
+      if (ub.empty() || um.empty() || ut.empty()) continue;
+      for (std::size_t r = firstAtOrAfter(time, g.value(k, "load_start")); r < time.size(); ++r) {
+        if (ru[r] > 0.3) continue;
+        if (um[r] > 0.0) low.push_back(ub[r] / um[r]), high.push_back(ut[r] / um[r]);
+        break;
+      }
+    }
+    const auto isochrone = [](double z) {  // Terzaghi's u(z)/u0 at T_v = 0.403, z over H from the base
+      double u = 0.0;
+      for (int j = 0; j < 100; ++j) {
+        const double mm = std::numbers::pi * (2 * j + 1) / 2.0;
+        u += 2.0 / mm * std::sin(mm * (1.0 - z)) * std::exp(-mm * mm * 0.403);
+      }
+      return u;
+    };
+    if (!low.empty()) {
+      rep.text("The isochrone: when U_p first reaches 0.7 the excess pressure at 0.1 H over that at 0.5 H is " +
+               meanSd(statistics(low)) + " (Terzaghi: " + num(isochrone(0.1) / isochrone(0.5)) +
+               "), at 0.9 H " + meanSd(statistics(high)) + " (" + num(isochrone(0.9) / isochrone(0.5)) +
+               "). " +
+               (statistics(low).mean < 0.9 * isochrone(0.1) / isochrone(0.5)
+                    ? std::string("The lower half holds less of the excess pressure than a uniform layer "
+                                  "would, as if it compressed less than the rest: a layer whose lower part "
+                                  "is stiffer consolidates like a thinner compressible one, faster than one "
+                                  "modulus predicts. The water model alone follows the series within 1 % "
+                                  "(the diffusion case), so the skeleton's uneven stiffness is the likely "
+                                  "cause of what remains.")
+                    : std::string("The profile has Terzaghi's shape.")) +
+               "\n\n");
+    }
+  }
+  if (plan.has("consolidation-seed-flux")) {
+    // The water model's part: the same specimens with the flux through the fixed faces alone.
+    const Group& sg = plan["consolidation-seed-flux"];
+    const Shape ss = shape(sg);
+    const double e = g.stats("void_ratio_end").mean;
+    rep.text("The water the grains carry: Darcy's law gives the discharge relative to the grains, and "
+             "the flow through a fixed cell face adds the water the grains carry through it "
+             "(`docs/pore_water.md`). Without it (`water.grain_advection = false`, the seed's eq. 3 "
+             "alone) U_p at T_v = 0.2 and 0.5 is " + meanSd(sg.stats("U_p_0.2")) + " and " +
+             meanSd(sg.stats("U_p_0.5")) + " on the same specimens, and the early curve implies " +
+             meanSd(ss.early) + " times the modulus's c_v: with the base closed the water's flux through "
+             "a fixed plane is (1 − n) times Darcy's, so a gradient that drives Darcy's discharge through "
+             "the fixed face drains the soil at least 1 + e = " + num(1.0 + e, "%.2f") + " times too fast. "
+             "The oedometer's plate is a porous stone that drains freely: the water's grid ends at the soil's "
+             "top, and the plate's elements are not in the water (through cells of the plate at the soil's "
+             "permeability the water would meet an extra layer as thick as the plate, and the soil would "
+             "consolidate as if drained through a quarter more of its height).\n\n");
+  }
   if (plan.has("consolidation-permeable")) {
     const Group& pg = plan["consolidation-permeable"];
     const Statistics q2 = pg.stats("U_p_0.2"), q5 = pg.stats("U_p_0.5");
@@ -696,7 +754,10 @@ void cyclicCase(Report& rep, const Plan& plan, const std::string& undrained, con
            ". r_u = Δu/σ′_v0 with σ′_v0 the applied vertical stress. Undrained, the pore pressure builds "
            "until the sand liquefies (r_u → 1); drained, the water leaves through the top, r_u stays low "
            "and the sand densifies. Seed, Martin & Lysmer (1975): r_u = 1/2 + arcsin(2 (N/N_L)^(1/α) − 1)/π "
-           "with α = 0.7.\n\n");
+           "with α = 0.7. The water's flow through the cell faces is Darcy's discharge through the fixed "
+           "face alone here (`water.grain_advection` is on for the oedometer only): the membrane of side "
+           "elements lets grains out of a liquefied specimen that flows with its water "
+           "(`docs/pore_water.md`).\n\n");
   const std::vector<double> peak_u = u.values("peak_r_u"), peak_d = d.values("peak_r_u"), de = d.values("e_change");
   rep.check("undrained: peak r_u (every seed)", "→ 1", "lowest " + num(minOf(peak_u)), "≥ 0.9",
             allFinite(peak_u) && minOf(peak_u) >= 0.9);
@@ -998,6 +1059,7 @@ int runValidation(const ValidateOptions& o, std::ostream& log) {
     plan.add("consolidation", "consolidation", {"water.permeability=[3e-5,3e-5,3e-5]"}, 5);
     plan.add("consolidation-permeable", "consolidation", {"water.permeability=[1e-4,1e-4,1e-4]"}, 5);
     plan.add("consolidation-fine", "consolidation", {"water.cells=[9,9,9]"}, 5);
+    plan.add("consolidation-seed-flux", "consolidation", {"water.grain_advection=false"}, 5);
     plan.add("packing", "packing", {}, 1, false, {"--frames", "--view", "y", "--color-by", "single", "--fps", "20"});
     plan.add("sand-boiling", "sand-boiling", {}, 1, false, {"--frames", "--view", "z", "--fps", "20"});
     plan.add("sand-boiling-constant-k", "sand-boiling", {"water.kozeny_carman=false"}, 1);
