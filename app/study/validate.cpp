@@ -651,7 +651,8 @@ void consolidationCase(Report& rep, const Plan& plan, bool quick) {
     const Statistics f2 = statistics(plateU(fg, 0.2)), f5 = statistics(plateU(fg, 0.5));
     const bool agree = std::abs(f2.mean - p2.mean) <= std::hypot(f2.ci95, p2.ci95) &&
                        std::abs(f5.mean - p5.mean) <= std::hypot(f5.ci95, p5.ci95);
-    rep.text("The grid: on 9³ cells (two thirds of the default width) U_p at T_v = 0.2 and 0.5 is " +
+    rep.text("The grid: on 9 × 9 × 7 cells (two thirds of the default width across, 2.9 mm high against "
+             "4.1 mm; 9 would be narrower than a grain) U_p at T_v = 0.2 and 0.5 is " +
              meanSd(fg.stats("U_p_0.2")) + " and " + meanSd(fg.stats("U_p_0.5")) + " with the gauge's modulus (" +
              meanSd(fg.stats("modulus"), "%.3g") + " Pa), " + meanSd(f2) + " and " + meanSd(f5) +
              " with the plate's (" + meanSd(fg.stats("modulus_plate"), "%.3g") + " Pa; on the default grid " +
@@ -1058,7 +1059,7 @@ int runValidation(const ValidateOptions& o, std::ostream& log) {
     plan.add("quick-condition-constant-k", "quick-condition", {"water.kozeny_carman=false"}, 1);
     plan.add("consolidation", "consolidation", {"water.permeability=[3e-5,3e-5,3e-5]"}, 5);
     plan.add("consolidation-permeable", "consolidation", {"water.permeability=[1e-4,1e-4,1e-4]"}, 5);
-    plan.add("consolidation-fine", "consolidation", {"water.cells=[9,9,9]"}, 5);
+    plan.add("consolidation-fine", "consolidation", {"water.cells=[9,9,7]"}, 5);
     plan.add("consolidation-seed-flux", "consolidation", {"water.grain_advection=false"}, 5);
     plan.add("packing", "packing", {}, 1, false, {"--frames", "--view", "y", "--color-by", "single", "--fps", "20"});
     plan.add("sand-boiling", "sand-boiling", {}, 1, false, {"--frames", "--view", "z", "--fps", "20"});
