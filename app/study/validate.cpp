@@ -835,6 +835,7 @@ void cellSizeCase(Report& rep, const Plan& plan) {
   Panel p{"cycles to liquefaction", "cell width / mean radius", "N_L", "", {NAN, NAN}, {0.0, NAN}, {}};
   std::vector<double> w, m, e;
   std::string table = "| grid | cell width | N_L mean ± sd | 95 % interval | n |\n|---|---|---|---|---|\n";
+  std::string why;  // what the report says of a grid whose N_L differs
   for (const auto& [key, cells] : {std::pair<std::string, int>{"cyclic-torsion-4", 4}, {"cyclic-torsion", 6},
                                    {"cyclic-torsion-9", 9}}) {
     const Group& g = plan[key];
@@ -853,8 +854,21 @@ void cellSizeCase(Report& rep, const Plan& plan) {
     table += "| " + std::to_string(cells) + "³ | " + num(width, "%.2f") + " r̄ | " + meanSd(s) + " | " +
              num(s.mean - s.ci95) + "–" + num(s.mean + s.ci95) + " | " + std::to_string(s.n) + " |\n";
     if (key != "cyclic-torsion") {
+      const bool agree = std::abs(s.mean - base.mean) <= 0.3 * base.mean;
       rep.check("cell size " + std::to_string(cells) + "³: mean N_L against 6³", num(base.mean), num(s.mean), "30 %",
-                std::abs(s.mean - base.mean) <= 0.3 * base.mean);
+                agree);
+      // When the means differ by more than 30 %, whether the grid or the ensembles' spread does it.
+      if (!agree) {
+        const bool overlap = std::abs(s.mean - base.mean) <= s.ci95 + base.ci95;
+        why += "The " + std::to_string(cells) + "³ grid's mean differs from the 6³'s by " +
+               num(100.0 * std::abs(s.mean - base.mean) / base.mean, "%.0f") + " %; " +
+               (overlap ? "their 95 % intervals overlap, so " + std::to_string(s.n) +
+                              " realisations cannot tell the grids apart at this spread between seeds "
+                              "(sd " + num(s.sd) + " and " + num(base.sd) + " cycles); more realisations would "
+                              "decide it."
+                        : std::string("their 95 % intervals do not overlap: the cell size changes N_L.")) +
+               " ";
+      }
     }
   }
   Series eb;
@@ -868,7 +882,7 @@ void cellSizeCase(Report& rep, const Plan& plan) {
   f.panels = {p};
   f.width = 6.4;
   f.height = 4.2;
-  rep.text("\n" + table + "\n");
+  rep.text("\n" + table + "\n" + (why.empty() ? "" : why + "\n\n"));
   rep.figure(f, "N_L against the cell width: each realisation (points) and the ensemble's mean.");
 }
 
