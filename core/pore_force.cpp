@@ -70,7 +70,7 @@ Vec3 excessWaterForce(const Model& model, const State& state, const Workspace& w
   Vec3 sum = Vec3::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     const double r = state.radius[i];
-    if (open.beyond(state.x[i], r) || fm.dry(state.type[i])) continue;
+    if (outOfWater(fm, open, state.x[i], r, state.type[i])) continue;
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     sum += excessForce(fw.pieces[i], state.fluid, fw, v, fm.centre_rule);
   }
@@ -107,7 +107,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   }
 
   const auto beyond = [&](std::size_t i) {
-    return open.beyond(state.x[i], state.radius[i]) || fm.dry(state.type[i]);
+    return outOfWater(fm, open, state.x[i], state.radius[i], state.type[i]);
   };
   // The cell's Kozeny-Carman factor (1 without), by which an inflow face's gradient is divided.
   const auto kc = [&](int c) {

@@ -172,6 +172,13 @@ struct OpenFaces {
 };
 OpenFaces openFaces(const FluidModel& fluid);
 
+// Whether a sphere at x of radius r and type t is out of the water: beyond an open face, or of
+// a dry type. It then feels buoyancy only and carries no water.
+inline bool outOfWater(const FluidModel& fluid, const OpenFaces& open, const Vec3& x, double r,
+                       ElementType t) {
+  return open.beyond(x, r) || fluid.dry(t);
+}
+
 // Per cell, plain data (checkpointed with State). Cell vectors have grid.count() entries.
 struct FluidState {
   std::vector<double> pressure;     // excess pore pressure u, Pa

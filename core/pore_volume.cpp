@@ -145,10 +145,10 @@ void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& 
 // cross-section from the cells' face solid areas too (whose cut-face forces pore_force.cpp
 // scales alike, with the element's drag share; moved_fraction keeps dv/V for it). Serial, in
 // particle order, over the elements the chunks listed (only boundary elements do anything).
-void addMovedBoundaryVolume(const Model& model, State& state, FluidWorkspace& fw) {
+void addMovedBoundaryVolume(const Model& model, const OpenFaces& open, State& state,
+                            FluidWorkspace& fw) {
   const BoundaryModel& b = model.boundary;
   const bool advect = model.fluid.grain_advection;
-  const OpenFaces open = openFaces(model.fluid);
   std::vector<double>& pv = state.fluid.pore_volume;
   for (int k = 0; k < kSumChunks; ++k) {
     const std::size_t at = chunkBegin(state.size(), k);
@@ -363,7 +363,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
                        fw.face_solid_area.data() + c0);
     }
   }
-  if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, state, fw);
+  if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, open, state, fw);
 }
 
 }  // namespace qs::core
