@@ -119,6 +119,7 @@ void finishPacking(Simulation& sim) {
                     std::to_string(sim.state.size()) + " elements, top at " +
                     std::to_string(core::specimenTop(sim.state)) + " m)");
   if (sim.scenario.procedure == Procedure::kPacking) {
+    sim.control.phase_before_done = sim.control.phase;
     sim.control.phase = Phase::kDone;
     return;
   }
@@ -368,7 +369,14 @@ void controlAfterStep(Simulation& sim) {
   const Scenario& s = sim.scenario;
   Controller& c = sim.control;
   const core::State& st = sim.state;
-  const bool output = st.step % outputSteps(s) == 0;
+  // The run's ends are checked every step, and the step that reaches one writes a history row
+  // whether or not it falls on the output interval: a run ends at its end time, not at the next
+  // row after it.
+  const bool packing_timed_out = c.phase == Phase::kPacking && st.time >= s.packing_max_time - 0.5 * s.dt;
+  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase == Phase::kLoading &&
+                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
+  const bool ended = testPhase(c.phase) && (cycles_done || st.step >= stepsOf(s.end_time, s.dt));
+  const bool output = st.step % outputSteps(s) == 0 || packing_timed_out || ended;
   if (output) {
     divergenceCheck(sim);
     HistoryRow row = latestHistory(sim);
@@ -379,7 +387,7 @@ void controlAfterStep(Simulation& sim) {
       for (double u : st.fluid.pressure) u_max = std::max(u_max, std::abs(u));
       const bool settled = ke_per < s.packing_ke_threshold && u_max < s.packing_u_threshold &&
                            st.time >= s.packing_min_time;
-      if (settled || st.time >= s.packing_max_time - 0.5 * s.dt) {
+      if (settled || packing_timed_out) {
         if (!settled) {
           sim.log.push_back("packing reached packing.max_time before the thresholds (KE per element " +
                             std::to_string(ke_per) + " J, max |u| " + std::to_string(u_max) + " Pa)");
@@ -407,12 +415,25 @@ void controlAfterStep(Simulation& sim) {
       }
     }
   }
-  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase == Phase::kLoading &&
-                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
-  if ((cycles_done || st.step >= stepsOf(s.end_time, s.dt)) && output) {
+  if (ended) {
+    c.phase_before_done = c.phase;
     c.phase = Phase::kDone;
     sim.log.push_back("t = " + std::to_string(st.time) + " s: done");
   }
+}
+
+bool reopenFinishedRun(Simulation& sim) {
+  Controller& c = sim.control;
+  const Scenario& s = sim.scenario;
+  if (c.phase != Phase::kDone || !testPhase(c.phase_before_done)) return false;
+  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase_before_done == Phase::kLoading &&
+                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
+  if (cycles_done || sim.state.step >= stepsOf(s.end_time, s.dt)) return false;
+  c.phase = c.phase_before_done;
+  configureModel(sim);  // the model of that phase, not of the finished run
+  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: the finished run goes on to " +
+                    std::to_string(s.end_time) + " s");
+  return true;
 }
 
 }  // namespace qs::app

@@ -42,6 +42,7 @@ enum class Phase : int {
 // continue bit for bit (saved in the checkpoint).
 struct Controller {
   Phase phase = Phase::kPacking;
+  Phase phase_before_done = Phase::kPacking;  // the phase the run ended in (to extend it)
   std::int64_t phase_start_step = 0;  // step the current phase began
   double shear_phase = 0.0;       // accumulated phase of the cyclic displacement, rad
   double shear_displacement = 0.0;  // prescribed x displacement of the loading plate so far, m
@@ -132,6 +133,9 @@ void checkDivergence(const Simulation& sim);
 std::int64_t stepsIn(double seconds, double dt);
 
 // True when the scenario has reached its end (end time or the packing's end condition).
+// A run resumed from the checkpoint of a finished run under a later time.end_time (or, for
+// cyclic torsion, more cyclic.cycles) goes on in the phase it ended in; true if it did.
+bool reopenFinishedRun(Simulation& sim);
 bool simulationDone(const Simulation& sim);
 
 // The quantities of the current state (computed now, not taken from the buffer).
