@@ -44,16 +44,19 @@ double solidVolume(const State& state) {
   return v;
 }
 
+std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h) {
+  const auto* c = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= c[k];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 namespace {
 struct Fnv {
-  std::uint64_t h = 1469598103934665603ULL;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < n; ++k) {
-      h ^= c[k];
-      h *= 1099511628211ULL;
-    }
-  }
+  std::uint64_t h = kFnvOffset;
+  void bytes(const void* p, std::size_t n) { h = fnv1a(p, n, h); }
   template <class T>
   void vec(const std::vector<T>& v) {
     bytes(v.data(), v.size() * sizeof(T));

@@ -1,20 +1,28 @@
 #include "app/io/checkpoint.h"
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "app/io/atomic_file.h"
 #include "app/io/scenario_file.h"
 #include "app/sim/error.h"
+#include "core/measure.h"
 
 namespace qs::app {
 
 namespace {
 
-constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '8'};
-constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '3'};
+constexpr char kMagicSim[8] = {'Q', 'S', 'C', 'K', 'P', 'T', '0', '9'};
+constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '4'};
+// Every file ends in the FNV-1a hash of the bytes before it: a flipped bit, a truncation or a
+// file of another kind is refused before any of it is believed.
+constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 
 struct Writer {
   std::string out;
@@ -102,6 +110,7 @@ void stateFields(IO& io, S& s) {
 template <class IO, class C>
 void controllerFields(IO& io, C& c) {
   io.pod(c.phase);
+  io.pod(c.phase_before_done);
   io.pod(c.phase_start_step);
   io.pod(c.shear_phase);
   io.pod(c.shear_displacement);
@@ -180,12 +189,32 @@ void getRows(Reader& rd, History& h) {
   for (HistoryRow& r : h.rows) rowFields(rd, r);
 }
 
-std::string slurp(const std::string& path) {
+// The file's bytes less its checksum, once the checksum holds. Only a regular file is read
+// (a link to /dev/zero would never end).
+std::string slurp(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": " + what + " not found");
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path + ": not a regular file, so not a quicksand " + what);
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": checkpoint not found");
+  if (!in) throw InputError(path + ": " + what + " cannot be read");
   std::stringstream b;
   b << in.rdbuf();
-  return b.str();
+  std::string bytes = b.str();
+  if (bytes.size() < 8 + kChecksumBytes) throw InputError(path + ": " + what + " is truncated or damaged");
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - kChecksumBytes, kChecksumBytes);
+  bytes.resize(bytes.size() - kChecksumBytes);
+  if (core::fnv1a(bytes.data(), bytes.size()) != stored) {
+    throw InputError(path + ": " + what + " is damaged (its checksum does not match its contents)");
+  }
+  return bytes;
+}
+
+void writeWithChecksum(const std::string& path, Writer& w) {
+  w.pod(core::fnv1a(w.out.data(), w.out.size()));
+  writeFileAtomically(path, w.out);
 }
 
 void checkMagic(Reader& r, const char (&magic)[8]) {
@@ -196,7 +225,56 @@ void checkMagic(Reader& r, const char (&magic)[8]) {
   if (std::memcmp(m, magic, 8) != 0) throw InputError(r.path + ": not a quicksand checkpoint of this version");
 }
 
+// A resolved scenario's keys, "section.key" -> its value's text (a value that runs over several
+// lines keeps them all).
+std::vector<std::pair<std::string, std::string>> resolvedKeys(const std::string& toml) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  std::istringstream in(toml);
+  std::string section;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t eq = line.find(" = ");
+    if (line[0] == '[' && eq == std::string::npos) {
+      section = line.substr(1, line.find(']') - 1);
+    } else if (eq != std::string::npos && line[0] != ' ') {
+      keys.emplace_back(section + "." + line.substr(0, eq), line.substr(eq + 3));
+    } else if (!keys.empty()) {
+      keys.back().second += "\n" + line;
+    }
+  }
+  return keys;
+}
+
 }  // namespace
+
+std::string keyChangingTheRun(const std::string& written, const std::string& now) {
+  // What the run may change on resuming: the threads (which change no bit), where the run ends,
+  // how often it checkpoints or writes VTK frames, where specimens are cached.
+  static const char* const kFree[] = {"time.threads",      "time.end_time",      "cyclic.cycles",
+                                      "time.checkpoint_steps", "time.vtk_interval", "specimen.cache_dir"};
+  const auto a = resolvedKeys(written);
+  const auto b = resolvedKeys(now);
+  const auto free = [](const std::string& k) {
+    return std::find(std::begin(kFree), std::end(kFree), k) != std::end(kFree);
+  };
+  for (const auto& [key, value] : a) {
+    if (free(key)) continue;
+    const auto it = std::find_if(b.begin(), b.end(), [&](const auto& kv) { return kv.first == key; });
+    if (it == b.end()) return "checkpoint was written with " + key + " = " + value + ", which this run does not have";
+    if (it->second != value) {
+      return "checkpoint was written with " + key + " = " + value + ", this run has " + key + " = " + it->second +
+             " (a resumed run may change only time.threads, time.end_time, cyclic.cycles, "
+             "time.checkpoint_steps, time.vtk_interval and specimen.cache_dir)";
+    }
+  }
+  for (const auto& [key, value] : b) {
+    if (free(key)) continue;
+    if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == key; })) {
+      return "this run has " + key + " = " + value + ", which the checkpoint's run did not have";
+    }
+  }
+  return "";
+}
 
 void writeCheckpoint(const Simulation& sim, const std::string& path) {
   Writer w;
@@ -207,19 +285,17 @@ void writeCheckpoint(const Simulation& sim, const std::string& path) {
   liveFields(w, sim.live);
   liveFields(w, sim.applied);
   putRows(w, sim.history);
-  writeFileAtomically(path, w.out);
+  writeWithChecksum(path, w);
 }
 
 void readCheckpoint(Simulation& sim, const std::string& path) {
-  const std::string bytes = slurp(path);
+  const std::string bytes = slurp(path, "checkpoint");
   Reader r{bytes, 0, path};
   checkMagic(r, kMagicSim);
   std::string toml;
   r.str(toml);
-  if (toml != resolvedToml(sim.scenario)) {
-    throw InputError(path + ": checkpoint was written by a run of another scenario (or other --set values); "
-                            "expected the scenario this run resolves to");
-  }
+  const std::string differs = keyChangingTheRun(toml, resolvedToml(sim.scenario));
+  if (!differs.empty()) throw InputError(path + ": " + differs);
   getState(r, sim.state);
   controllerFields(r, sim.control);
   liveFields(r, sim.live);
@@ -235,13 +311,13 @@ void writeSpecimen(const core::State& state, const std::string& path) {
   Writer w;
   w.out.append(kMagicSpec, 8);
   putState(w, state);
-  writeFileAtomically(path, w.out);
+  writeWithChecksum(path, w);
 }
 
 std::string specimenFormat() { return std::string(kMagicSpec, 8); }
 
 core::State readSpecimen(const std::string& path) {
-  const std::string bytes = slurp(path);
+  const std::string bytes = slurp(path, "specimen file");
   Reader r{bytes, 0, path};
   checkMagic(r, kMagicSpec);
   core::State s;
