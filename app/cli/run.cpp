@@ -17,6 +17,8 @@
 #include "app/cli/run_options.h"
 #include "app/io/atomic_file.h"
 #include "app/io/checkpoint.h"
+#include "app/io/folder_lock.h"
+#include "app/io/memory_budget.h"
 #include "app/io/history_csv.h"
 #include "app/io/scenario_file.h"
 #include "app/io/specimen_cache.h"
@@ -121,6 +123,7 @@ int runRealisations(const RunOptions& opt) {
             << " realisations (specimen.seed " << q.first_seed << "–"
             << q.first_seed + static_cast<std::uint64_t>(opt.realisations) - 1 << "), output in "
             << q.out << "/\n";
+  const FolderLock lock(q.out);
   const Ensemble e = runEnsemble(q, std::cerr);
   std::cerr << ensembleMarkdown(e, scenario.name) << "\n";
   for (const RunOutcome& r : e.runs) {
@@ -154,11 +157,23 @@ int runScenario(const RunOptions& opt) {
 #if !QS_HAVE_VTK
   if (opt.vtk) throw InputError("--vtk: this build has no VTK (QS_WITH_VTK=OFF)");
 #endif
-  std::filesystem::create_directories(dir);
+  checkMemoryFits(scenario);
+  const FolderLock lock(dir);
+  // Temporaries of a run killed while writing (write-then-rename): never a file of this run.
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
+  }
 
   Simulation sim = openSimulation(scenario);
   writeFileAtomically(dir + "/scenario.toml", resolvedToml(sim.scenario));
-  if (opt.resume) readCheckpoint(sim, ckpt);
+  if (opt.resume) {
+    readCheckpoint(sim, ckpt);
+    if (sim.state.time > scenario.end_time + 0.5 * scenario.dt) {
+      throw InputError("time.end_time: " + std::to_string(scenario.end_time) + " s is before the checkpoint's time (" +
+                       std::to_string(sim.state.time) + " s in " + ckpt + "); a resumed run can only go on");
+    }
+    reopenFinishedRun(sim);
+  }
   std::cerr << "quicksand run " << scenario.name << ": " << sim.state.size() << " elements, dt "
             << scenario.dt << " s, end " << scenario.end_time << " s, output in " << dir << "/"
             << (opt.resume ? " (resumed at t = " + std::to_string(sim.state.time) + " s)" : "")
@@ -190,6 +205,7 @@ int runScenario(const RunOptions& opt) {
 
   Progress progress(std::cerr, scenario.end_time);
   std::int64_t steps_run = 0;
+  bool checkpointed = opt.resume;  // a checkpoint of this run is on disk
   try {
     while (!simulationDone(sim)) {
       // Advance to the next checkpoint, output row, VTK frame or film frame, whichever is first.
@@ -227,6 +243,7 @@ int runScenario(const RunOptions& opt) {
       if (sim.state.step % ckpt_steps == 0 || simulationDone(sim)) {
         checkDivergence(sim);
         writeCheckpoint(sim, ckpt);
+        checkpointed = true;
       }
       for (; logged < sim.log.size(); ++logged) {
         progress.finish();
@@ -239,7 +256,13 @@ int runScenario(const RunOptions& opt) {
   } catch (const DivergedError& e) {
     progress.finish();
     history.update(sim.history);
-    throw DivergedError(std::string(e.what()) + "; the last good checkpoint is kept in " + ckpt);
+    // What is on disk was written (checked) before the blow-up; a run that blew up before its
+    // first checkpoint has none.
+    throw DivergedError(std::string(e.what()) +
+                        (checkpointed ? "; the last good checkpoint is kept in " + ckpt
+                                                       : "; it blew up before its first checkpoint, so there is none "
+                                                         "to resume from (the history so far is in " +
+                                                             dir + "/history.csv)"));
   }
   progress.update(sim.state.time, steps_run, phaseCaption(sim), true);
   progress.finish();

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <exception>
 
+#include "app/io/memory_budget.h"
 #include "app/io/scenario_file.h"
 #include "app/io/specimen_cache.h"
 #include "app/sim/error.h"
@@ -41,6 +42,7 @@ static Simulation buildSimulation(const std::string& name, const std::vector<std
                                   int threads) {
   Scenario scenario = readScenario(name, sets);
   if (threads > 0) scenario.threads = threads;
+  checkMemoryFits(scenario);
   return openSimulation(scenario);
 }
 

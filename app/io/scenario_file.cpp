@@ -12,6 +12,7 @@
 #include <functional>
 #include <algorithm>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "app/sim/error.h"
@@ -73,7 +74,7 @@ const std::vector<Key>& keys() {
       {"water.cells", Kind::kInt3, 0, 200, false, QS_FIELD(cells)},
       {"water.bulk_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(bulk_modulus)},
       {"water.density", Kind::kDouble, 0, 1e5, true, QS_FIELD(water_density)},
-      {"water.permeability", Kind::kDouble3, 0, 1e3, false, QS_FIELD(permeability)},
+      {"water.permeability", Kind::kDouble3, 0, 1e3, true, QS_FIELD(permeability)},
       {"water.kozeny_carman", Kind::kAutoBool, 0, 0, false, QS_FIELD(kozeny_carman)},
       {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
       {"water.grain_advection", Kind::kAutoBool, 0, 0, false, QS_FIELD(grain_advection)},
@@ -82,7 +83,7 @@ const std::vector<Key>& keys() {
       {"packing.water", Kind::kBool, 0, 0, false, QS_FIELD(packing_water)},
       {"packing.friction", Kind::kDouble, 0, 10, false, QS_FIELD(packing_friction)},
       {"packing.bulk_modulus", Kind::kDouble, 0, 1e12, true, QS_FIELD(packing_bulk_modulus)},
-      {"packing.permeability", Kind::kDouble, 0, 1e3, false, QS_FIELD(packing_permeability)},
+      {"packing.permeability", Kind::kDouble, 0, 1e3, true, QS_FIELD(packing_permeability)},
       {"packing.ke_threshold", Kind::kDouble, 0, 1e6, false, QS_FIELD(packing_ke_threshold)},
       {"packing.u_threshold", Kind::kDouble, 0, 1e9, false, QS_FIELD(packing_u_threshold)},
       {"packing.min_time", Kind::kDouble, 0, 1e6, false, QS_FIELD(packing_min_time)},
@@ -535,8 +536,27 @@ toml::table parseText(const std::string& text, const std::string& src) {
   try {
     return toml::parse(std::string_view(text), std::string_view(src));
   } catch (const toml::parse_error& e) {
+    // The key of the line the parser stopped on, with its section, when the line has one.
+    const auto line_no = static_cast<std::size_t>(e.source().begin.line);
+    std::istringstream lines(text);
+    std::string line, section, key;
+    for (std::size_t n = 1; std::getline(lines, line) && n <= line_no; ++n) {
+      const std::size_t start = line.find_first_not_of(" \t");
+      if (start == std::string::npos) continue;
+      if (line[start] == '[' && n < line_no) {
+        const std::size_t close = line.find(']', start);
+        if (close != std::string::npos) section = line.substr(start + 1, close - start - 1);
+      } else if (n == line_no) {
+        const std::size_t eq = line.find('=', start);
+        if (eq != std::string::npos) {
+          std::string k = line.substr(start, eq - start);
+          while (!k.empty() && (k.back() == ' ' || k.back() == '\t')) k.pop_back();
+          key = section.empty() ? k : section + "." + k;
+        }
+      }
+    }
     std::ostringstream o;
-    o << src << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    o << src << ":" << line_no << (key.empty() ? "" : ": key '" + key + "'") << ": not valid TOML: " << e.description();
     throw InputError(o.str());
   }
 }
@@ -613,6 +633,32 @@ void validate(const Scenario& s, const std::string& src) {
     bad("specimen.spacing", fmt(s.spacing),
         "at least 2 * specimen.radius_max = " + fmt(2.0 * s.radius_max) + " (placed elements must not overlap)");
   }
+  // Cells at least one grain diameter wide (the pore-volume stage shares a sphere among at most
+  // two cells per axis). L_x and L_y are known now; the specimen's height is not until it has
+  // packed, but it is at most that of a packing of solid fraction 0.5 (looser than any random
+  // packing of spheres, about 0.55), so z cells too fine even for that height are refused now,
+  // before minutes of packing, and the rest when the test begins (checkCellsInGrid).
+  if (s.procedure != Procedure::kPacking) {  // the packing's grid is its own (packingGrid)
+    const double d = 2.0 * s.radius_max;
+    const double lx = 2.0 * s.lattice[0] * s.spacing, ly = 2.0 * s.lattice[1] * s.spacing;
+    const double r3 = s.radius_mean * (s.radius_mean * s.radius_mean + 3.0 * s.radius_sd * s.radius_sd);
+    const double solid = 8.0 * s.lattice[0] * s.lattice[1] * s.lattice[2] * 4.0 / 3.0 * std::numbers::pi * r3;
+    const double h_max = std::min(2.0 * s.lattice[2] * s.spacing, solid / (0.5 * lx * ly)) + 0.5 * s.radius_mean;
+    const double widths[3] = {lx, ly, h_max};
+    for (int a = 0; a < 3; ++a) {
+      if (s.cells[a] > 0 && widths[a] / s.cells[a] < d) {
+        char what[240];
+        std::snprintf(what, sizeof what,
+                      "cells at least one grain diameter (2 * radius_max = %.4g m) wide: %d cells over %s %.4g m "
+                      "are %.4g m wide (at most %d)",
+                      d, s.cells[a], a < 2 ? (a == 0 ? "L_x =" : "L_y =") : "the packed height, at most",
+                      widths[a], widths[a] / s.cells[a], std::max(1, static_cast<int>(widths[a] / d)));
+        bad("water.cells", "[" + std::to_string(s.cells[0]) + ", " + std::to_string(s.cells[1]) + ", " +
+                               std::to_string(s.cells[2]) + "]",
+            what);
+      }
+    }
+  }
   // z cells of 0 follow from the specimen's top when the test begins (beginTest checks the
   // cells against them there).
   std::string key;
@@ -636,6 +682,16 @@ void validate(const Scenario& s, const std::string& src) {
   }
   if (s.injection_end < s.injection_start) {
     bad("boiling.injection_end", fmt(s.injection_end), "not before boiling.injection_start");
+  }
+  // A step so small that the run could never end is a slip, not a request (1e12 steps would take
+  // years at this program's rate).
+  for (const auto& [key, t] : {std::pair<const char*, double>{"time.end_time", s.end_time},
+                               {"packing.max_time", s.packing_max_time}}) {
+    if (t / s.dt > 1e12) {
+      bad("time.dt", fmt(s.dt),
+          std::string("at least ") + key + " / 1e12 = " + fmt(t / 1e12) + " s (" + fmt(t / s.dt) +
+              " steps could never be run)");
+    }
   }
   if (s.packing_min_time > s.packing_max_time) {
     bad("packing.min_time", fmt(s.packing_min_time), "not after packing.max_time");
@@ -726,6 +782,39 @@ std::vector<std::string> scenarioKeys() {
   std::vector<std::string> v;
   for (const Key& k : keys()) v.push_back(k.name);
   return v;
+}
+
+namespace {
+
+// A bound as the docs write it: 1e12, 0.49, 1000.
+std::string boundText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  std::string t = buf;
+  const std::size_t e = t.find("e+");
+  if (e != std::string::npos) {
+    std::size_t digits = e + 2;
+    while (digits + 1 < t.size() && t[digits] == '0') ++digits;
+    t = t.substr(0, e) + "e" + t.substr(digits);
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string keyRange(const std::string& name) {
+  const Key* k = findKey(name);
+  if (!k) return "";
+  switch (k->kind) {
+    case Kind::kDouble:
+    case Kind::kInt:
+    case Kind::kInt64:
+    case Kind::kInt3:
+    case Kind::kDouble3:
+      return k->lo_open ? "> " + boundText(k->lo) + ", ≤ " + boundText(k->hi)
+                        : boundText(k->lo) + "–" + boundText(k->hi);
+    default: return "";
+  }
 }
 
 }  // namespace qs::app

@@ -28,5 +28,9 @@ std::string resolvedToml(const Scenario& s);
 std::string assetPath(const std::string& relative);
 // Every documented key, "section.key", in file order.
 std::vector<std::string> scenarioKeys();
+// The range the reader enforces on a numeric key (per component for arrays), as the range column
+// of docs/scenario.md begins: "> 0, ≤ 1e12" or "0–0.49"; "" for keys without one (strings,
+// booleans, cells, faces, sources), whose checks the docs describe in words.
+std::string keyRange(const std::string& key);
 
 }  // namespace qs::app
