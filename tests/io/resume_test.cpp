@@ -1,9 +1,11 @@
-// Checkpoints: a run killed (SIGKILL) after it wrote a checkpoint and resumed with --resume ends
-// in exactly the bytes of an unbroken run (state, controller and history), and in-process a
-// save / load / continue equals continuing.
+// Checkpoints: a run killed (SIGKILL) after it wrote a checkpoint, or at random moments while it
+// writes them, and resumed with --resume ends in exactly the bytes of an unbroken run (state,
+// controller and history), and in-process a save / load / continue equals continuing.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
+#include <random>
 #include <thread>
 
 #include <spawn.h>
@@ -23,6 +25,19 @@ namespace qs::app {
 namespace {
 
 using namespace qs::app::testing;
+
+// `quicksand run demo` into `out` to `until`, checkpointing every `steps` steps, started beside
+// the test so that it can be killed; its pid (0 if it could not start).
+pid_t spawnDemo(const std::string& out, const std::string& until, int steps) {
+  std::vector<std::string> args = {program(), "run", "demo", "--out", out, "--until", until,
+                                   "--set", "time.checkpoint_steps=" + std::to_string(steps), "--set",
+                                   "specimen.cache_dir=" + specimenCache()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  return posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) == 0 ? pid : 0;
+}
 
 TEST(Resume, SaveLoadContinueEqualsContinue) {
   const std::string dir = scratch("resume-inproc");
@@ -54,14 +69,8 @@ TEST(Resume, KilledRunResumesBitForBit) {
   // The same run, killed once its second checkpoint is on disk.
   const std::string out = dir + "/killed";
   std::filesystem::create_directories(out);
-  std::vector<std::string> args = {program(), "run", "demo", "--out", out, "--until", "0.05",
-                                   "--set", "time.checkpoint_steps=500", "--set",
-                                   "specimen.cache_dir=" + specimenCache()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  const pid_t pid = spawnDemo(out, "0.05", 500);
+  ASSERT_GT(pid, 0);
   bool killed = false;
   for (int i = 0; i < 6000; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -83,6 +92,67 @@ TEST(Resume, KilledRunResumesBitForBit) {
   ASSERT_FALSE(full.empty());
   EXPECT_TRUE(full == slurp(out + "/checkpoint.qs")) << "final checkpoints differ";
   EXPECT_EQ(slurp(dir + "/full/history.csv"), slurp(out + "/history.csv"));
+}
+
+
+// kill -9 at random moments of a run that checkpoints every 10 steps, every other time as soon as
+// a checkpoint's temporary file is there (inside its write): the checkpoint on disk is always a whole one (its checksum holds,
+// or --resume would refuse it), and the resumed run ends in the bytes of the unbroken one.
+TEST(Resume, KilledAtRandomWhileCheckpointingKeepsAWholeCheckpoint) {
+  const std::string dir = scratch("resume-kill-random");
+  const std::string common = " --until 0.008 --set time.checkpoint_steps=10 --set specimen.cache_dir=" + specimenCache();
+  ASSERT_EQ(shell(program() + " run demo --until 0.001 --out " + dir + "/warm --set specimen.cache_dir=" + specimenCache(),
+                  dir + "/w.txt"),
+            0)
+      << slurp(dir + "/w.txt");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(shell(program() + " run demo --out " + dir + "/full" + common, dir + "/full.txt"), 0) << slurp(dir + "/full.txt");
+  const double whole_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const std::string full_ckpt = slurp(dir + "/full/checkpoint.qs");
+  const std::string full_history = slurp(dir + "/full/history.csv");
+  ASSERT_FALSE(full_ckpt.empty());
+
+  std::mt19937 rng(20261217);
+  int killed = 0, mid_write = 0, resumed = 0;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const std::string out = dir + "/try" + std::to_string(attempt);
+    std::filesystem::create_directories(out);
+    const pid_t pid = spawnDemo(out, "0.008", 10);
+    ASSERT_GT(pid, 0);
+    const double at = std::uniform_real_distribution<double>(0.15, 0.9)(rng) * whole_ms;
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(1000.0 * at)));
+    // Every other try waits from there for a checkpoint's temporary to appear and kills the run
+    // in the middle of writing it.
+    const auto writing = [&] {
+      std::error_code ec;
+      for (const auto& e : std::filesystem::directory_iterator(out, ec)) {
+        if (e.path().filename().string().rfind("checkpoint.qs.tmp.", 0) == 0) return true;
+      }
+      return false;
+    };
+    for (int spin = 0; attempt % 2 == 1 && spin < 200000 && !writing(); ++spin) {
+    }
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFSIGNALED(status)) continue;  // it finished first
+    ++killed;
+    for (const auto& e : std::filesystem::directory_iterator(out)) {
+      if (e.path().filename().string().rfind("checkpoint.qs.tmp.", 0) == 0) ++mid_write;
+    }
+    if (!std::filesystem::exists(out + "/checkpoint.qs")) continue;  // killed before the first
+    SCOPED_TRACE("attempt " + std::to_string(attempt) + ", killed after " + std::to_string(at) + " ms");
+    ASSERT_EQ(shell(program() + " run demo --resume --out " + out + common, out + "/resumed.txt"), 0)
+        << slurp(out + "/resumed.txt");
+    EXPECT_TRUE(full_ckpt == slurp(out + "/checkpoint.qs")) << "final checkpoints differ";
+    EXPECT_EQ(full_history, slurp(out + "/history.csv"));
+    ++resumed;
+  }
+  std::printf("killed %d of 20 runs, %d inside a checkpoint's write; %d resumed bit for bit\n", killed, mid_write,
+              resumed);
+  EXPECT_GE(killed, 15);
+  EXPECT_GE(resumed, 12);
+  EXPECT_GE(mid_write, 3);
 }
 
 }  // namespace

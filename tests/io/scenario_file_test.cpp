@@ -131,6 +131,34 @@ TEST(Scenario, EveryKeyIsDocumented) {
   }
 }
 
+// The docs and the checks come from one table: the range column of every numeric key begins
+// with the range the reader enforces (cross-key conditions may follow after a ";").
+TEST(Scenario, DocumentedRangesAreTheReadersRanges) {
+  const std::string doc = slurp(std::string(QS_SOURCE_DIR) + "/docs/scenario.md");
+  ASSERT_FALSE(doc.empty());
+  int checked = 0;
+  for (const std::string& key : scenarioKeys()) {
+    const std::string range = keyRange(key);
+    if (range.empty()) continue;
+    const std::string section = "### [" + key.substr(0, key.find('.')) + "]";
+    const auto at = doc.find(section);
+    ASSERT_NE(at, std::string::npos) << section;
+    const auto row = doc.find("| `" + key.substr(key.find('.') + 1) + "` |", at);
+    ASSERT_NE(row, std::string::npos) << key;
+    // Columns: key | type | unit | default | range | meaning.
+    std::string line = doc.substr(row, doc.find('\n', row) - row);
+    std::vector<std::string> cols;
+    for (std::size_t p = 0, q; (q = line.find(" | ", p)) != std::string::npos; p = q + 3) {
+      cols.push_back(line.substr(p, q - p));
+    }
+    ASSERT_GE(cols.size(), 5u) << line;
+    EXPECT_EQ(cols[4].substr(0, range.size()), range) << key << ": the docs say '" << cols[4] << "'";
+    EXPECT_TRUE(cols[4].size() == range.size() || cols[4][range.size()] == ';') << key << ": " << cols[4];
+    ++checked;
+  }
+  EXPECT_GE(checked, 40);
+}
+
 // The faces a file leaves out: the consolidation drains through its top; the test is undrained
 // in cyclic torsion, drained through the top in sand boiling. One face set changes only that
 // face.
