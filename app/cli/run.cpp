@@ -258,11 +258,15 @@ int runScenario(const RunOptions& opt) {
     history.update(sim.history);
     // What is on disk was written (checked) before the blow-up; a run that blew up before its
     // first checkpoint has none.
-    throw DivergedError(std::string(e.what()) +
-                        (checkpointed ? "; the last good checkpoint is kept in " + ckpt
-                                                       : "; it blew up before its first checkpoint, so there is none "
-                                                         "to resume from (the history so far is in " +
-                                                             dir + "/history.csv)"));
+    const std::string kept = checkpointed ? "; the last good checkpoint is kept in " + ckpt
+                                          : "; it blew up before its first checkpoint, so there is none to resume "
+                                            "from (the history so far is in " + dir + "/history.csv)";
+    throw DivergedError(std::string(e.what()) + kept);
+  } catch (const InputError&) {
+    // Found when the test begins (cells too fine for the packed height): on a line of its own.
+    progress.finish();
+    history.update(sim.history);
+    throw;
   }
   progress.update(sim.state.time, steps_run, phaseCaption(sim), true);
   progress.finish();
