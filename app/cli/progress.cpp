@@ -5,8 +5,10 @@
 
 namespace qs::app {
 
-Progress::Progress(std::ostream& out, double end_time, double min_interval_s)
-    : out_(out), end_time_(end_time), min_interval_(min_interval_s),
+Progress::Progress(std::ostream& out, double end_time, bool terminal, double min_interval_s,
+                   double file_interval_s)
+    : out_(out), end_time_(end_time), terminal_(terminal),
+      min_interval_(terminal ? min_interval_s : file_interval_s),
       t0_(std::chrono::steady_clock::now()), last_(t0_) {}
 
 std::string formatDuration(double s) {
@@ -40,10 +42,11 @@ void Progress::update(double t, std::int64_t steps, const std::string& caption, 
   const double sim_rate = wall > 0 ? (t - sim0_) / wall : 0.0;
   const double eta = sim_rate > 0 ? (end_time_ - t) / sim_rate : NAN;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "\r  t = %.4f / %.4f s   %.0f steps/s   ETA %s%s   %s\033[K", t, end_time_, rate,
-                at_most_ ? "at most " : "", formatDuration(eta).c_str(), caption.c_str());
+  std::snprintf(buf, sizeof buf, "%s  t = %.4f / %.4f s   %.0f steps/s   ETA %s%s   %s%s", terminal_ ? "\r" : "", t,
+                end_time_, rate, at_most_ ? "at most " : "", formatDuration(eta).c_str(), caption.c_str(),
+                terminal_ ? "\033[K" : "\n");
   out_ << buf << std::flush;
-  drawn_ = true;
+  drawn_ = terminal_;
 }
 
 void Progress::setEnd(double end_time, bool at_most) {

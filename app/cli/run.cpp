@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/cli/command.h"
 #include "app/cli/progress.h"
 #include "app/cli/run_options.h"
@@ -203,7 +205,7 @@ int runScenario(const RunOptions& opt) {
   const std::int64_t out_steps = stepsIn(scenario.output_interval, scenario.dt);
   if (!opt.resume) strip.write(sim);
 
-  Progress progress(std::cerr, scenario.end_time);
+  Progress progress(std::cerr, scenario.end_time, ::isatty(STDERR_FILENO) != 0);
   std::int64_t steps_run = 0;
   bool checkpointed = opt.resume;  // a checkpoint of this run is on disk
   try {

@@ -3,8 +3,6 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -67,12 +66,17 @@ double fractionDone(const RunJob& job) {
   in.seekg(from);
   std::string tail(static_cast<std::size_t>(size - from), '\0');
   in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  const std::size_t at = tail.rfind("t = ");
-  if (at == std::string::npos) return 0.0;
+  // The last progress line ("t = a / b s ..."), past the log's own "t = ... s: ..." lines.
   double a = 0.0, b = 0.0;
-  if (std::sscanf(tail.c_str() + at, "t = %lf / %lf", &a, &b) != 2 || !(b > 0.0)) return 0.0;
-  if (tail.find("ETA at most", at) != std::string::npos) return -1.0;
-  return std::clamp(a / b, 0.0, 1.0);
+  for (std::size_t at = tail.rfind("t = "); at != std::string::npos; at = at ? tail.rfind("t = ", at - 1) : std::string::npos) {
+    if (std::sscanf(tail.c_str() + at, "t = %lf / %lf", &a, &b) != 2 || !(b > 0.0)) continue;
+    const std::size_t eol = tail.find('\n', at);
+    if (tail.substr(at, eol == std::string::npos ? std::string::npos : eol - at).find("ETA at most") != std::string::npos) {
+      return -1.0;
+    }
+    return std::clamp(a / b, 0.0, 1.0);
+  }
+  return 0.0;
 }
 
 std::string duration(double s) {
@@ -115,6 +119,8 @@ std::vector<Metric> readRunSummary(const std::string& dir) {
 }
 
 std::vector<RunOutcome> runJobs(const std::vector<RunJob>& jobs, int workers, std::ostream& progress) {
+  // Redrawn in place on a terminal; into a file, a plain line every half minute.
+  const bool terminal = &progress == &std::cerr && ::isatty(STDERR_FILENO) != 0;
   if (workers <= 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<RunOutcome> outcomes(jobs.size());
   std::vector<Running> running;
@@ -142,7 +148,8 @@ std::vector<RunOutcome> runJobs(const std::vector<RunJob>& jobs, int workers, st
       }
     }
     const Clock::time_point now = Clock::now();
-    if (now - last_draw >= std::chrono::milliseconds(500) || done == jobs.size()) {
+    if (now - last_draw >= (terminal ? std::chrono::milliseconds(500) : std::chrono::milliseconds(30000)) ||
+        done == jobs.size()) {
       last_draw = now;
       double work = static_cast<double>(done);
       std::string each;
@@ -157,15 +164,15 @@ std::vector<RunOutcome> runJobs(const std::vector<RunJob>& jobs, int workers, st
       const double elapsed = std::chrono::duration<double>(now - t0).count();
       const double eta = work > 0.02 ? elapsed * (jobs.size() - work) / work : NAN;
       char head[200];
-      std::snprintf(head, sizeof head, "\r  runs: %zu/%zu done%s, %zu running, %s elapsed, ETA %s |",
+      std::snprintf(head, sizeof head, "%s  runs: %zu/%zu done%s, %zu running, %s elapsed, ETA %s |", terminal ? "\r" : "",
                     done, jobs.size(), failed ? (", " + std::to_string(failed) + " failed").c_str() : "",
                     running.size(), duration(elapsed).c_str(),
                     std::isfinite(eta) ? duration(eta).c_str() : "-");
-      progress << head << each << "\x1b[K" << std::flush;
+      progress << head << each << (terminal ? "\x1b[K" : "\n") << std::flush;
     }
     if (done < jobs.size()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  progress << "\n";
+  if (terminal) progress << "\n";
   return outcomes;
 }
 
