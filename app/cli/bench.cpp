@@ -17,9 +17,9 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--threads", opt->threads, "worker threads (0: all cores)")
       ->check(threadCount());
-  cmd->add_option("--steps", opt->steps, "timed steps")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", opt->steps, "timed steps")->check(wholeNumber(1, 1000000000, "timed steps"));
   cmd->add_option("--warmup", opt->warmup, "untimed steps before timing")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber(0, 1000000000, "untimed steps"));
   // --fluid on: add the pore-water stages (cells two mean diameters wide, real water).
   cmd->add_option("--fluid", opt->fluid, "pore water on|off (default off)");
   cmd->add_option("--near", opt->near,
@@ -35,7 +35,7 @@ void addBenchCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--size", *size, "render size WxH (with --render)");
   cmd->add_option("--particles", render->particles,
                   "sphere counts (with --render; default 10000 100000)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, 100000000, "a sphere count"));
   cmd->add_option("--screenshot", render->screenshot,
                   "write the last frame of the first count as PNG (with --render)");
   cmd->callback([opt, render, render_on, size, &action] {

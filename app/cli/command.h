@@ -5,16 +5,18 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace qs::app {
 
 using Action = std::function<int()>;
 
 // Checks shared by the subcommands' options (run_options.cpp): a simulated time in (0, 1e6] s,
-// and a thread count of 0 (all cores) up to this machine's cores. Either names the value it
-// refuses and what it expects.
+// a thread count of 0 (all cores) up to this machine's cores, a whole number in [lo, hi] (what
+// it counts named). Each names the value it refuses and what it expects.
 CLI::Validator simulatedTime();
 CLI::Validator threadCount();
+CLI::Validator wholeNumber(long long lo, long long hi, const std::string& what);
 
 // Adds the subcommand to `cli`; when parsing chose it, `action` is set to what runs it.
 void addBenchCommand(CLI::App& cli, Action& action);

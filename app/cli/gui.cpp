@@ -25,14 +25,14 @@ void addGuiCommand(CLI::App& cli, Action& action) {
               opt->width > 0 && opt->height > 0;
      }, "window size WxH (default 1600x900 or the screen)")->type_name("WxH");
   cmd->add_option("--steps-per-frame", opt->steps_per_frame, "initial speed, steps per frame")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, 1000000, "steps per frame"));
   cmd->add_flag("--classroom", opt->classroom,
                 "classroom preset: large fonts, thick lines, a caption of what is happening");
   cmd->add_option("--record-dir", opt->record_dir,
                   "folder for recorded frames (Ctrl+R), default out/gui/frames");
   cmd->add_option("--quit-after-frames", opt->quit_after_frames,
                   "close after N frames (for tests)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumber(1, 1000000000, "frames"));
   cmd->add_option("--screenshot", opt->screenshot,
                   "write a PNG of the whole window on exit (with --quit-after-frames: the last "
                   "frame)");

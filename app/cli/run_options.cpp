@@ -9,17 +9,34 @@
 
 namespace qs::app {
 
-CLI::Validator simulatedTime() {
+// A finite number in (0, 1e6], refused naming the text and what it should be (CLI11's own
+// PositiveNumber prints the largest double in full).
+CLI::Validator positiveUpTo1e6(const std::string& what, const std::string& name) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [what](std::string& text) -> std::string {
         double t = 0.0;
         if (!CLI::detail::lexical_cast(text, t) || !std::isfinite(t) || !(t > 0.0) || t > 1e6) {
-          return "'" + text + "': expected a simulated time in seconds, greater than 0 and at most 1e6";
+          return "'" + text + "': expected " + what + ", greater than 0 and at most 1e6";
         }
         return {};
       },
-      "SECONDS in (0, 1e6]");
+      name + " in (0, 1e6]");
 }
+
+CLI::Validator wholeNumber(long long lo, long long hi, const std::string& what) {
+  return CLI::Validator(
+      [lo, hi, what](std::string& text) -> std::string {
+        long long n = 0;
+        if (text.empty() || !CLI::detail::lexical_cast(text, n) || n < lo || n > hi) {
+          return "'" + text + "': expected " + what + ", a whole number from " + std::to_string(lo) + " to " +
+                 std::to_string(hi);
+        }
+        return {};
+      },
+      std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+CLI::Validator simulatedTime() { return positiveUpTo1e6("a simulated time in seconds", "SECONDS"); }
 
 CLI::Validator threadCount() {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -52,7 +69,7 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
   cmd->add_flag("--frames", opt.frames,
                 "write PNG frames DIR/frames/frame_NNNNN.png (OSMesa) during the test");
   cmd->add_option("--fps", opt.fps, "frames per simulated second (default 25)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveUpTo1e6("frames per simulated second", "FPS"));
   cmd->add_option("--size", opt.size, "frame size WIDTHxHEIGHT (default 1280x720)");
   cmd->add_option("--color-by", opt.color_by,
                   "pressure, ru, void_ratio, speed, displacement, type or single (default "
@@ -70,9 +87,9 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
                   "run N specimen seeds (specimen.seed, +1, ...) side by side, one thread each, "
                   "into DIR/seed_<s>/, and write the statistics of what the procedure reports "
                   "to DIR/ensemble.md and DIR/ensemble.csv")
-      ->check(CLI::Range(1, 10000));
+      ->check(wholeNumber(1, 10000, "the number of realisations"));
   cmd->add_option("--jobs", opt.jobs, "with --realisations: runs at a time (default: one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber(0, 1024, "runs at a time (0: one per core)"));
 }
 
 }  // namespace qs::app

@@ -16,7 +16,7 @@ void addValidateCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--work", opt.work,
                   "the runs' folders (default out/validation-runs, or out/validation-runs-quick)");
   cmd->add_option("--cache", opt.cache, "the packed specimens' folder (default out/specimens)");
-  cmd->add_option("--jobs", opt.jobs, "runs at a time (default: one per core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", opt.jobs, "runs at a time (default: one per core)")->check(wholeNumber(0, 1024, "runs at a time (0: one per core)"));
   cmd->add_flag("--report-only", opt.report_only,
                 "run nothing: write the report from the runs' folders as an earlier validate left them");
   cmd->callback([&action] { action = [] { return runValidation(opt, std::cerr); }; });
