@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "app/sim/simulation.h"
 #include "core/procedure.h"
@@ -20,6 +21,10 @@ struct Box {
   double lx, ly, lattice_top;
 };
 Box boxOf(const Scenario& s);
+
+// A number for the log and the messages: six significant digits, no trailing zeros
+// ("0.162", "1.2e-11", "18462.5"), where std::to_string writes "0.162000" and "0.000000".
+std::string logNumber(double v);
 
 // Whole steps of dt in t (rounded), for phase ends.
 std::int64_t stepsOf(double t, double dt);

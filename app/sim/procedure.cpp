@@ -115,9 +115,9 @@ void beginLoading(Simulation& sim) {
 }
 
 void finishPacking(Simulation& sim) {
-  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: packing finished (" +
+  sim.log.push_back("t = " + logNumber(sim.state.time) + " s: packing finished (" +
                     std::to_string(sim.state.size()) + " elements, top at " +
-                    std::to_string(core::specimenTop(sim.state)) + " m)");
+                    logNumber(core::specimenTop(sim.state)) + " m)");
   if (sim.scenario.procedure == Procedure::kPacking) {
     sim.control.phase_before_done = sim.control.phase;
     sim.control.phase = Phase::kDone;
@@ -390,7 +390,7 @@ void controlAfterStep(Simulation& sim) {
       if (settled || packing_timed_out) {
         if (!settled) {
           sim.log.push_back("packing reached packing.max_time before the thresholds (KE per element " +
-                            std::to_string(ke_per) + " J, max |u| " + std::to_string(u_max) + " Pa)");
+                            logNumber(ke_per) + " J, max |u| " + logNumber(u_max) + " Pa)");
         }
         finishPacking(sim);
         return;
@@ -398,7 +398,7 @@ void controlAfterStep(Simulation& sim) {
     }
     if (c.phase == Phase::kLoading && !c.liquefied && row.r_u >= s.liquefied_r_u) {
       c.liquefied = true;
-      sim.log.push_back("t = " + std::to_string(st.time) + " s: liquefied (r_u = " + std::to_string(row.r_u) + ")");
+      sim.log.push_back("t = " + logNumber(st.time) + " s: liquefied (r_u = " + logNumber(row.r_u) + ")");
     }
   }
   if (!testPhase(c.phase)) return;
@@ -411,14 +411,14 @@ void controlAfterStep(Simulation& sim) {
         c.phase = Phase::kInjecting;
         c.phase_start_step = st.step;
         configureModel(sim);
-        sim.log.push_back("t = " + std::to_string(st.time) + " s: injection begins");
+        sim.log.push_back("t = " + logNumber(st.time) + " s: injection begins");
       }
     }
   }
   if (ended) {
     c.phase_before_done = c.phase;
     c.phase = Phase::kDone;
-    sim.log.push_back("t = " + std::to_string(st.time) + " s: done");
+    sim.log.push_back("t = " + logNumber(st.time) + " s: done");
   }
 }
 
@@ -431,8 +431,8 @@ bool reopenFinishedRun(Simulation& sim) {
   if (cycles_done || sim.state.step >= stepsOf(s.end_time, s.dt)) return false;
   c.phase = c.phase_before_done;
   configureModel(sim);  // the model of that phase, not of the finished run
-  sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: the finished run goes on to " +
-                    std::to_string(s.end_time) + " s");
+  sim.log.push_back("t = " + logNumber(sim.state.time) + " s: the finished run goes on to " +
+                    logNumber(s.end_time) + " s");
   return true;
 }
 

@@ -28,6 +28,12 @@ Box boxOf(const Scenario& s) {
           2.0 * s.lattice[2] * s.spacing};
 }
 
+std::string logNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 std::int64_t stepsOf(double t, double dt) { return static_cast<std::int64_t>(std::llround(t / dt)); }
 
 std::int64_t outputSteps(const Scenario& s) { return stepsIn(s.output_interval, s.dt); }
@@ -55,7 +61,7 @@ void divergenceCheck(const Simulation& sim) {
   }
   for (double u : st.fluid.pressure) {
     if (!std::isfinite(u)) {
-      throw DivergedError("a cell's excess pore pressure is not finite at t = " + std::to_string(st.time) + " s");
+      throw DivergedError("a cell's excess pore pressure is not finite at t = " + logNumber(st.time) + " s");
     }
   }
 }
@@ -103,7 +109,7 @@ Simulation makeSimulation(const Scenario& scenario, const core::State* packed) {
 
 void advanceSimulation(Simulation& sim, std::int64_t n) {
   if (!sameLive(sim.live, sim.applied)) {
-    sim.log.push_back("t = " + std::to_string(sim.state.time) + " s: " + describeEdit(sim.applied, sim.live));
+    sim.log.push_back("t = " + logNumber(sim.state.time) + " s: " + describeEdit(sim.applied, sim.live));
     sim.applied = sim.live;
     configureModel(sim);
   }
