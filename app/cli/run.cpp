@@ -151,7 +151,8 @@ int runScenario(const RunOptions& opt) {
   std::unique_ptr<RunFrames> frames;
   if (opt.frames) {
     frames = std::make_unique<RunFrames>(planFrames(scenario, dir, opt.size, opt.color_by, opt.view,
-                                                    opt.range, opt.fps, opt.section, opt.movie));
+                                                    opt.range, opt.fps, opt.speed, opt.duration, opt.section,
+                                                    opt.movie));
   }
 #else
   if (opt.frames) throw InputError("--frames: this build has no renderer (QS_WITH_RENDER=OFF)");

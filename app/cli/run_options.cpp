@@ -68,8 +68,14 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
   cmd->add_flag("--resume", opt.resume, "continue from DIR/checkpoint.qs");
   cmd->add_flag("--frames", opt.frames,
                 "write PNG frames DIR/frames/frame_NNNNN.png (OSMesa) during the test");
-  cmd->add_option("--fps", opt.fps, "frames per simulated second (default 25)")
-      ->check(positiveUpTo1e6("frames per simulated second", "FPS"));
+  cmd->add_option("--fps", opt.fps, "with --frames: the film's frames per second of playback (default 25)")
+      ->check(positiveUpTo1e6("frames per second of film", "FPS"));
+  cmd->add_option("--duration", opt.duration,
+                  "with --frames: the film's length in seconds, the run's span spread over it (default 10)")
+      ->check(positiveUpTo1e6("the film's length in seconds", "SECONDS"));
+  cmd->add_option("--speed", opt.speed,
+                  "with --frames: simulated seconds a film second shows (instead of --duration)")
+      ->check(positiveUpTo1e6("simulated seconds per film second", "SECONDS"));
   cmd->add_option("--size", opt.size, "frame size WIDTHxHEIGHT (default 1280x720)");
   cmd->add_option("--color-by", opt.color_by,
                   "pressure, ru, void_ratio, speed, displacement, type or single (default "

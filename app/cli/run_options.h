@@ -17,7 +17,9 @@ struct RunOptions {
   bool vtk = false;
   bool resume = false;
   bool frames = false;       // --frames: PNG frames through OSMesa
-  double fps = 25.0;         // frames per simulated second
+  double fps = 25.0;         // the film's frames per second of playback
+  double speed = 0.0;        // simulated seconds a film second shows (0: from the duration)
+  double duration = 0.0;     // the film's length, s (0: kFilmSeconds unless --speed)
   std::string size = "1280x720";
   std::string color_by = "pressure";
   std::string view = "iso";

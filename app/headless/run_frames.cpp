@@ -10,11 +10,19 @@ namespace qs::app {
 
 FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const std::string& size,
                      const std::string& color_by, const std::string& view,
-                     const std::string& range, double fps, bool section, bool movie) {
+                     const std::string& range, double fps, double speed, double duration, bool section,
+                     bool movie) {
   FramePlan p;
   FrameOptions& fo = p.options;
   fo.dir = out_dir + "/frames";
-  fo.fps = fps;
+  if (speed > 0.0 && duration > 0.0) {
+    throw InputError("--speed and --duration: give one (a film second shows --speed simulated seconds, or the "
+                     "run fills --duration film seconds)");
+  }
+  const double span = scenario.procedure == Procedure::kPacking ? scenario.packing_max_time : scenario.end_time;
+  if (!(speed > 0.0)) speed = span / (duration > 0.0 ? duration : kFilmSeconds);
+  p.playback_fps = fps;
+  fo.fps = fps / speed;  // frames per simulated second
   int w = 0, h = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 ||
       h > 8192) {
@@ -97,10 +105,13 @@ void RunFrames::capture(const Simulation& sim) {
 
 void RunFrames::finish(const std::string& out_dir, std::ostream& log) {
   if (!rec_) return;
-  log << "  " << rec_->framesWritten() << " frames in " << plan_.options.dir << "/\n";
+  char film[96];
+  std::snprintf(film, sizeof film, " (a %.3g s film at %.3g frames/s)", rec_->framesWritten() / plan_.playback_fps,
+                plan_.playback_fps);
+  log << "  " << rec_->framesWritten() << " frames in " << plan_.options.dir << "/" << film << "\n";
   if (!plan_.movie) return;
   std::string msg;
-  if (makeMovie(plan_.options.dir, out_dir + "/movie.mp4", 25.0, &msg)) {
+  if (makeMovie(plan_.options.dir, out_dir + "/movie.mp4", plan_.playback_fps, &msg)) {
     log << "  movie " << out_dir << "/movie.mp4\n";
   } else {
     log << "  no movie: " << msg << "\n";

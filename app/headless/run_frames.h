@@ -19,13 +19,20 @@ struct FramePlan {
   const QuantityInfo* quantity = nullptr;
   bool section = false;   // seed Fig. 11's vertical section
   bool movie = false;     // encode movie.mp4 at the end
+  double playback_fps = 25.0;  // the film's frames per second of playback
 };
+
+// The film's clock. A film second shows `speed` simulated seconds, or the run's span (the test's
+// end time, the packing scenario's packing.max_time) over `duration` film seconds: one of the two
+// (> 0), else a film of kFilmSeconds. Frames come every speed / fps simulated seconds.
+inline constexpr double kFilmSeconds = 10.0;
 
 // The plan for a run writing into `out_dir`, from the options' words. Throws InputError naming
 // the option and the value when one is not understood.
 FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const std::string& size,
                      const std::string& color_by, const std::string& view,
-                     const std::string& range, double fps, bool section, bool movie);
+                     const std::string& range, double fps, double speed, double duration, bool section,
+                     bool movie);
 
 class RunFrames {
  public:

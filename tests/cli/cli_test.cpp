@@ -83,7 +83,7 @@ TEST(Cli, NonsenseOnTheCommandLineExitsWithCode2NamingIt) {
       {"run demo --threads ''", "''"},
       {"run demo --threads 1024", "'1024'"},
       {"bench --render --threads 1024", "'1024'"},
-      {"run demo --frames --fps 0", "'0': expected frames per simulated second"},
+      {"run demo --frames --fps 0", "'0': expected frames per second of film"},
       {"run demo --realisations 2 --jobs -1", "'-1': expected runs at a time"},
       {"bench --steps 0", "'0': expected timed steps"},
       {"validate --jobs -1", "'-1'"},
