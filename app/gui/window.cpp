@@ -225,6 +225,7 @@ int runGui(const GuiOptions& opt) {
       renderer.render(last_scene, vw, vh);
       if (g.recording && g.snap.serial != g.recorded_serial) {
         renderer.readPixels(image);
+        render::cropToEvenSize(image);  // so that the frames encode as H.264
         std::filesystem::create_directories(g.record_dir);
         writePng(numbered(g.record_dir, "frame", 5, g.record_index++), image);
         g.recorded_serial = g.snap.serial;
