@@ -827,14 +827,20 @@ void cyclicCase(Report& rep, const Plan& plan, const std::string& undrained, con
 void cellSizeCase(Report& rep, const Plan& plan) {
   rep.text("## Cycles to liquefaction for three cell sizes\n\n"
            "The undrained test on the same specimens with the water grid 4³, 6³ (the scenario's) and 9³: "
-           "cells 1.5×, 1× and 0.67× the default width (about 4.5 mean radii, the scenario's 6³). One run is chaotic (a part in 10⁴ of E_w moves N_L "
-           "by a third), so each is an ensemble.\n\n");
-  const Statistics base = plan["cyclic-torsion"].stats("N_L");
+           "cells 1.5×, 1× and 0.67× the default width (about 4.5 mean radii, the scenario's 6³). One run is "
+           "chaotic (a part in 10⁴ of E_w moves N_L by a third), so each is an ensemble. Every grid runs on "
+           "the same specimen seeds, so each realisation also gives a paired ratio N_L(grid) / N_L(6³): the "
+           "spread between specimens cancels in it.\n\n");
+  const Group& base_group = plan["cyclic-torsion"];
+  const Statistics base = base_group.stats("N_L");
+  const std::vector<double> base_values = base_group.values("N_L");
   Figure f;
   f.file = "cell_size.png";
   Panel p{"cycles to liquefaction", "cell width / mean radius", "N_L", "", {NAN, NAN}, {0.0, NAN}, {}};
   std::vector<double> w, m, e;
-  std::string table = "| grid | cell width | N_L mean ± sd | 95 % interval | n |\n|---|---|---|---|---|\n";
+  std::string table =
+      "| grid | cell width | N_L mean ± sd | 95 % interval | n | paired ratio to 6³ (95 % interval) |\n"
+      "|---|---|---|---|---|---|\n";
   std::string why;  // what the report says of a grid whose N_L differs
   for (const auto& [key, cells] : {std::pair<std::string, int>{"cyclic-torsion-4", 4}, {"cyclic-torsion", 6},
                                    {"cyclic-torsion-9", 9}}) {
@@ -846,27 +852,42 @@ void cellSizeCase(Report& rep, const Plan& plan) {
       const Scenario sc = readScenario(g.dir(k) + "/scenario.toml", {});
       width = 2.0 * sc.lattice[0] * sc.spacing / cells / sc.radius_mean;
     }
+    // Realisation by realisation against the 6³ grid on the same specimen (NaN where either
+    // did not liquefy).
+    const std::vector<double> values = g.values("N_L");
+    std::vector<double> ratios;
+    for (std::size_t k = 0; k < values.size() && k < base_values.size(); ++k) {
+      ratios.push_back(values[k] / base_values[k]);
+    }
+    const Statistics r = statistics(ratios);
     w.push_back(width);
     m.push_back(s.mean);
     e.push_back(s.ci95);
     std::vector<double> xs(g.size(), width);
-    p.series.push_back(points(xs, g.values("N_L"), "", "C0", 3.0, 0.4));
+    p.series.push_back(points(xs, values, "", "C0", 3.0, 0.4));
     table += "| " + std::to_string(cells) + "³ | " + num(width, "%.2f") + " r̄ | " + meanSd(s) + " | " +
-             num(s.mean - s.ci95) + "–" + num(s.mean + s.ci95) + " | " + std::to_string(s.n) + " |\n";
+             num(s.mean - s.ci95) + "–" + num(s.mean + s.ci95) + " | " + std::to_string(s.n) + " | " +
+             (key == "cyclic-torsion" ? std::string("1")
+                                      : num(r.mean, "%.2f") + " (" + num(r.mean - r.ci95, "%.2f") + "–" +
+                                            num(r.mean + r.ci95, "%.2f") + ")") +
+             " |\n";
     if (key != "cyclic-torsion") {
       const bool agree = std::abs(s.mean - base.mean) <= 0.3 * base.mean;
       rep.check("cell size " + std::to_string(cells) + "³: mean N_L against 6³", num(base.mean), num(s.mean), "30 %",
                 agree);
-      // When the means differ by more than 30 %, whether the grid or the ensembles' spread does it.
+      // When the means differ by more than 30 %, whether the grid or the specimens' spread does
+      // it: the paired ratio's interval holding 1 means the grid's effect is not resolved.
       if (!agree) {
-        const bool overlap = std::abs(s.mean - base.mean) <= s.ci95 + base.ci95;
+        const bool resolved = r.n > 1 && std::abs(r.mean - 1.0) > r.ci95;
         why += "The " + std::to_string(cells) + "³ grid's mean differs from the 6³'s by " +
                num(100.0 * std::abs(s.mean - base.mean) / base.mean, "%.0f") + " %; " +
-               (overlap ? "their 95 % intervals overlap, so " + std::to_string(s.n) +
-                              " realisations cannot tell the grids apart at this spread between seeds "
-                              "(sd " + num(s.sd) + " and " + num(base.sd) + " cycles); more realisations would "
-                              "decide it."
-                        : std::string("their 95 % intervals do not overlap: the cell size changes N_L.")) +
+               (resolved ? "the paired ratio's 95 % interval (" + num(r.mean - r.ci95, "%.2f") + "–" +
+                               num(r.mean + r.ci95, "%.2f") + ") excludes 1, so on the same specimens this "
+                               "grid changes N_L."
+                         : "the paired ratio's 95 % interval (" + num(r.mean - r.ci95, "%.2f") + "–" +
+                               num(r.mean + r.ci95, "%.2f") + ") holds 1: " + std::to_string(r.n) +
+                               " realisations do not resolve an effect of the grid (sd between specimens " +
+                               num(s.sd) + " and " + num(base.sd) + " cycles).") +
                " ";
       }
     }
@@ -1065,9 +1086,11 @@ int runValidation(const ValidateOptions& o, std::ostream& log) {
     plan.add("quick-condition", "quick-condition", qc, 2);
     plan.add("consolidation", "consolidation", small, 5);
   } else {
-    plan.add("cyclic-torsion", "cyclic-torsion", {}, 5, true);
-    plan.add("cyclic-torsion-4", "cyclic-torsion", {"water.cells=[4,4,4]"}, 5);
-    plan.add("cyclic-torsion-9", "cyclic-torsion", {"water.cells=[9,9,9]"}, 5);
+    // Ten specimens for the cyclic test: between seeds N_L spreads by ±40 %, so five cannot
+    // decide whether two grids' means lie within 30 %.
+    plan.add("cyclic-torsion", "cyclic-torsion", {}, 10, true);
+    plan.add("cyclic-torsion-4", "cyclic-torsion", {"water.cells=[4,4,4]"}, 10);
+    plan.add("cyclic-torsion-9", "cyclic-torsion", {"water.cells=[9,9,9]"}, 10);
     plan.add("cyclic-torsion-drained", "cyclic-torsion-drained", {}, 5);
     plan.add("quick-condition", "quick-condition", {}, 3);
     plan.add("quick-condition-constant-k", "quick-condition", {"water.kozeny_carman=false"}, 1);
@@ -1075,8 +1098,8 @@ int runValidation(const ValidateOptions& o, std::ostream& log) {
     plan.add("consolidation-permeable", "consolidation", {"water.permeability=[1e-4,1e-4,1e-4]"}, 5);
     plan.add("consolidation-fine", "consolidation", {"water.cells=[9,9,7]"}, 5);
     plan.add("consolidation-seed-flux", "consolidation", {"water.grain_advection=false"}, 5);
-    plan.add("packing", "packing", {}, 1, false, {"--frames", "--view", "y", "--color-by", "single", "--fps", "20"});
-    plan.add("sand-boiling", "sand-boiling", {}, 1, false, {"--frames", "--view", "z", "--fps", "20"});
+    plan.add("packing", "packing", {}, 1, false, {"--frames", "--view", "y", "--color-by", "single", "--fps", "20", "--speed", "1"});
+    plan.add("sand-boiling", "sand-boiling", {}, 1, false, {"--frames", "--view", "z", "--fps", "20", "--speed", "1"});
     plan.add("sand-boiling-constant-k", "sand-boiling", {"water.kozeny_carman=false"}, 1);
   }
   log << "quicksand validate" << (o.quick ? " --quick" : "") << ": " << plan.runCount()
