@@ -26,6 +26,6 @@ if(QS_WITH_RENDER)
   qs_test_binary(view_tests view qs::view)
   qs_test_binary(headless_tests headless qs::headless)
   add_dependencies(headless_tests quicksand)  # the film test runs build/quicksand
-  qs_test_binary(gui_tests gui qs::gui)  # the window test runs build/quicksand gui under xvfb-run
+  qs_test_binary(gui_tests gui qs::gui qs::headless)  # the window test runs build/quicksand gui under xvfb-run
   add_dependencies(gui_tests quicksand)
 endif()

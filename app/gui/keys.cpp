@@ -4,6 +4,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app/gui/view.h"
+
 namespace qs::app {
 
 Quantity nextQuantity(Quantity c) {
@@ -51,9 +53,7 @@ void handleKeys(GuiState& g, SimThread& sim) {
   }
   if (pressed(GLFW_KEY_BACKSPACE)) sim.withControls(requestReset);
   if (pressed(GLFW_KEY_C)) {
-    g.view.color_by = nextQuantity(g.view.color_by);
-    g.view.map = quantityInfo(g.view.color_by).map;
-    g.view.auto_range = true;
+    chooseQuantity(g.view, nextQuantity(g.view.color_by), g.snap.sim.scenario);
     g.view_dirty = true;
   }
   if (pressed(GLFW_KEY_B)) {

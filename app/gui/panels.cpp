@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/gui/plot.h"
+#include "app/gui/view.h"
 #include "app/io/scenario_file.h"
 #include "core/domain.h"
 
@@ -166,9 +167,7 @@ static void viewSection(GuiState& g) {
   if (ImGui::BeginCombo("colour by", quantityInfo(v.color_by).label)) {
     for (const QuantityInfo& q : quantities()) {
       if (ImGui::Selectable(q.label, q.quantity == v.color_by)) {
-        v.color_by = q.quantity;
-        v.map = q.map;
-        v.auto_range = true;
+        chooseQuantity(v, q.quantity, g.snap.sim.scenario);
         changed = true;
       }
     }

@@ -27,6 +27,9 @@ struct ViewSettings {
   render::ColorMap map = render::ColorMap::kCoolWarm;
   bool auto_range = true;
   float range_lo = -1000.0f, range_hi = 1000.0f;  // fixed range in the quantity's unit
+  // The snapshot generation whose scenario chose the range (chooseQuantity); another build of
+  // the simulation chooses again.
+  std::uint64_t range_generation = ~std::uint64_t{0};
   render::CellView cells = render::CellView::kHidden;
   int slice_axis = 1;
   float slice_fraction = 0.5f;      // slice position as a fraction of the grid along the axis

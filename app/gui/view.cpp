@@ -5,6 +5,7 @@
 
 #include "app/gui/controls.h"
 #include "app/view/picking.h"
+#include "app/view/quantity.h"
 #include "app/view/scene_builder.h"
 
 namespace qs::app {
@@ -12,8 +13,25 @@ namespace qs::app {
 // The pore-water quantities of the snapshot's cells as a Field for the scene builder: excess
 // pore pressure (Pa), r_u (u over the vertical effective stress when the test began, -) or void
 // ratio (-), per cell of the pore-water grid (spheres take their centre's cell).
+void chooseQuantity(ViewSettings& v, Quantity q, const Scenario& s) {
+  const QuantityInfo& info = quantityInfo(q);
+  v.color_by = q;
+  v.map = info.map;
+  double lo = 0.0, hi = 0.0;
+  v.auto_range = !defaultRange(info, s, lo, hi);
+  if (!v.auto_range) {
+    v.range_lo = static_cast<float>(lo);
+    v.range_hi = static_cast<float>(hi);
+  }
+}
+
 render::Scene buildViewScene(GuiState& g, int width, int height) {
   const Simulation& sim = g.snap.sim;
+  // A new scenario (or the first) starts in its quantity's default range.
+  if (g.view.range_generation != g.snap.generation) {
+    chooseQuantity(g.view, g.view.color_by, sim.scenario);
+    g.view.range_generation = g.snap.generation;
+  }
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
   if (!g.view.camera_framed) {
     g.view.camera = defaultCamera(sim.model, sim.state, g.view.preset, aspect);

@@ -12,6 +12,11 @@
 
 namespace qs::app {
 
+// Colours the view by q with the quantity table's map and the test's default range, as the
+// headless frames do (app/view/quantity.h): a fixed physical range where the quantity has one in
+// this scenario (the pressure of cyclic torsion +-sigma_v, r_u 0..1), else from the data.
+void chooseQuantity(ViewSettings& v, Quantity q, const Scenario& s);
+
 // The scene of g.snap for a view of width x height pixels.
 render::Scene buildViewScene(GuiState& g, int width, int height);
 

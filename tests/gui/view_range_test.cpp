@@ -1,0 +1,42 @@
+// The window and the headless frames colour a quantity alike: the same map and the same range
+// (fixed where the quantity has a physical one in the scenario, from the data where not), both
+// from the quantity table.
+#include <gtest/gtest.h>
+
+#include "app/gui/view.h"
+#include "app/headless/run_frames.h"
+#include "app/io/scenario_file.h"
+
+namespace qs::app {
+namespace {
+
+TEST(ViewRange, TheWindowAndTheFramesShareMapAndRange) {
+  int fixed = 0;
+  for (const char* name : {"cyclic-torsion", "sand-boiling", "consolidation"}) {
+    const Scenario s = readScenario(name, {});
+    for (const QuantityInfo& q : quantities()) {
+      SCOPED_TRACE(std::string(name) + ", " + q.name);
+      ViewSettings v;
+      chooseQuantity(v, q.quantity, s);
+      const FramePlan p = planFrames(s, "/tmp/unused", "320x180", q.name, "iso", "", 25.0, 0.0, 0.0, false, false);
+      EXPECT_EQ(v.color_by, q.quantity);
+      EXPECT_EQ(v.map, p.options.scene.map);
+      EXPECT_EQ(v.auto_range, p.options.scene.auto_range);
+      if (!v.auto_range) {
+        ++fixed;
+        EXPECT_FLOAT_EQ(v.range_lo, static_cast<float>(p.options.scene.lo));
+        EXPECT_FLOAT_EQ(v.range_hi, static_cast<float>(p.options.scene.hi));
+      }
+    }
+  }
+  // The pressure of cyclic torsion (+-sigma_v) and r_u (0..1) in every scenario.
+  EXPECT_EQ(fixed, 4);
+  ViewSettings v;
+  chooseQuantity(v, Quantity::kPressure, readScenario("cyclic-torsion", {}));
+  EXPECT_FALSE(v.auto_range);
+  EXPECT_FLOAT_EQ(v.range_hi, 20e3f);
+  EXPECT_FLOAT_EQ(v.range_lo, -20e3f);
+}
+
+}  // namespace
+}  // namespace qs::app
