@@ -12,7 +12,6 @@
 #include <functional>
 #include <algorithm>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
 #include "app/sim/error.h"
@@ -641,8 +640,7 @@ void validate(const Scenario& s, const std::string& src) {
   if (s.procedure != Procedure::kPacking) {  // the packing's grid is its own (packingGrid)
     const double d = 2.0 * s.radius_max;
     const double lx = 2.0 * s.lattice[0] * s.spacing, ly = 2.0 * s.lattice[1] * s.spacing;
-    const double r3 = s.radius_mean * (s.radius_mean * s.radius_mean + 3.0 * s.radius_sd * s.radius_sd);
-    const double solid = 8.0 * s.lattice[0] * s.lattice[1] * s.lattice[2] * 4.0 / 3.0 * std::numbers::pi * r3;
+    const double solid = estimatedSolidVolume(s);
     const double h_max = std::min(2.0 * s.lattice[2] * s.spacing, solid / (0.5 * lx * ly)) + 0.5 * s.radius_mean;
     const double widths[3] = {lx, ly, h_max};
     for (int a = 0; a < 3; ++a) {

@@ -43,11 +43,23 @@ std::string quantityNames() {
 
 bool defaultRange(const QuantityInfo& q, const Scenario& s, double& lo, double& hi) {
   switch (q.range) {
-    case QuantityInfo::Range::kVerticalStress:
-      if (s.procedure != Procedure::kCyclicTorsion) return false;
-      lo = -s.vertical_stress;
-      hi = s.vertical_stress;
+    case QuantityInfo::Range::kVerticalStress: {
+      // The stress the water comes to carry when the test does what it shows: cyclic torsion's
+      // vertical stress, the oedometer's step, and for seepage and sand boiling the grains' weight
+      // in water on the base (the excess pressure that floats them).
+      double scale = 0.0;
+      switch (s.procedure) {
+        case Procedure::kCyclicTorsion: scale = s.vertical_stress; break;
+        case Procedure::kConsolidation: scale = s.load_stress; break;
+        case Procedure::kSeepage:
+        case Procedure::kSandBoiling: scale = estimatedBaseEffectiveStress(s); break;
+        default: return false;
+      }
+      if (!(scale > 0.0)) return false;
+      lo = -scale;
+      hi = scale;
       return true;
+    }
     case QuantityInfo::Range::kUnit:
       lo = 0.0;
       hi = 1.0;

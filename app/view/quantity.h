@@ -25,8 +25,9 @@ enum class Quantity : int {
 
 struct QuantityInfo {
   // How a test's colour range is chosen unless the user fixes one: from the data, or the scale
-  // of the test (the pressure of cyclic torsion: +-sigma_v, the vertical stress the water comes
-  // to carry; r_u: 0 to 1).
+  // of the test (the pressure: +- the stress the water comes to carry, cyclic torsion's sigma_v,
+  // the oedometer's step, the grains' weight in water on the base in seepage and sand boiling;
+  // r_u: 0 to 1).
   enum class Range { kAuto, kVerticalStress, kUnit };
   Quantity quantity;
   const char* name;   // the command line's word, e.g. "pressure"

@@ -29,13 +29,21 @@ TEST(ViewRange, TheWindowAndTheFramesShareMapAndRange) {
       }
     }
   }
-  // The pressure of cyclic torsion (+-sigma_v) and r_u (0..1) in every scenario.
-  EXPECT_EQ(fixed, 4);
+  // The pressure and r_u (0..1) in every scenario.
+  EXPECT_EQ(fixed, 6);
   ViewSettings v;
   chooseQuantity(v, Quantity::kPressure, readScenario("cyclic-torsion", {}));
   EXPECT_FALSE(v.auto_range);
-  EXPECT_FLOAT_EQ(v.range_hi, 20e3f);
+  EXPECT_FLOAT_EQ(v.range_hi, 20e3f);  // sigma_v
   EXPECT_FLOAT_EQ(v.range_lo, -20e3f);
+  chooseQuantity(v, Quantity::kPressure, readScenario("consolidation", {}));
+  EXPECT_FLOAT_EQ(v.range_hi, 20e3f);  // the step
+  // Sand boiling: the grains' weight in water on the base, (rho_s - rho_w) g V_s / A, with V_s
+  // the 2 400 grains of radius 1 mm (sd 0.15 mm) on a 27 mm square: about 238 Pa.
+  const Scenario sb = readScenario("sand-boiling", {});
+  chooseQuantity(v, Quantity::kPressure, sb);
+  const double vs = 2400 * 4.0 / 3.0 * 3.14159265 * 1e-3 * (1e-6 + 3 * 0.15e-3 * 0.15e-3);
+  EXPECT_NEAR(v.range_hi, 1650 * 9.81 * vs / (0.027 * 0.027), 1.0);
 }
 
 }  // namespace
