@@ -175,9 +175,15 @@ TEST(Quantities, OneTableNamesEveryQuantityWithItsMapAndRange) {
   EXPECT_EQ(hi, 25e3);
   ASSERT_TRUE(defaultRange(*findQuantity("ru"), ct, lo, hi));
   EXPECT_EQ(hi, 1.0);
+  // Sand boiling: the grains' weight in water on the base, the pressure that floats them.
   Scenario sb;
   sb.procedure = Procedure::kSandBoiling;
-  EXPECT_FALSE(defaultRange(*findQuantity("pressure"), sb, lo, hi));  // from the first frame
+  ASSERT_TRUE(defaultRange(*findQuantity("pressure"), sb, lo, hi));
+  EXPECT_DOUBLE_EQ(hi, estimatedBaseEffectiveStress(sb));
+  EXPECT_DOUBLE_EQ(lo, -hi);
+  Scenario pk;
+  pk.procedure = Procedure::kPacking;
+  EXPECT_FALSE(defaultRange(*findQuantity("pressure"), pk, lo, hi));  // from the first frame
   EXPECT_FALSE(defaultRange(*findQuantity("void_ratio"), ct, lo, hi));
 }
 
