@@ -262,9 +262,10 @@ std::string keyChangingTheRun(const std::string& written, const std::string& now
     const auto it = std::find_if(b.begin(), b.end(), [&](const auto& kv) { return kv.first == key; });
     if (it == b.end()) return "checkpoint was written with " + key + " = " + value + ", which this run does not have";
     if (it->second != value) {
+      std::string may;
+      for (const char* k : kFree) may += std::string(may.empty() ? "" : ", ") + k;
       return "checkpoint was written with " + key + " = " + value + ", this run has " + key + " = " + it->second +
-             " (a resumed run may change only time.threads, time.end_time, cyclic.cycles, "
-             "time.checkpoint_steps, time.vtk_interval and specimen.cache_dir)";
+             " (a resumed run may change only " + may + ")";
     }
   }
   for (const auto& [key, value] : b) {
