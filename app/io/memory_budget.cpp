@@ -41,17 +41,16 @@ std::string gib(std::uint64_t bytes) {
 }  // namespace
 
 std::uint64_t estimatedBytes(const Scenario& s) {
-  const std::uint64_t elements = 8ull * static_cast<std::uint64_t>(s.lattice[0]) *
-                                 static_cast<std::uint64_t>(s.lattice[1]) * static_cast<std::uint64_t>(s.lattice[2]);
-  // Cells left to the default are about 4.5 mean radii wide: about one per 2.4 placed elements'
-  // spacing cubed; the packing's grid is of that size whatever water.cells says.
-  const double box = 8.0 * s.lattice[0] * s.lattice[1] * s.lattice[2] * s.spacing * s.spacing * s.spacing;
-  const double default_cell = 4.5 * s.radius_mean;
-  std::uint64_t cells = static_cast<std::uint64_t>(box / (default_cell * default_cell * default_cell)) + 1;
+  // The packing's grid has the default cells over the placed box whatever water.cells says; a
+  // test's given cells may be more.
+  std::uint64_t cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    cells *= static_cast<std::uint64_t>(defaultCellCount(2.0 * s.lattice[a] * s.spacing, s.radius_mean));
+  }
   if (s.cells[0] > 0 && s.cells[1] > 0 && s.cells[2] > 0) {
     cells = std::max<std::uint64_t>(cells, static_cast<std::uint64_t>(s.cells[0]) * s.cells[1] * s.cells[2]);
   }
-  return kFixedBytes + elements * kBytesPerElement + cells * kBytesPerCell;
+  return kFixedBytes + placedElements(s) * kBytesPerElement + cells * kBytesPerCell;
 }
 
 std::uint64_t availableBytes() {
@@ -80,7 +79,7 @@ void checkMemoryFits(const Scenario& s) {
   if (have == 0 || need <= have) return;
   throw InputError(s.source + ": key 'specimen.lattice' = [" + std::to_string(s.lattice[0]) + ", " +
                    std::to_string(s.lattice[1]) + ", " + std::to_string(s.lattice[2]) + "]: " +
-                   std::to_string(8ull * s.lattice[0] * s.lattice[1] * s.lattice[2]) +
+                   std::to_string(placedElements(s)) +
                    " elements would need about " + gib(need) + " of memory; this machine has " + gib(have) +
                    " available (expected a smaller specimen)");
 }

@@ -364,6 +364,16 @@ double firstPhaseTime(const Scenario& s) {
   }
 }
 
+namespace {
+
+// Cyclic torsion in its loading phase has shaken through all of cyclic.cycles.
+bool cyclesDone(const Simulation& sim, Phase phase) {
+  return sim.scenario.procedure == Procedure::kCyclicTorsion && phase == Phase::kLoading &&
+         sim.control.shear_phase >= 2.0 * std::numbers::pi * sim.scenario.cycles - 1e-9;
+}
+
+}  // namespace
+
 void controlAfterStep(Simulation& sim) {
   joinSides(sim);
   const Scenario& s = sim.scenario;
@@ -373,9 +383,7 @@ void controlAfterStep(Simulation& sim) {
   // whether or not it falls on the output interval: a run ends at its end time, not at the next
   // row after it.
   const bool packing_timed_out = c.phase == Phase::kPacking && st.time >= s.packing_max_time - 0.5 * s.dt;
-  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase == Phase::kLoading &&
-                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
-  const bool ended = testPhase(c.phase) && (cycles_done || st.step >= stepsOf(s.end_time, s.dt));
+  const bool ended = testPhase(c.phase) && (cyclesDone(sim, c.phase) || st.step >= stepsOf(s.end_time, s.dt));
   const bool output = st.step % outputSteps(s) == 0 || packing_timed_out || ended;
   if (output) {
     divergenceCheck(sim);
@@ -426,9 +434,7 @@ bool reopenFinishedRun(Simulation& sim) {
   Controller& c = sim.control;
   const Scenario& s = sim.scenario;
   if (c.phase != Phase::kDone || !testPhase(c.phase_before_done)) return false;
-  const bool cycles_done = s.procedure == Procedure::kCyclicTorsion && c.phase_before_done == Phase::kLoading &&
-                           c.shear_phase >= 2.0 * std::numbers::pi * s.cycles - 1e-9;
-  if (cycles_done || sim.state.step >= stepsOf(s.end_time, s.dt)) return false;
+  if (cyclesDone(sim, c.phase_before_done) || sim.state.step >= stepsOf(s.end_time, s.dt)) return false;
   c.phase = c.phase_before_done;
   configureModel(sim);  // the model of that phase, not of the finished run
   sim.log.push_back("t = " + logNumber(sim.state.time) + " s: the finished run goes on to " +

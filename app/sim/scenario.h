@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -185,12 +186,16 @@ inline bool cellOutside(const Scenario& s, const std::array<int, 3>& n, std::str
   return check("boiling.injection_cell", s.injection);
 }
 
-// What the scenario's grains come to before they are placed: their solid volume, the lattice's
-// eight elements per cell at the radii's mean cube (log-normal, ~ r_mean (r_mean² + 3 sd²)), m³,
+// What the scenario's grains come to before they are placed: their number (eight per lattice
+// cell), their solid volume, the lattice's eight elements per cell at the radii's mean cube (log-normal, ~ r_mean (r_mean² + 3 sd²)), m³,
 // and the vertical effective stress their weight in water puts on the base, Pa.
+inline std::uint64_t placedElements(const Scenario& s) {
+  return 8ull * static_cast<std::uint64_t>(s.lattice[0]) * static_cast<std::uint64_t>(s.lattice[1]) *
+         static_cast<std::uint64_t>(s.lattice[2]);
+}
 inline double estimatedSolidVolume(const Scenario& s) {
   const double r3 = s.radius_mean * (s.radius_mean * s.radius_mean + 3.0 * s.radius_sd * s.radius_sd);
-  return 8.0 * s.lattice[0] * s.lattice[1] * s.lattice[2] * 4.0 / 3.0 * 3.14159265358979323846 * r3;
+  return static_cast<double>(placedElements(s)) * 4.0 / 3.0 * std::numbers::pi * r3;
 }
 inline double estimatedBaseEffectiveStress(const Scenario& s) {
   const double area = 4.0 * s.lattice[0] * s.lattice[1] * s.spacing * s.spacing;
