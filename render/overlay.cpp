@@ -33,6 +33,10 @@ void pushFrame(std::vector<FlatVertex>& out, float x0, float y0, float x1, float
   pushRect(out, x1, y0, x1 + w, y1, c);
 }
 
+FlatVertex flatPixel(float x, float y, const Color& c) {
+  return {x, y, 0.0f, toByte(c.r), toByte(c.g), toByte(c.b), toByte(c.a)};
+}
+
 std::string withUnit(const std::string& name, const std::string& unit) {
   return unit.empty() ? name : name + " (" + unit + ")";
 }
@@ -59,6 +63,20 @@ void colorBar(const Overlay& o, int width, int height, int s, std::vector<FlatVe
     pushRect(out, x0, ya, x1, yb, mapColor(bar.scale.map, (i + 0.5) / n));
   }
   pushFrame(out, x0, y0, x1, y1, static_cast<float>(s), kFrame);
+  // Clipped ends: a triangle of the end colour beyond the bar, pointing away from it.
+  const float tip = 0.9f * bar_w;
+  auto triangle = [&](float base_y, float tip_y, const Color& c) {
+    out.push_back(flatPixel(x0, base_y, kFrame));
+    out.push_back(flatPixel(x1, base_y, kFrame));
+    out.push_back(flatPixel(0.5f * (x0 + x1), tip_y, kFrame));
+    const float inset = 1.5f * s;
+    const float dir = tip_y < base_y ? -1.0f : 1.0f;
+    out.push_back(flatPixel(x0 + inset, base_y, c));
+    out.push_back(flatPixel(x1 - inset, base_y, c));
+    out.push_back(flatPixel(0.5f * (x0 + x1), tip_y - dir * 2.0f * inset, c));
+  };
+  if (bar.above) triangle(y0 - s, y0 - s - tip, mapColor(bar.scale.map, 1.0));
+  if (bar.below) triangle(y1 + s, y1 + s + tip, mapColor(bar.scale.map, 0.0));
   // Five ticks with values.
   for (int k = 0; k <= 4; ++k) {
     const double f = k / 4.0;

@@ -78,6 +78,10 @@ struct ColorBar {
   std::string name;  // quantity, e.g. "excess pore pressure"
   std::string unit;  // e.g. "Pa"
   ColorScale scale;
+  // Some values shown lie below scale.lo / above scale.hi: the bar then ends in a triangle of
+  // the end colour, as a plotted colour bar marks a clipped range ("extend" in matplotlib).
+  bool below = false;
+  bool above = false;
 };
 
 struct LegendEntry {  // categorical legend (element types)

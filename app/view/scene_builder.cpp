@@ -286,6 +286,15 @@ void buildScene(const core::Model& model, const core::State& state, const SceneO
     ov.bar.name = name;
     ov.bar.unit = unit;
     ov.bar.scale = scale;
+    auto mark = [&](float v) {
+      if (!std::isfinite(v)) return;
+      if (v < scale.lo) ov.bar.below = true;
+      if (v > scale.hi) ov.bar.above = true;
+    };
+    for (float v : scalar) mark(v);
+    if (cg.view != render::CellView::kHidden) {
+      for (float v : cg.value) mark(v);
+    }
   } else if (o.color_by == ColorBy::kType) {
     std::array<bool, render::kTypeColorCount> present{};
     for (std::size_t i = 0; i < n; ++i) {

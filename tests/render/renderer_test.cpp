@@ -183,6 +183,23 @@ TEST_F(RendererTest, SliceAndOverlayDraw) {
     for (int x = kW / 2; x < kW; ++x)
       if (with_bar.pixel(x, y)[0] != byte(s.background.r)) ++changed;
   EXPECT_GT(changed, 200);
+
+  // A clipped upper end adds a triangle above the bar: pixels change there and nowhere else.
+  s.overlay.bar.above = true;
+  const Image clipped = draw(s);
+  int above_changed = 0, total_changed = 0;
+  int first_row = kH;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (clipped.pixel(x, y)[0] != with_bar.pixel(x, y)[0]) {
+        ++total_changed;
+        first_row = std::min(first_row, y);
+      }
+  for (int y = 0; y < first_row + 40 && y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (clipped.pixel(x, y)[0] != with_bar.pixel(x, y)[0]) ++above_changed;
+  EXPECT_GT(total_changed, 20);
+  EXPECT_EQ(above_changed, total_changed);
 }
 
 TEST_F(RendererTest, OcclusionCullingLeavesTheImageUnchanged) {

@@ -65,6 +65,17 @@ TEST(SceneBuilder, DisplacementSinceReferenceAndFixedRange) {
   EXPECT_NEAR(s.spheres.scalar[2], 0.0015f, 1e-9f);
   EXPECT_DOUBLE_EQ(s.spheres.scale.hi, 0.01);
   EXPECT_DOUBLE_EQ(s.overlay.bar.scale.hi, 0.01);
+  // Every value within [0, 0.01]: no clipped end on the bar.
+  EXPECT_FALSE(s.overlay.bar.above);
+  EXPECT_FALSE(s.overlay.bar.below);
+  // A range that clips the 1.5 mm above and leaves 0 m at its lower end unclipped.
+  o.hi = 0.001;
+  buildScene(f.model, f.state, o, nullptr, s);
+  EXPECT_TRUE(s.overlay.bar.above);
+  EXPECT_FALSE(s.overlay.bar.below);
+  o.lo = 0.0001;
+  buildScene(f.model, f.state, o, nullptr, s);
+  EXPECT_TRUE(s.overlay.bar.below);
 }
 
 TEST(SceneBuilder, PerCellFieldColoursSpheresByTheirCell) {
