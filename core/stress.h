@@ -16,6 +16,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <vector>
 
 #include "core/model.h"
 #include "core/state.h"
@@ -47,6 +49,35 @@ Vec3 basePlateForce(const Model& model, const State& state, const Workspace& ws)
 // contact law's normal spring and dashpot (contact_force.cpp), no tension, at the current
 // positions and velocities. The grains' force on the base of a column.
 double wallNormalForce(const Model& model, const State& state, std::size_t k);
+
+// One touching particle-particle contact of the last force evaluation: the pair (i, j), i < j,
+// the force on i from j (N) and the branch vector d = x_j - x_i (minimum image, m).
+struct ContactForce {
+  std::uint32_t i, j;
+  Vec3 force;
+  Vec3 branch;
+};
+
+// The touching contacts of the last force evaluation (Workspace::pair, pair_touching), in the
+// contact list's order. Empty when the workspace does not match the state's contact list.
+void touchingContacts(const Model& model, const State& state, const Workspace& ws,
+                      std::vector<ContactForce>& out);
+
+// The normal force (N, >= 0) element i presses against wall k with (0 when apart): the contact
+// law's normal spring and dashpot at the current positions and velocities, no tension.
+double wallContactForce(const Model& model, const State& state, std::size_t k, std::size_t i);
+
+// The stress each element carries (Pa, compression positive): Love-Weber over the element's
+// share of the specimen,
+//     sigma_i = -(1/V_i) sum_c f_c (x) (x_c - x_i),   V_i = (4/3) pi r_i^3 / solid_fraction,
+// the sum over its contacts c with the force f_c on it and the contact point x_c, taken on the
+// branch at r_i / (r_i + r_j) from x_i (so each branch is split between its two elements), and
+// over the walls it touches (normal force at its distance from the wall). Weighted by V_i, the
+// elements' tensors sum to V * contactStress over a region holding every branch, with
+// V = sum V_i: the specimen's stress is the average of its grains'. Force chains show as the
+// grains whose sigma_i exceeds the average several times over.
+void grainStress(const Model& model, const State& state, const std::vector<ContactForce>& contacts,
+                 double solid_fraction, std::vector<Mat3>& out);
 
 // sigma_v = sigma_zz; p = trace/3.
 inline double verticalStress(const Mat3& s) { return s(2, 2); }

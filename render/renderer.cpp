@@ -509,6 +509,7 @@ struct Renderer::Impl {
     for (const Quad& q : scene.quads)
       for (const auto& p : q.corner) grow(lo, hi, p);
     for (const Arrow& a : scene.arrows) grow(lo, hi, a.from), grow(lo, hi, a.to);
+    for (const Ribbon& r : scene.ribbons) grow(lo, hi, r.a, r.half_width), grow(lo, hi, r.b, r.half_width);
     const Camera& cam = scene.camera;
     const Eigen::Vector3f eye = eyePosition(cam);
     float near = 0.01f * cam.distance, far = 100.0f * cam.distance;
@@ -567,6 +568,18 @@ struct Renderer::Impl {
       drawFlat(lines, GL_LINES, view_proj);
       gl.LineWidth(1.0f);
     }
+    // Opaque ribbons: each a quad in the plane holding the segment and the direction to the eye.
+    lines.clear();
+    for (const Ribbon& r : scene.ribbons) {
+      const Eigen::Vector3f d = r.b - r.a;
+      Eigen::Vector3f side = d.cross(eye - 0.5f * (r.a + r.b));
+      const float len = side.norm();
+      if (len <= 0.0f) continue;
+      side *= r.half_width / len;
+      const Eigen::Vector3f p[4] = {r.a - side, r.b - side, r.b + side, r.a + side};
+      pushQuad(lines, p, r.color);
+    }
+    if (!lines.empty()) drawFlat(lines, GL_TRIANGLES, view_proj);
 
     // Translucent geometry, back to front, no depth writes.
     pieces.clear();

@@ -10,9 +10,9 @@
 // centre shows its map colour unchanged. On llvmpipe this beat a 3-D mesh per sphere
 // (bench/render_bench, docs/performance.md).
 //
-// Order: opaque spheres, opaque lines and arrows, then translucent cells, walls and grid lines
-// back to front without depth writes, then the overlay (colour bar, legend, text, time strip) in
-// pixels. Scalars map to colours on the CPU through render/colormap.h.
+// Order: opaque spheres, opaque lines, arrows and ribbons (the force network), then translucent
+// cells, walls and grid lines back to front without depth writes, then the overlay (colour bar,
+// legend, text, time strip) in pixels. Scalars map to colours on the CPU through render/colormap.h.
 #pragma once
 
 #include <memory>

@@ -73,6 +73,14 @@ struct Arrow {
   Color color;
 };
 
+// A flat band from a to b, half_width (m) either side of the segment, turned to face the eye: the
+// contact-force network, one band per touching pair, its width and colour growing with the force.
+struct Ribbon {
+  Eigen::Vector3f a, b;
+  float half_width;
+  Color color;
+};
+
 struct ColorBar {
   bool visible = false;
   std::string name;  // quantity, e.g. "excess pore pressure"
@@ -118,6 +126,7 @@ struct Scene {
   std::vector<Segment> segments;
   std::vector<Quad> quads;
   std::vector<Arrow> arrows;
+  std::vector<Ribbon> ribbons;
   Overlay overlay;
 };
 

@@ -137,6 +137,7 @@ int runRealisations(const RunOptions& opt) {
 int runScenario(const RunOptions& opt) {
   if (opt.realisations > 0) return runRealisations(opt);
   if (opt.jobs > 0) throw InputError("--jobs: only with --realisations");
+  if (opt.force_network && !opt.frames) throw InputError("--force-network: only with --frames");
   std::vector<std::string> sets = opt.sets;
   if (opt.threads >= 0) sets.push_back("time.threads=" + std::to_string(opt.threads));
   Scenario scenario = readScenario(opt.scenario, sets);
@@ -150,9 +151,10 @@ int runScenario(const RunOptions& opt) {
 #if QS_WITH_RENDER
   std::unique_ptr<RunFrames> frames;
   if (opt.frames) {
-    frames = std::make_unique<RunFrames>(planFrames(scenario, dir, opt.size, opt.color_by, opt.view,
-                                                    opt.range, opt.fps, opt.speed, opt.duration, opt.section,
-                                                    opt.movie));
+    FramePlan plan = planFrames(scenario, dir, opt.size, opt.color_by, opt.view, opt.range, opt.fps,
+                                opt.speed, opt.duration, opt.section, opt.movie);
+    plan.options.scene.force_network = opt.force_network;
+    frames = std::make_unique<RunFrames>(std::move(plan));
   }
 #else
   if (opt.frames) throw InputError("--frames: this build has no renderer (QS_WITH_RENDER=OFF)");

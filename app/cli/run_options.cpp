@@ -1,6 +1,7 @@
 #include "app/cli/run_options.h"
 
 #include "app/cli/command.h"
+#include "app/view/quantity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -78,8 +79,7 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
       ->check(positiveUpTo1e6("simulated seconds per film second", "SECONDS"));
   cmd->add_option("--size", opt.size, "frame size WIDTHxHEIGHT (default 1280x720)");
   cmd->add_option("--color-by", opt.color_by,
-                  "pressure, ru, void_ratio, speed, displacement, type or single (default "
-                  "pressure)");
+                  "with --frames: " + quantityNames() + " (default pressure)");
   cmd->add_option("--view", opt.view, "iso, x, y or z (default iso)");
   cmd->add_option("--range", opt.range,
                   "with --frames: fixed colour range LO:HI (default: cyclic torsion pressure "
@@ -87,6 +87,9 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
   cmd->add_flag("--section", opt.section,
                 "with --frames: the vertical section of seed Fig. 11 (cells cut by the mid y "
                 "plane, the strip's elements small with displacement vectors, looking along y)");
+  cmd->add_flag("--force-network", opt.force_network,
+                "with --frames: the contact-force network, a band per touching pair as wide as "
+                "its force, over grains drawn small");
   cmd->add_flag("--movie", opt.movie,
                 "with --frames: also DIR/movie.mp4 when ffmpeg is on the PATH");
   cmd->add_option("--realisations", opt.realisations,

@@ -24,6 +24,7 @@ struct RunOptions {
   std::string color_by = "pressure";
   std::string view = "iso";
   bool section = false;      // --section: the vertical section of seed Fig. 11
+  bool force_network = false;  // --force-network: the contact-force network over small grains
   std::string range;         // --range LO:HI, the fixed colour range
   bool movie = false;
   int realisations = 0;      // --realisations N: N specimen seeds side by side (0: one run)

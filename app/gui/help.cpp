@@ -15,6 +15,7 @@ const KeyHelp kKeyHelp[] = {
     {"C", "colour by the next quantity"},
     {"B", "cells: hidden / boxes / slice"},
     {"V", "displacement vectors on / off"},
+    {"F", "contact-force network on / off (bands as wide as the force)"},
     {"1 2 3 4", "view: isometric / along x / along y / along z"},
     {"F2", "classroom preset: large fonts, thick lines, caption"},
     {"F1", "this help"},

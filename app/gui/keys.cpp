@@ -64,6 +64,10 @@ void handleKeys(GuiState& g, SimThread& sim) {
     g.view.vectors = !g.view.vectors;
     g.view_dirty = true;
   }
+  if (pressed(GLFW_KEY_F)) {
+    g.view.force_network = !g.view.force_network;
+    g.view_dirty = true;
+  }
   const int presets[4] = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4};
   for (int i = 0; i < 4; ++i) {
     if (pressed(presets[i])) {

@@ -203,6 +203,7 @@ static void viewSection(GuiState& g) {
     changed |= ImGui::SliderFloat("slice position", &v.slice_fraction, 0.0f, 1.0f, "%.2f");
   }
   changed |= ImGui::Checkbox("displacement vectors (strip)", &v.vectors);
+  changed |= ImGui::Checkbox("contact-force network", &v.force_network);
   ImGui::PopItemWidth();
   const char* presets[4] = {"iso", "x", "y", "z"};
   ImGui::Text("view");

@@ -104,6 +104,7 @@ void SimThread::publish(Simulation& sim, std::int64_t steps) {
   s.scenario_name = scenario_name_;
   copyForView(sim, s.sim);
   s.row = latestHistory(sim);
+  core::touchingContacts(sim.model, sim.state, sim.ws, s.contacts);
   s.probes.clear();
   for (const Cell& c : probes) {
     ProbeSample p;

@@ -24,6 +24,7 @@
 #include "app/gui/controls.h"
 #include "app/sim/history.h"
 #include "app/sim/simulation.h"
+#include "core/stress.h"
 
 namespace qs::app {
 
@@ -43,6 +44,9 @@ struct Snapshot {
   // window keeps its own per-frame history; see gui_history.h).
   Simulation sim;
   HistoryRow row;                    // latestHistory(sim) now
+  // The touching contacts of the last force evaluation (their forces and branches), for the
+  // force network and the grains' effective stress; the workspace itself is not copied.
+  std::vector<core::ContactForce> contacts;
   std::vector<ProbeSample> probes;   // the probe cells' values now
   std::string caption;               // phaseCaption(sim)
   bool done = false;                 // simulationDone(sim)

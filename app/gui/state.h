@@ -34,6 +34,7 @@ struct ViewSettings {
   int slice_axis = 1;
   float slice_fraction = 0.5f;      // slice position as a fraction of the grid along the axis
   bool vectors = false;             // displacement vectors of the strip (seed Fig. 11)
+  bool force_network = false;       // the contact-force network over small grains
 };
 
 struct Selection {

@@ -57,7 +57,15 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
   // shows it).
   const QuantityInfo& q = quantityInfo(v.color_by);
   Field field = cellField(sim.model, sim.state, q.cell, sim.control.sigma_v0, sim.control.u0);
+  if (q.per_grain) {
+    Field grains = grainStressField(sim.model, sim.state, g.snap.contacts, g.snap.row.void_ratio);
+    field.name = grains.name;
+    field.unit = grains.unit;
+    field.per_particle = std::move(grains.per_particle);
+  }
   o.color_by = q.color_by;
+  o.force_network = v.force_network;
+  o.force_scale = referenceContactForce(sim.scenario, sim.state);
   o.cell_view = v.cells;
   o.slice_axis = v.slice_axis;
   {
@@ -74,7 +82,7 @@ render::Scene buildViewScene(GuiState& g, int width, int height) {
   }
   render::Scene scene;
   scene.overlay.text_scale = g.classroom ? 2 : 0;
-  buildScene(sim.model, sim.state, o, &field, scene);
+  buildScene(sim.model, sim.state, o, &field, scene, &g.snap.contacts);
   scene.camera = g.view.camera;
   scene.overlay.title.clear();  // the window's caption says what is happening
   scene.overlay.time = sim.state.time;

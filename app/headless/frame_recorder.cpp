@@ -58,9 +58,10 @@ std::string FrameRecorder::framePath(int k) const {
 }
 
 void FrameRecorder::renderImage(const core::Model& model, const core::State& state,
-                                const Field* field, render::Image& image) {
+                                const Field* field, render::Image& image,
+                                const std::vector<core::ContactForce>* contacts) {
   const render::Camera camera = scene_.camera;
-  buildScene(model, state, options_.scene, field, scene_);
+  buildScene(model, state, options_.scene, field, scene_, contacts);
   scene_.camera = camera;
   context_->makeCurrent();
   renderer_->renderer.render(scene_);
@@ -69,7 +70,7 @@ void FrameRecorder::renderImage(const core::Model& model, const core::State& sta
 }
 
 bool FrameRecorder::capture(const core::Model& model, const core::State& state,
-                            const Field* field) {
+                            const Field* field, const std::vector<core::ContactForce>* contacts) {
   if (state.step < nextFrameStep()) return false;
   if (options_.fixed_range && !range_fixed_) {
     // Fix the range at the first frame whose values spread.
@@ -91,7 +92,7 @@ bool FrameRecorder::capture(const core::Model& model, const core::State& state,
       range_fixed_ = true;
     }
   }
-  renderImage(model, state, field, image_);
+  renderImage(model, state, field, image_, contacts);
   writePng(framePath(frames_), image_);
   ++frames_;
   return true;

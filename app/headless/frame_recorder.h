@@ -59,10 +59,12 @@ class FrameRecorder {
 
   // Writes the next frame if the state has reached its step; returns whether it wrote one.
   // `field` carries pore-water quantities (may be null).
-  bool capture(const core::Model& model, const core::State& state, const Field* field = nullptr);
+  // `contacts` (core::touchingContacts) draws the force network when the options ask for it.
+  bool capture(const core::Model& model, const core::State& state, const Field* field = nullptr,
+               const std::vector<core::ContactForce>* contacts = nullptr);
   // Renders the state into `image` without writing or counting a frame (screenshots, tests).
   void renderImage(const core::Model& model, const core::State& state, const Field* field,
-                   render::Image& image);
+                   render::Image& image, const std::vector<core::ContactForce>* contacts = nullptr);
 
   int framesWritten() const { return frames_; }
   std::string framePath(int k) const;

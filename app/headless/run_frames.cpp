@@ -80,6 +80,7 @@ void RunFrames::start(const Simulation& sim) {
     so.hide_outside_strip = true;
     so.travel_ref = sim.state.travel;
   }
+  if (fo.scene.force_network) fo.scene.force_scale = referenceContactForce(sim.scenario, sim.state);
   rec_ = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
   if (plan_.section) {
     // Frame the sliced grid across x and z (the slice spans it), the section's depth in y, with
@@ -98,9 +99,12 @@ std::int64_t RunFrames::stepsToNextFrame(const core::State& state) const {
 }
 
 void RunFrames::capture(const Simulation& sim) {
-  if (!rec_) return;
+  if (!rec_ || sim.state.step < rec_->nextFrameStep()) return;
   const Field field = quantityField(sim, *plan_.quantity);
-  rec_->capture(sim.model, sim.state, field.per_cell.empty() ? nullptr : &field);
+  const bool has_field = !field.per_cell.empty() || !field.per_particle.empty();
+  if (plan_.options.scene.force_network) core::touchingContacts(sim.model, sim.state, sim.ws, contacts_);
+  rec_->capture(sim.model, sim.state, has_field ? &field : nullptr,
+                plan_.options.scene.force_network ? &contacts_ : nullptr);
 }
 
 void RunFrames::finish(const std::string& out_dir, std::ostream& log) {

@@ -50,6 +50,7 @@ class RunFrames {
  private:
   FramePlan plan_;
   std::unique_ptr<FrameRecorder> rec_;
+  std::vector<core::ContactForce> contacts_;  // the force network's, reused frame to frame
 };
 
 }  // namespace qs::app

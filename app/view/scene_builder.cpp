@@ -156,8 +156,46 @@ std::vector<float> particleScalar(const core::State& state, const SceneOptions& 
   return s;
 }
 
+double normalForce(const core::ContactForce& c) {
+  const double len = c.branch.norm();
+  return len > 0.0 ? std::max(0.0, -c.force.dot(c.branch) / len) : 0.0;
+}
+
+namespace {
+
+// The bands of the force network: width from F / force_scale, so a contact carrying the
+// reference force is a third of a mean grain wide, the strongest chains (2.5 times and more)
+// nearly a grain, and the weakest hairlines; a pale neutral colour that stands apart from any
+// colour map the grains may carry.
+void forceNetwork(const core::State& state, const SceneOptions& o,
+                  const std::vector<core::ContactForce>& contacts, std::vector<render::Ribbon>& out) {
+  out.clear();
+  if (contacts.empty()) return;
+  double scale = o.force_scale;
+  if (!(scale > 0.0)) {
+    double sum = 0.0;
+    for (const core::ContactForce& c : contacts) sum += normalForce(c);
+    scale = sum / contacts.size();
+  }
+  double r_mean = 0.0;
+  for (double r : state.radius) r_mean += r;
+  r_mean /= std::max<std::size_t>(1, state.size());
+  out.reserve(contacts.size());
+  for (const core::ContactForce& c : contacts) {
+    if (c.i >= state.size()) continue;
+    const double f = scale > 0.0 ? normalForce(c) / scale : 0.0;
+    const double w = std::clamp(f, 0.0, 2.5);
+    const core::Vec3 a = state.x[c.i];
+    out.push_back({toF(a), toF(a + c.branch), static_cast<float>(std::max(0.03, 0.35 * w) * r_mean),
+                   {0.93f, 0.91f, 0.84f, 1.0f}});
+  }
+}
+
+}  // namespace
+
 void buildScene(const core::Model& model, const core::State& state, const SceneOptions& o,
-                const Field* field, render::Scene& scene) {
+                const Field* field, render::Scene& scene,
+                const std::vector<core::ContactForce>* contacts) {
   const std::size_t n = state.size();
   render::SphereSet& sp = scene.spheres;
   sp = render::SphereSet{};
@@ -191,6 +229,7 @@ void buildScene(const core::Model& model, const core::State& state, const SceneO
   sp.scale = scale;
   for (std::size_t i = 0; i < n; ++i) {
     double r = state.radius[i];
+    if (o.force_network) r *= o.network_radius_factor;
     if (o.vectors) {
       if (in_strip[i]) {
         r *= o.radius_factor;
@@ -271,6 +310,9 @@ void buildScene(const core::Model& model, const core::State& state, const SceneO
     }
   }
 
+  scene.ribbons.clear();
+  if (o.force_network && contacts) forceNetwork(state, o, *contacts, scene.ribbons);
+
   // Overlay.
   render::Overlay& ov = scene.overlay;
   const render::Color text = ov.text_color;
@@ -286,10 +328,13 @@ void buildScene(const core::Model& model, const core::State& state, const SceneO
     ov.bar.name = name;
     ov.bar.unit = unit;
     ov.bar.scale = scale;
+    // Clipped by more than half a percent of the range: round-off and the dashpots' small
+    // tensions on a range starting at zero are not marked.
+    const double slack = 0.005 * (scale.hi - scale.lo);
     auto mark = [&](float v) {
       if (!std::isfinite(v)) return;
-      if (v < scale.lo) ov.bar.below = true;
-      if (v > scale.hi) ov.bar.above = true;
+      if (v < scale.lo - slack) ov.bar.below = true;
+      if (v > scale.hi + slack) ov.bar.above = true;
     };
     for (float v : scalar) mark(v);
     if (cg.view != render::CellView::kHidden) {

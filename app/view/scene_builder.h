@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/model.h"
+#include "core/stress.h"
 #include "core/state.h"
 #include "core/vec.h"
 #include "render/camera.h"
@@ -83,6 +84,14 @@ struct SceneOptions {
   double radius_factor = 0.3;
   bool hide_outside_strip = true;
 
+  // The contact-force network: every touching pair of `contacts` as a band between the two
+  // centres, its width and colour growing with the normal force up to a few times force_scale
+  // (N; <= 0: the mean normal force of the contacts), the elements drawn at
+  // network_radius_factor of their radius so that the bands show between them.
+  bool force_network = false;
+  double force_scale = 0.0;
+  double network_radius_factor = 0.3;
+
   bool show_walls = true;           // active walls as faint translucent sheets
   bool show_box = true;             // the specimen box outline and the periodic seam
   std::string title;
@@ -107,10 +116,16 @@ render::Camera defaultCamera(const core::Model& model, const core::State& state,
 std::vector<float> particleScalar(const core::State& state, const SceneOptions& options,
                                   const Field* field, std::string* name, std::string* unit);
 
+// The normal force of a contact (N, >= 0 under the no-tension law): the force on i along the
+// branch from j, -f . d / |d|.
+double normalForce(const core::ContactForce& c);
+
 // Fills `scene` (everything but scene.camera, which the caller sets, e.g. from defaultCamera or
 // a window's orbit). The colour range is resolved here (automatic or fixed) and written back in
-// scene.spheres.scale and the colour bar.
+// scene.spheres.scale and the colour bar. `contacts` (the touching pairs, core::touchingContacts)
+// is read for the force network only.
 void buildScene(const core::Model& model, const core::State& state, const SceneOptions& options,
-                const Field* field, render::Scene& scene);
+                const Field* field, render::Scene& scene,
+                const std::vector<core::ContactForce>* contacts = nullptr);
 
 }  // namespace qs::app

@@ -6,6 +6,7 @@
 #include "core/particles.h"
 #include "core/step.h"
 #include "core/stress.h"
+#include "core/rng.h"
 
 namespace qs::core {
 namespace {
@@ -121,6 +122,116 @@ TEST(StressLoveWeber, WallNormalForceIsTheWallContactsSpringAndDashpot) {
   prepareState(state, 1);
   EXPECT_EQ(wallNormalForce(model, state, 0), 0.0);
   EXPECT_EQ(wallNormalForce(model, state, 3), 0.0);  // no such wall
+}
+
+}  // namespace
+}  // namespace qs::core
+
+namespace qs::core {
+namespace {
+
+// The same column lattice, grain by grain: each sphere has a contact above and below, each with
+// F at r - delta/2 from its centre along z, and its share of the box is V_s / solid fraction =
+// a^2 d, so every grain carries sigma_zz = 2 F (d/2) / (a^2 d) = F / a^2, the lattice's stress.
+TEST(GrainStress, ColumnLatticeGrainsCarryTheLatticeStress) {
+  const double r = 1.0e-3, delta = 1.0e-5, a = 2.5e-3, d = 2.0 * r - delta;
+  const int nx = 3, ny = 3, nz = 4;
+  Model model;
+  model.domain.lo = Vec3::Zero();
+  model.domain.hi = Vec3(nx * a, ny * a, nz * d);
+  model.domain.periodic = {true, true, true};
+  model.gravity.setZero();
+  model.contact.damping_normal = 0.0;
+  model.contact.damping_tangential = 0.0;
+  model.n_threads = 1;
+  State state;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) addParticle(state, Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * d), r, 2650.0);
+  prepareState(state, 0);
+  Workspace ws;
+  evaluateForces(model, state, ws);
+  std::vector<ContactForce> contacts;
+  touchingContacts(model, state, ws, contacts);
+  ASSERT_EQ(contacts.size(), static_cast<std::size_t>(nx * ny * nz));  // one below each grain
+  const double f = normalStiffness(model.contact, r, r) * delta;
+  const double solid_fraction = state.size() * (4.0 / 3.0) * M_PI * r * r * r / (nx * a * ny * a * nz * d);
+  std::vector<Mat3> s;
+  grainStress(model, state, contacts, solid_fraction, s);
+  ASSERT_EQ(s.size(), state.size());
+  for (const Mat3& g : s) {
+    EXPECT_NEAR(g(2, 2), f / (a * a), 1e-9 * f / (a * a));
+    EXPECT_NEAR(g(0, 0), 0.0, 1e-12 * f / (a * a));
+    EXPECT_NEAR(g(0, 2), 0.0, 1e-12 * f / (a * a));
+  }
+}
+
+// On an unequal, jittered, overlapping packing (a periodic box squeezed so that most pairs touch)
+// the grains' tensors weighted by their shares sum to the box's Love-Weber stress times its
+// volume (each branch split between its two grains), to round-off.
+TEST(GrainStress, GrainsAverageToTheSpecimenStress) {
+  const int n = 6;
+  const double pitch = 1.9e-3;
+  Model model;
+  model.domain.lo = Vec3::Zero();
+  model.domain.hi = Vec3::Constant(n * pitch);
+  model.domain.periodic = {true, true, true};
+  model.gravity.setZero();
+  model.n_threads = 1;
+  State state;
+  Rng rng(5);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Vec3 x = (Vec3(i, j, k) + Vec3::Constant(0.5)) * pitch +
+                       Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)) * 0.1e-3;
+        addParticle(state, x, uniform(rng, 0.9e-3, 1.05e-3), 2650.0);
+        state.v.back() = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)) * 0.01;
+      }
+  prepareState(state, 0);
+  Workspace ws;
+  evaluateForces(model, state, ws);
+  std::vector<ContactForce> contacts;
+  touchingContacts(model, state, ws, contacts);
+  ASSERT_GT(contacts.size(), 2u * state.size());
+  const double phi = 0.6;
+  std::vector<Mat3> s;
+  grainStress(model, state, contacts, phi, s);
+  Mat3 sum = Mat3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double r = state.radius[i];
+    sum += s[i] * ((4.0 / 3.0) * M_PI * r * r * r / phi);
+  }
+  StressRegion whole;
+  whole.lo = model.domain.lo;
+  whole.hi = model.domain.hi;
+  const Mat3 box = contactStress(model, state, ws, whole) * whole.volume();
+  const double scale = box.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT((sum - box).cwiseAbs().maxCoeff(), 1e-10 * scale);
+}
+
+// A sphere pressed onto the base wall by delta: the wall's force F = k_n delta acts at
+// r - delta below the centre, so sigma_zz = F (r - delta) solid_fraction / V_s.
+TEST(GrainStress, AWallContactCountsAtItsContactPoint) {
+  const double r = 1.0e-3, delta = 2.0e-6;
+  Model model;
+  model.domain.lo = Vec3(0, 0, 0);
+  model.domain.hi = Vec3(0.01, 0.01, 0.01);
+  model.contact.damping_normal = 0.0;
+  Wall base;
+  base.normal = Vec3::UnitZ();
+  model.walls.push_back(base);
+  State state;
+  addParticle(state, Vec3(0.005, 0.005, r - delta), r, 2650.0);
+  prepareState(state, model.walls.size());
+  const double f = normalStiffness(model.contact, r, 0.0) * delta;
+  ASSERT_NEAR(wallContactForce(model, state, 0, 0), f, 1e-12 * f);
+  std::vector<Mat3> s;
+  grainStress(model, state, {}, 0.5, s);
+  const double v = (4.0 / 3.0) * M_PI * r * r * r;
+  EXPECT_NEAR(s[0](2, 2), f * (r - delta) * 0.5 / v, 1e-12 * f * r / v);
+  EXPECT_NEAR(s[0](0, 0), 0.0, 1e-20);
 }
 
 }  // namespace

@@ -29,9 +29,14 @@ TEST(ViewRange, TheWindowAndTheFramesShareMapAndRange) {
       }
     }
   }
-  // The pressure and r_u (0..1) in every scenario.
-  EXPECT_EQ(fixed, 6);
+  // The pressure, r_u (0..1) and the grains' effective stress in every scenario.
+  EXPECT_EQ(fixed, 9);
   ViewSettings v;
+  // The effective stress from nothing to what the skeleton carries before the test: sigma_v.
+  chooseQuantity(v, Quantity::kEffectiveStress, readScenario("cyclic-torsion", {}));
+  EXPECT_FALSE(v.auto_range);
+  EXPECT_FLOAT_EQ(v.range_lo, 0.0f);
+  EXPECT_FLOAT_EQ(v.range_hi, 20e3f);
   chooseQuantity(v, Quantity::kPressure, readScenario("cyclic-torsion", {}));
   EXPECT_FALSE(v.auto_range);
   EXPECT_FLOAT_EQ(v.range_hi, 20e3f);  // sigma_v

@@ -164,13 +164,14 @@ TEST(SceneBuilder, WallsSeamAndFraming) {
 // name finds its row, every row its name, and the window and the frames get one colour map and
 // one default range.
 TEST(Quantities, OneTableNamesEveryQuantityWithItsMapAndRange) {
-  EXPECT_EQ(quantities().size(), 7u);
+  EXPECT_EQ(quantities().size(), 8u);
   for (const QuantityInfo& q : quantities()) {
     SCOPED_TRACE(q.name);
     ASSERT_EQ(findQuantity(q.name), &q);
     EXPECT_EQ(&quantityInfo(q.quantity), &q);
     EXPECT_NE(quantityNames().find(q.name), std::string::npos);
-    EXPECT_EQ(q.per_cell, q.color_by == ColorBy::kField);
+    EXPECT_EQ(q.per_cell || q.per_grain, q.color_by == ColorBy::kField);
+    EXPECT_FALSE(q.per_cell && q.per_grain);
   }
   EXPECT_EQ(findQuantity("pressur"), nullptr);
   EXPECT_EQ(findQuantity("speed")->color_by, ColorBy::kSpeed);
