@@ -26,12 +26,22 @@ static int rungOf(int steps_per_frame) {
 }
 
 void speedUp(Controls& c) {
+  if (c.flat_out) return;
   const int last = static_cast<int>(std::size(kSpeedLadder)) - 1;
   const int rung = rungOf(c.steps_per_frame);
+  if (kSpeedLadder[rung] == c.steps_per_frame && rung == last) {
+    c.flat_out = true;
+    return;
+  }
   c.steps_per_frame = kSpeedLadder[std::min(rung + 1, last)];
 }
 
 void speedDown(Controls& c) {
+  if (c.flat_out) {
+    c.flat_out = false;
+    c.steps_per_frame = kSpeedLadder[std::size(kSpeedLadder) - 1];
+    return;
+  }
   const int rung = rungOf(c.steps_per_frame);
   // Off the ladder: drop to the rung below the value; on it, one rung down.
   const int target = kSpeedLadder[rung] == c.steps_per_frame ? rung - 1 : rung;
@@ -63,7 +73,8 @@ Chunk takeChunk(Controls& c) {
   c.restart_packed = false;
   c.switch_to.clear();
   if (c.playing) {
-    chunk.steps = c.steps_per_frame;
+    chunk.flat_out = c.flat_out;
+    chunk.steps = c.flat_out ? 0 : c.steps_per_frame;
   } else {
     chunk.steps = c.single_steps;
   }

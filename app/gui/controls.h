@@ -24,12 +24,18 @@ struct ParamEdit {
   double value = 0.0;
 };
 
-// The ladder of speeds the +/- keys walk, steps per rendered frame.
+// The ladder of speeds the +/- keys walk, steps per rendered frame; above its top rung the
+// physics runs flat out.
 inline constexpr int kSpeedLadder[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000};
 
 struct Controls {
-  bool playing = true;            // advance every frame
-  int steps_per_frame = 50;       // steps per published frame while playing
+  bool playing = true;            // advance while true
+  // Flat out: the physics steps as fast as it can, as a headless run does, and publishes a
+  // snapshot about kFlatOutPublishSeconds apart; the window draws the newest. Otherwise it is
+  // slowed on purpose to steps_per_frame steps per rendered frame (frame k is then the state
+  // after k * steps_per_frame steps, as the headless frames).
+  bool flat_out = true;
+  int steps_per_frame = 50;       // steps per published frame while playing, not flat out
   int single_steps = 0;           // steps requested by single-step while paused
   bool reset = false;             // rebuild the scenario from its start
   bool restart_packed = false;    // rebuild from the packed specimen
@@ -41,7 +47,8 @@ struct Controls {
 void togglePlay(Controls& c);
 // Pauses and asks for one step.
 void requestSingleStep(Controls& c);
-// Walks the speed ladder up / down one rung (clamped at its ends).
+// Walks the speed ladder up / down one rung: up from its top rung goes flat out, down from flat
+// out to the top rung; clamped at the bottom.
 void speedUp(Controls& c);
 void speedDown(Controls& c);
 void requestReset(Controls& c);
@@ -56,9 +63,14 @@ struct Chunk {
   bool restart_packed = false;
   std::string switch_to;
   std::int64_t steps = 0;         // steps to advance after the rebuild and the edits
+  bool flat_out = false;          // playing flat out: the physics thread sizes the chunk
 };
-// Takes the pending rebuild request and the steps to run now: steps_per_frame while playing,
-// else the requested single steps (consumed). Leaves the edits queued (takeEdits).
+
+// Snapshots a second while flat out: often enough for a smooth view, rarely enough that copying
+// the state costs the physics little (a few per cent for 10^4 grains).
+inline constexpr double kFlatOutPublishSeconds = 1.0 / 30.0;
+// Takes the pending rebuild request and the steps to run now: flat out or steps_per_frame while
+// playing, else the requested single steps (consumed). Leaves the edits queued (takeEdits).
 Chunk takeChunk(Controls& c);
 // Moves the pending edits out of `c`, in the order they were queued.
 std::vector<ParamEdit> takeEdits(Controls& c);

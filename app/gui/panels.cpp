@@ -100,8 +100,13 @@ static void simulationSection(GuiState& g, SimThread& sim, const Controls& c) {
   if (ImGui::Button("Reset", ImVec2(bw, 0))) sim.withControls(requestReset);
   if (ImGui::Button(" - ", ImVec2(bw, 0))) sim.withControls(speedDown);
   ImGui::SameLine();
-  ImGui::Button((std::to_string(c.steps_per_frame) + "/frame").c_str(), ImVec2(bw, 0));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("steps per frame (+/- keys)");
+  if (ImGui::Button(c.flat_out ? "flat out" : (std::to_string(c.steps_per_frame) + "/frame").c_str(),
+                    ImVec2(bw, 0))) {
+    sim.withControls([](Controls& cc) { cc.flat_out = !cc.flat_out; });
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("flat out: as fast as a headless run; else steps per frame (+/- keys; click: switch)");
+  }
   ImGui::SameLine();
   if (ImGui::Button(" + ", ImVec2(bw, 0))) sim.withControls(speedUp);
   if (ImGui::Button("Restart from packed specimen", ImVec2(-1.0f, 0))) {

@@ -177,22 +177,34 @@ void SimThread::run() {
     std::vector<ParamEdit> edits;
     {
       std::unique_lock<std::mutex> lock(mutex_);
+      // Steps are due for a granted frame; flat out, once the window has drawn its first.
+      auto stepsDue = [&] {
+        if (controls_.playing && controls_.flat_out) return granted_ > 0;
+        return (controls_.playing || controls_.single_steps > 0) && granted_ > chunks_done_.load();
+      };
       wake_.wait(lock, [&] {
         const bool rebuild = controls_.reset || controls_.restart_packed ||
                              !controls_.switch_to.empty();
-        const bool steps_due = (controls_.playing || controls_.single_steps > 0) &&
-                               granted_ > chunks_done_.load();
-        return stop_ || rebuild || !controls_.pending.empty() || steps_due;
+        return stop_ || rebuild || !controls_.pending.empty() || stepsDue();
       });
       if (stop_) return;
       interrupt_ = false;
-      const bool steps_due = (controls_.playing || controls_.single_steps > 0) &&
-                             granted_ > chunks_done_.load();
+      const bool steps_due = stepsDue();
       const bool was_playing = controls_.playing;
       chunk = takeChunk(controls_);
       if (!steps_due) {
         // Woken for a rebuild or an edit only: leave the step budget for its frame.
-        if (was_playing) chunk.steps = 0;
+        if (was_playing) {
+          chunk.steps = 0;
+          chunk.flat_out = false;
+        }
+      }
+      if (chunk.flat_out) {
+        // A publish interval's worth at the last measured rate (one step to measure it first).
+        chunk.steps = piece_seconds_per_step_ > 0.0
+                          ? std::max<std::int64_t>(1, static_cast<std::int64_t>(
+                                                          kFlatOutPublishSeconds / piece_seconds_per_step_))
+                          : 1;
       }
       if (!error_.empty() && chunk.steps > 0 && !chunk.reset && !chunk.restart_packed &&
           chunk.switch_to.empty()) {

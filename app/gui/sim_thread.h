@@ -3,10 +3,13 @@
 // publishes a Snapshot. The render thread never waits for a step: it holds the lock only to swap
 // the newest snapshot out (takeSnapshot) and to edit the Controls.
 //
-// Pacing: each rendered frame grants one chunk (requestFrame). While playing, a chunk is
-// Controls::steps_per_frame steps, so when the physics keeps up, published frame k is the state
-// after k * steps_per_frame steps, exactly as the headless frames; when it does not, the physics
-// runs flat out and the window keeps drawing the last snapshot. A chunk is advanced in pieces of
+// Pacing: flat out (Controls::flat_out, the default) the physics steps without waiting for the
+// window, as fast as a headless run, and publishes a snapshot every kFlatOutPublishSeconds of
+// stepping; the window draws the newest. Slowed on purpose, each rendered frame grants one chunk
+// (requestFrame) of Controls::steps_per_frame steps, so when the physics keeps up, published
+// frame k is the state after k * steps_per_frame steps, exactly as the headless frames; when it
+// does not, the window keeps drawing the last snapshot. Either way nothing steps before the
+// window has asked for its first frame. A chunk is advanced in pieces of
 // at most ~50 ms so that pause, reset, switch and quit answer quickly however long a chunk is.
 //
 // Edits and rebuilds requested through the Controls are applied at the start of the next chunk,

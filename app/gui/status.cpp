@@ -26,15 +26,19 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
   const std::size_t n = s.sim.state.size();
   const double contacts = 0.5 * s.row.coordination * static_cast<double>(n);
   const int cells = s.sim.model.fluid.grid.count();
+  char pace[48];
+  if (steps_per_frame > 0) {
+    std::snprintf(pace, sizeof pace, "%d steps/frame", steps_per_frame);
+  } else {
+    std::snprintf(pace, sizeof pace, "flat out");
+  }
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "t = %.4f s   |   %s steps/s   |   real time x %.3g   |   %s particles   |   "
-                "%s contacts   |   %d cells   |   r_u = %.2f   |   %.0f frames/s   |   %s, %d "
-                "steps/frame",
+                "%s contacts   |   %d cells   |   r_u = %.2f   |   %.0f frames/s   |   %s, %s",
                 s.sim.state.time, withThousands(s.steps_per_second).c_str(), s.realtime_factor,
                 withThousands(static_cast<double>(n)).c_str(), withThousands(contacts).c_str(),
-                cells, s.row.r_u, g.fps, playing ? "playing" : "paused",
-                steps_per_frame);
+                cells, s.row.r_u, g.fps, playing ? "playing" : "paused", pace);
   return buf;
 }
 

@@ -8,6 +8,8 @@
 
 namespace qs::app {
 
+// "t = ... s | ... steps/s | real time x ... | ... | playing, flat out" (steps_per_frame 0:
+// flat out, else that many steps per frame).
 std::string statusLine(const GuiState& g, bool playing, int steps_per_frame);
 // E.g. "Liquefied: the pore water carries the load, effective stress is nearly zero (r_u = 0.95)".
 std::string captionLine(const Snapshot& s);

@@ -116,7 +116,10 @@ int runGui(const GuiOptions& opt) {
   }
   SimThread sim(opt.scenario, opt.sets, threads);
   if (opt.steps_per_frame > 0) {
-    sim.withControls([&](Controls& c) { c.steps_per_frame = opt.steps_per_frame; });
+    sim.withControls([&](Controls& c) {
+      c.flat_out = false;  // slowed on purpose: frame k is k * steps_per_frame steps
+      c.steps_per_frame = opt.steps_per_frame;
+    });
   }
 
   int width = opt.width, height = opt.height;
@@ -181,7 +184,7 @@ int runGui(const GuiOptions& opt) {
     ImGui::PushFont(g.classroom ? fonts.large : fonts.normal);
     handleKeys(g, sim);
     const Controls controls = sim.peekControls();
-    const float status_h = drawStatusBar(g, controls.playing, controls.steps_per_frame);
+    const float status_h = drawStatusBar(g, controls.playing, controls.flat_out ? 0 : controls.steps_per_frame);
     const GuiLayout layout = computeLayout(status_h, g.classroom);
     if (!g.classroom) drawControlPanel(g, sim, layout);
     drawPlotPanel(g, layout);

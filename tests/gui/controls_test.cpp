@@ -18,8 +18,12 @@ namespace {
 
 TEST(Controls, PlayPauseAndSingleStep) {
   Controls c;
-  c.steps_per_frame = 20;
+  ASSERT_TRUE(c.flat_out);  // the window steps as fast as a headless run unless slowed
   ASSERT_TRUE(c.playing);
+  EXPECT_TRUE(takeChunk(c).flat_out);
+  c.flat_out = false;
+  c.steps_per_frame = 20;
+  EXPECT_FALSE(takeChunk(c).flat_out);
   EXPECT_EQ(takeChunk(c).steps, 20);  // playing: a frame's worth per chunk
   EXPECT_EQ(takeChunk(c).steps, 20);
   togglePlay(c);
@@ -39,6 +43,11 @@ TEST(Controls, PlayPauseAndSingleStep) {
 
 TEST(Controls, SpeedWalksTheLadderAndClamps) {
   Controls c;
+  speedUp(c);  // flat out is the top
+  EXPECT_TRUE(c.flat_out);
+  speedDown(c);  // slowed to the ladder's top rung
+  EXPECT_FALSE(c.flat_out);
+  EXPECT_EQ(c.steps_per_frame, kSpeedLadder[std::size(kSpeedLadder) - 1]);
   c.steps_per_frame = 1;
   speedDown(c);
   EXPECT_EQ(c.steps_per_frame, 1);
@@ -50,6 +59,8 @@ TEST(Controls, SpeedWalksTheLadderAndClamps) {
   EXPECT_EQ(c.steps_per_frame, 2);
   for (int i = 0; i < 40; ++i) speedUp(c);
   EXPECT_EQ(c.steps_per_frame, kSpeedLadder[std::size(kSpeedLadder) - 1]);
+  EXPECT_TRUE(c.flat_out);
+  c.flat_out = false;
   c.steps_per_frame = 30;  // off the ladder (from --steps-per-frame)
   speedUp(c);
   EXPECT_EQ(c.steps_per_frame, 50);
