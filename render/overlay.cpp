@@ -82,7 +82,8 @@ void colorBar(const Overlay& o, int width, int height, int s, std::vector<FlatVe
     const double f = k / 4.0;
     const float y = y1 - static_cast<float>(f) * bar_h;
     pushRect(out, x1, y - 0.5f * s, x1 + 5.0f * s, y + 0.5f * s, kFrame);
-    const std::string label = formatNumber(bar.scale.lo + f * (bar.scale.hi - bar.scale.lo));
+    const std::string label =
+        formatNumber(bar.label_scale * (bar.scale.lo + f * (bar.scale.hi - bar.scale.lo)));
     shadowText(out, x1 + 8.0f * s, y - 8.0f * s, label, s, o.text_color);
   }
 }

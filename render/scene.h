@@ -84,8 +84,9 @@ struct Ribbon {
 struct ColorBar {
   bool visible = false;
   std::string name;  // quantity, e.g. "excess pore pressure"
-  std::string unit;  // e.g. "Pa"
-  ColorScale scale;
+  std::string unit;  // of the labels, e.g. "kPa"
+  ColorScale scale;  // in the quantity's SI unit
+  double label_scale = 1.0;  // the labels read scale values times this (Pa -> kPa: 1e-3)
   // Some values shown lie below scale.lo / above scale.hi: the bar then ends in a triangle of
   // the end colour, as a plotted colour bar marks a clipped range ("extend" in matplotlib).
   bool below = false;

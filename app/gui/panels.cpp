@@ -23,8 +23,8 @@ GuiLayout computeLayout(float status_height, bool classroom) {
   const float h = vp->WorkSize.y - status_height;
   const float fs = ImGui::GetFontSize();
   GuiLayout l;
-  // Classroom: no control panel (the keys still work; F2 brings it back), the view and three
-  // large plots share the screen.
+  // Classroom: no control panel (a strip of large Play, Reset and Help buttons over the view
+  // instead; F2 brings the panel back), the view and four large plots share the screen.
   const float left_w = classroom ? 0.0f : std::clamp(0.22f * w, 18.0f * fs, 32.0f * fs);
   const float right_w = classroom ? 0.38f * w : std::clamp(0.32f * w, 22.0f * fs, 48.0f * fs);
   l.left_pos = vp->WorkPos;
@@ -266,7 +266,7 @@ void drawPlotPanel(const GuiState& g, const GuiLayout& layout) {
   ImGui::Begin("Plots", nullptr, kPanelFlags);
   const GuiHistory& h = g.history;
   const float lw = g.classroom ? 4.0f : 2.0f;
-  const int n_plots = g.classroom ? 3 : 5;
+  const int n_plots = g.classroom ? 4 : 5;
   const float avail = ImGui::GetContentRegionAvail().y;
   const float ph = avail / n_plots - ImGui::GetStyle().ItemSpacing.y;
   const ImVec2 size(ImGui::GetContentRegionAvail().x, ph);
@@ -280,36 +280,63 @@ void drawPlotPanel(const GuiState& g, const GuiLayout& layout) {
     e_series.push_back({"cell " + h.probe_names[i], seriesColor(i), &h.time, &h.probe_e[i]});
   }
 
-  if (!g.classroom) {
-    PlotSpec d{"(a) input displacement", "time (s)", "shear displacement (mm)"};
-    d.y_scale = 1e3;
-    d.zero_line = true;
-    d.line_width = lw;
-    drawPlot(d, {{"loading plate", seriesColor(0), &h.time, &h.shear_displacement}}, size);
-  }
-  PlotSpec u{"(b) excess pore pressure", "time (s)", "u (kPa)"};
+  // The classroom's four plots of seed Fig. 8 in plain words (the stress path, a researcher's
+  // plot, is left out there).
+  const bool plain = g.classroom;
+  PlotSpec d{plain ? "(a) the push: how far the top plate moves" : "(a) input displacement", "time (s)",
+             plain ? "mm" : "shear displacement (mm)"};
+  d.y_scale = 1e3;
+  d.zero_line = true;
+  d.line_width = lw;
+  drawPlot(d, {{"loading plate", seriesColor(0), &h.time, &h.shear_displacement}}, size);
+  PlotSpec u{plain ? "(b) water pressure in the pores" : "(b) excess pore pressure", "time (s)",
+             plain ? "kPa" : "u (kPa)"};
   u.y_scale = 1e-3;
   u.zero_line = true;
   u.line_width = lw;
   drawPlot(u, u_series, size);
-  if (!g.classroom) {
-    PlotSpec e{"(c) void ratio", "time (s)", "e (-)"};
-    e.line_width = lw;
-    drawPlot(e, e_series, size);
-  }
-  PlotSpec t{"(d) shear stress at the base", "time (s)", "tau (kPa)"};
+  PlotSpec e{plain ? "(c) how loose the sand is: void ratio" : "(c) void ratio", "time (s)", "e (-)"};
+  e.line_width = lw;
+  drawPlot(e, e_series, size);
+  PlotSpec t{plain ? "(d) how hard the sand resists the push" : "(d) shear stress at the base", "time (s)",
+             plain ? "kPa" : "tau (kPa)"};
   t.y_scale = 1e-3;
   t.zero_line = true;
   t.line_width = lw;
   drawPlot(t, {{"base plate", seriesColor(1), &h.time, &h.shear_stress_base}}, size);
-  PlotSpec sp{"effective stress path", "mean effective stress p' (kPa)", "tau (kPa)"};
-  sp.x_scale = 1e-3;
-  sp.y_scale = 1e-3;
-  sp.zero_line = true;
-  sp.x_from_zero = true;
-  sp.mark_last = true;
-  sp.line_width = lw;
-  drawPlot(sp, {{"tau vs p'", seriesColor(2), &h.p_eff, &h.shear_stress_base}}, size);
+  if (!plain) {
+    PlotSpec sp{"effective stress path", "mean effective stress p' (kPa)", "tau (kPa)"};
+    sp.x_scale = 1e-3;
+    sp.y_scale = 1e-3;
+    sp.zero_line = true;
+    sp.x_from_zero = true;
+    sp.mark_last = true;
+    sp.line_width = lw;
+    drawPlot(sp, {{"tau vs p'", seriesColor(2), &h.p_eff, &h.shear_stress_base}}, size);
+  }
+  ImGui::End();
+}
+
+void drawClassroomStrip(GuiState& g, SimThread& sim, const GuiLayout& layout) {
+  const Controls c = sim.peekControls();
+  const float fs = ImGui::GetFontSize();
+  // Top left under the time line (the colour bar takes the top right).
+  ImGui::SetNextWindowPos(ImVec2(layout.view_pos.x + 0.5f * fs, layout.view_pos.y + 2.6f * fs));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("##classroom", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoFocusOnAppearing);
+  if (ImGui::Button(c.playing ? "Pause" : "Play")) sim.withControls(togglePlay);
+  ImGui::SameLine();
+  if (ImGui::Button("Start again")) sim.withControls(requestReset);
+  ImGui::SameLine();
+  if (ImGui::Button("Help")) g.show_help = !g.show_help;
+  ImGui::SameLine();
+  if (ImGui::Button("All controls")) {
+    g.classroom = false;
+    g.view_dirty = true;
+  }
   ImGui::End();
 }
 
@@ -321,7 +348,9 @@ void drawInspector(const GuiState& g, const GuiLayout& layout) {
   const Snapshot& s = g.snap;
   const float fs = ImGui::GetFontSize();
   // Top left of the view, under the renderer's time line (the caption takes the bottom).
-  ImGui::SetNextWindowPos(ImVec2(layout.view_pos.x + 0.5f * fs, layout.view_pos.y + 2.5f * fs),
+  // In the classroom preset under its strip of buttons.
+  const float below = g.classroom ? 6.0f * fs : 2.5f * fs;
+  ImGui::SetNextWindowPos(ImVec2(layout.view_pos.x + 0.5f * fs, layout.view_pos.y + below),
                           ImGuiCond_Always, ImVec2(0.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("Inspect", nullptr,
@@ -343,16 +372,14 @@ void drawInspector(const GuiState& g, const GuiLayout& layout) {
   }
   if (sel.cell) {
     const Cell& c = *sel.cell;
-    const ProbeSample* p = nullptr;
-    for (const ProbeSample& q : s.probes) {
-      if (q.cell.j == c.j && q.cell.k == c.k && q.cell.l == c.l) p = &q;
-    }
+    // From the snapshot's own state, so a cell picked while paused reads at once.
+    double u = 0.0, e = 0.0;
     ImGui::Text("cell (%d,%d,%d)  (plotted as a probe)", c.j, c.k, c.l);
-    if (p && p->valid) {
-      ImGui::Text("excess pore pressure u = %.3f kPa", p->u * 1e-3);
-      ImGui::Text("void ratio e = %.4f", p->e);
+    if (cellValues(s.sim, c.j, c.k, c.l, u, e)) {
+      ImGui::Text("excess pore pressure u = %.3f kPa", u * 1e-3);
+      ImGui::Text("void ratio e = %.4f", e);
     } else {
-      ImGui::TextDisabled("no values yet");
+      ImGui::TextDisabled("outside the pore-water grid");
     }
   }
   ImGui::TextDisabled("Esc clears");

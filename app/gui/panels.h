@@ -24,6 +24,9 @@ GuiLayout computeLayout(float status_height, bool classroom);
 
 void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout);
 void drawPlotPanel(const GuiState& g, const GuiLayout& layout);
+// The classroom preset's controls: Play/Pause, Start again, Help and All controls (leaves the
+// preset), large, over the view's top left corner.
+void drawClassroomStrip(GuiState& g, SimThread& sim, const GuiLayout& layout);
 void drawInspector(const GuiState& g, const GuiLayout& layout);
 
 // Touching contacts of element i in the snapshot's state (pairs closer than r_i + r_j).

@@ -1,6 +1,7 @@
 #include "app/gui/plot.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -92,7 +93,30 @@ void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec
   char buf[64];
   formatTick(buf, sizeof buf, -888.888, niceStep(yr.hi - yr.lo, 4));
   const float left = ImGui::CalcTextSize(buf).x + 0.6f * fs;
-  const ImVec2 a(p0.x + left, p0.y + 1.35f * fs);                        // frame top left
+  // The legend in rows between the title and the frame, so that it never covers the curves
+  // (their newest ends are at the right, where a legend inside the frame would sit); a single
+  // series has none (the title names it).
+  // Legend text at 0.8 of the font: three probes fit one row of a classroom panel.
+  ImFont* font = ImGui::GetFont();
+  const float legend_fs = 0.8f * fs;
+  const float row = 1.0f * fs;
+  std::vector<ImVec2> legend_at(series.size());
+  int legend_rows = 0;
+  {
+    const float x_end = p0.x + size.x - 0.4f * fs;
+    float x = p0.x + left;
+    for (std::size_t i = 0; i < series.size() && series.size() > 1; ++i) {
+      if (series[i].label.empty()) continue;
+      const float w = 1.6f * fs + font->CalcTextSizeA(legend_fs, FLT_MAX, 0.0f, series[i].label.c_str()).x + 0.8f * fs;
+      if (legend_rows == 0 || (x + w > x_end && x > p0.x + left)) {
+        ++legend_rows;
+        x = p0.x + left;
+      }
+      legend_at[i] = ImVec2(x, p0.y + 1.25f * fs + row * (legend_rows - 1));
+      x += w;
+    }
+  }
+  const ImVec2 a(p0.x + left, p0.y + 1.35f * fs + row * legend_rows);  // frame top left
   const ImVec2 b(p0.x + size.x - 0.4f * fs, p0.y + size.y - 2.5f * fs);  // frame bottom right
   if (b.x - a.x < 20.0f || b.y - a.y < 20.0f) return;
   dl->AddText(ImVec2(p0.x, p0.y), text, spec.title.c_str());
@@ -165,20 +189,13 @@ void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec
   dl->PopClipRect();
   dl->AddRect(a, b, frame);
 
-  // Legend, top right inside the frame, only with more than one series or a named one.
-  float lw = 0.0f;
-  for (const PlotSeries& s : series) lw = std::max(lw, ImGui::CalcTextSize(s.label.c_str()).x);
-  if (!series.empty() && lw > 0.0f) {
-    const float row = 1.1f * fs;
-    const ImVec2 la(b.x - lw - 2.6f * fs, a.y + 0.3f * fs);
-    const ImVec2 lb(b.x - 0.3f * fs, la.y + row * series.size() + 0.3f * fs);
-    dl->AddRectFilled(la, lb, IM_COL32(32, 34, 40, 230));
-    for (std::size_t i = 0; i < series.size(); ++i) {
-      const float y = la.y + 0.15f * fs + row * i;
-      dl->AddLine(ImVec2(la.x + 0.3f * fs, y + 0.5f * fs), ImVec2(la.x + 1.6f * fs, y + 0.5f * fs),
-                  series[i].color, std::max(3.0f, spec.line_width));
-      dl->AddText(ImVec2(la.x + 2.0f * fs, y), text, series[i].label.c_str());
-    }
+  // Legend: a short line of each series' colour before its name.
+  for (std::size_t i = 0; i < series.size() && series.size() > 1; ++i) {
+    if (series[i].label.empty()) continue;
+    const ImVec2 at = legend_at[i];
+    dl->AddLine(ImVec2(at.x, at.y + 0.45f * fs), ImVec2(at.x + 1.2f * fs, at.y + 0.45f * fs), series[i].color,
+                std::max(3.0f, spec.line_width));
+    dl->AddText(font, legend_fs, ImVec2(at.x + 1.6f * fs, at.y), text, series[i].label.c_str());
   }
   if (no_data) {
     const char* msg = "no data yet";

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <imgui.h>
 
@@ -33,6 +35,13 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
     std::snprintf(pace, sizeof pace, "flat out");
   }
   char buf[512];
+  if (g.classroom) {
+    // What a class reads from the back of the room; the rest is in the full status line.
+    std::snprintf(buf, sizeof buf, "time %.3f s   |   r_u = %.2f   |   %s   |   %s particles",
+                  s.sim.state.time, s.row.r_u, playing ? "playing" : "paused",
+                  withThousands(static_cast<double>(n)).c_str());
+    return buf;
+  }
   std::snprintf(buf, sizeof buf,
                 "t = %.4f s   |   %s steps/s   |   real time x %.3g   |   %s particles   |   "
                 "%s contacts   |   %d cells   |   r_u = %.2f   |   %.0f frames/s   |   %s, %s",
@@ -47,8 +56,19 @@ std::string captionLine(const Snapshot& s) {
   const Controller& c = s.sim.control;
   char buf[256];
   switch (c.phase) {
-    case Phase::kPacking:
-      return "Packing: the grains settle through the water under gravity";
+    case Phase::kPacking: {
+      // How far the settling has come: the kinetic energy per element against the threshold
+      // that ends it, and the time left before packing.max_time ends it regardless.
+      const Scenario& sc = s.sim.scenario;
+      const double n = std::max<double>(1.0, static_cast<double>(s.sim.state.size()));
+      const double ke = s.row.kinetic_energy / n;
+      std::snprintf(buf, sizeof buf,
+                    "Packing: the grains settle through the water under gravity (motion %.2g x "
+                    "the settled level; at most %.2f s more)",
+                    sc.packing_ke_threshold > 0.0 ? ke / sc.packing_ke_threshold : 0.0,
+                    std::max(0.0, sc.packing_max_time - s.sim.state.time));
+      return buf;
+    }
     case Phase::kConsolidating:
       switch (s.sim.scenario.procedure) {
         case Procedure::kCyclicTorsion:
@@ -116,21 +136,50 @@ float drawStatusBar(const GuiState& g, bool playing, int steps_per_frame) {
   return h;
 }
 
+// Lines of `text` at most `wrap` pixels wide, broken at spaces only (ImGui's own wrapping also
+// breaks after a full stop, which splits numbers such as "0.05").
+std::vector<std::string> wrapAtSpaces(ImFont* font, float size, float wrap, const std::string& text) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t i = 0;
+  while (i <= text.size()) {
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    const std::string word = text.substr(i, j - i);
+    const std::string trial = line.empty() ? word : line + " " + word;
+    if (!line.empty() && font->CalcTextSizeA(size, FLT_MAX, 0.0f, trial.c_str()).x > wrap) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = trial;
+    }
+    i = j + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 void drawCaption(const GuiState& g, float x0, float x1, float y_bottom) {
   const std::string text = captionLine(g.snap);
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   ImFont* font = ImGui::GetFont();
   const float size = ImGui::GetFontSize() * (g.classroom ? 1.3f : 1.1f);
   const float wrap = std::max(50.0f, x1 - x0 - 40.0f);
-  const ImVec2 ts = font->CalcTextSizeA(size, FLT_MAX, wrap, text.c_str());
-  const float x = std::max(x0 + 20.0f, 0.5f * (x0 + x1 - ts.x));
-  const float y = y_bottom - ts.y;
+  const std::vector<std::string> lines = wrapAtSpaces(font, size, wrap, text);
+  float width = 0.0f;
+  for (const std::string& l : lines) width = std::max(width, font->CalcTextSizeA(size, FLT_MAX, 0.0f, l.c_str()).x);
+  const float line_h = size * 1.15f;
+  const float height = line_h * static_cast<float>(lines.size());
+  const float x = std::max(x0 + 20.0f, 0.5f * (x0 + x1 - width));
+  const float y = y_bottom - height;
   const ImU32 col = g.snap.sim.control.liquefied || !g.snap.error.empty()
                         ? IM_COL32(255, 120, 90, 255)
                         : IM_COL32(255, 255, 255, 255);
-  dl->AddRectFilled(ImVec2(x - 10.0f, y - 4.0f), ImVec2(x + ts.x + 10.0f, y + ts.y + 4.0f),
+  dl->AddRectFilled(ImVec2(x - 10.0f, y - 4.0f), ImVec2(x + width + 10.0f, y + height + 4.0f),
                     IM_COL32(0, 0, 0, 170), 6.0f);
-  dl->AddText(font, size, ImVec2(x, y), col, text.c_str(), nullptr, wrap);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    dl->AddText(font, size, ImVec2(x, y + line_h * static_cast<float>(k)), col, lines[k].c_str());
+  }
 }
 
 }  // namespace qs::app

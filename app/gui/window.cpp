@@ -212,6 +212,7 @@ int runGui(const GuiOptions& opt) {
     ImGui::End();
     ImGui::PopStyleVar();
     drawInspector(g, layout);
+    if (g.classroom) drawClassroomStrip(g, sim, layout);
     // The caption along the view's bottom, clear of the renderer's time line and colour bar.
     drawCaption(g, layout.view_pos.x, layout.view_pos.x + layout.view_size.x,
                 layout.view_pos.y + layout.view_size.y - 0.8f * ImGui::GetFontSize());

@@ -328,6 +328,10 @@ void buildScene(const core::Model& model, const core::State& state, const SceneO
     ov.bar.name = name;
     ov.bar.unit = unit;
     ov.bar.scale = scale;
+    if (unit == "Pa" && std::max(std::abs(scale.lo), std::abs(scale.hi)) >= 1e3) {
+      ov.bar.unit = "kPa";  // "20" where it read "2e+04"
+      ov.bar.label_scale = 1e-3;
+    }
     // Clipped by more than half a percent of the range: round-off and the dashpots' small
     // tensions on a range starting at zero are not marked.
     const double slack = 0.005 * (scale.hi - scale.lo);
