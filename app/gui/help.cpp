@@ -7,7 +7,7 @@ namespace qs::app {
 const KeyHelp kKeyHelp[] = {
     {"Space", "play / pause"},
     {"Right", "single step (pauses)"},
-    {"+  /  -", "speed: more / fewer steps per frame"},
+    {"+  /  -", "speed: more / fewer steps per frame; above the top, flat out"},
     {"Backspace", "reset the scenario to its start"},
     {"Ctrl+K", "restart from the packed specimen"},
     {"Ctrl+P", "screenshot of the window (screenshot_000000.png, ...)"},
