@@ -1,5 +1,7 @@
 #include "app/cli/progress.h"
 
+#include "app/sim/report.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -10,19 +12,6 @@ Progress::Progress(std::ostream& out, double end_time, bool terminal, double min
     : out_(out), end_time_(end_time), terminal_(terminal),
       min_interval_(terminal ? min_interval_s : file_interval_s),
       t0_(std::chrono::steady_clock::now()), last_(t0_) {}
-
-std::string formatDuration(double s) {
-  char buf[64];
-  if (!std::isfinite(s) || s < 0) return "?";
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(std::fmod(s, 3600) / 60));
-  } else if (s >= 60) {
-    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(std::fmod(s, 60)));
-  } else {
-    std::snprintf(buf, sizeof buf, "%.0f s", s);
-  }
-  return buf;
-}
 
 void Progress::update(double t, std::int64_t steps, const std::string& caption, bool force) {
   const auto now = std::chrono::steady_clock::now();

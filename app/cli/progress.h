@@ -36,7 +36,4 @@ class Progress {
   bool drawn_ = false;
 };
 
-// "1 h 02 min", "3 min 05 s", "12 s".
-std::string formatDuration(double seconds);
-
 }  // namespace qs::app

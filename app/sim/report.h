@@ -22,6 +22,9 @@ struct Metric {
 
 std::vector<Metric> runMetrics(const Simulation& sim);
 
+// A wall-clock span for people: "42 s", "3 min 05 s", "1 h 12 min"; "?" when not finite or < 0.
+std::string formatDuration(double seconds);
+
 // The least-squares line y = intercept + slope x through the points (about their means); NaN
 // for fewer than two points or no spread in x.
 struct LineFit {

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "app/sim/error.h"
+#include "app/sim/report.h"
 
 extern char** environ;
 
@@ -79,13 +80,6 @@ double fractionDone(const RunJob& job) {
   return 0.0;
 }
 
-std::string duration(double s) {
-  char buf[32];
-  if (s >= 3600.0) std::snprintf(buf, sizeof buf, "%d h %02d min", int(s / 3600), int(std::fmod(s, 3600.0) / 60));
-  else if (s >= 60.0) std::snprintf(buf, sizeof buf, "%d min %02d s", int(s / 60), int(std::fmod(s, 60.0)));
-  else std::snprintf(buf, sizeof buf, "%d s", int(s));
-  return buf;
-}
 
 }  // namespace
 
@@ -166,8 +160,8 @@ std::vector<RunOutcome> runJobs(const std::vector<RunJob>& jobs, int workers, st
       char head[200];
       std::snprintf(head, sizeof head, "%s  runs: %zu/%zu done%s, %zu running, %s elapsed, ETA %s |", terminal ? "\r" : "",
                     done, jobs.size(), failed ? (", " + std::to_string(failed) + " failed").c_str() : "",
-                    running.size(), duration(elapsed).c_str(),
-                    std::isfinite(eta) ? duration(eta).c_str() : "-");
+                    running.size(), formatDuration(elapsed).c_str(),
+                    std::isfinite(eta) ? formatDuration(eta).c_str() : "-");
       progress << head << each << (terminal ? "\x1b[K" : "\n") << std::flush;
     }
     if (done < jobs.size()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
