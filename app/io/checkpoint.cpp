@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/io/atomic_file.h"
+#include "app/io/bytes.h"
 #include "app/io/scenario_file.h"
 #include "app/sim/error.h"
 #include "core/measure.h"
@@ -24,57 +25,8 @@ constexpr char kMagicSpec[8] = {'Q', 'S', 'S', 'P', 'E', 'C', '0', '4'};
 // file of another kind is refused before any of it is believed.
 constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 
-struct Writer {
-  std::string out;
-  template <class T>
-  void pod(const T& v) {
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    pod<std::uint64_t>(v.size());
-    if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-  void str(const std::string& s) {
-    pod<std::uint64_t>(s.size());
-    out += s;
-  }
-};
-
-struct Reader {
-  const std::string& in;
-  std::size_t pos = 0;
-  std::string path;
-  void need(std::size_t n) {
-    if (pos + n > in.size()) throw InputError(path + ": checkpoint is truncated or damaged");
-  }
-  template <class T>
-  void pod(T& v) {
-    need(sizeof v);
-    std::memcpy(static_cast<void*>(&v), in.data() + pos, sizeof v);
-    pos += sizeof v;
-  }
-  template <class T>
-  void vec(std::vector<T>& v) {
-    std::uint64_t n = 0;
-    pod(n);
-    if (n > in.size()) throw InputError(path + ": checkpoint is truncated or damaged");
-    need(n * sizeof(T));
-    v.resize(n);
-    if (n) std::memcpy(static_cast<void*>(v.data()), in.data() + pos, n * sizeof(T));
-    pos += n * sizeof(T);
-  }
-  void str(std::string& s) {
-    std::uint64_t n = 0;
-    pod(n);
-    need(n);
-    s.assign(in.data() + pos, n);
-    pos += n;
-  }
-};
-
-// Each record's fields, in file order, listed once for both directions: `io` is a Writer (with
-// const records) or a Reader.
+// Each record's fields, in file order, listed once for both directions: `io` is a ByteWriter
+// (with const records) or a ByteReader.
 template <class IO, class S>
 void stateFields(IO& io, S& s) {
   io.pod(s.time);
@@ -137,10 +89,10 @@ void controllerFields(IO& io, C& c) {
 }
 
 // The live parameters, by their table (app/sim/live.h), each as a double.
-void liveFields(Writer& w, const LiveParameters& p) {
+void liveFields(ByteWriter& w, const LiveParameters& p) {
   for (const LiveParameter& row : liveParameters()) w.pod(row.get(p));
 }
-void liveFields(Reader& r, LiveParameters& p) {
+void liveFields(ByteReader& r, LiveParameters& p) {
   for (const LiveParameter& row : liveParameters()) {
     double v = 0.0;
     r.pod(v);
@@ -155,14 +107,14 @@ void rowFields(IO& io, R& r) {
   io.vec(r.probe_e);
 }
 
-void putState(Writer& w, const core::State& s) {
+void putState(ByteWriter& w, const core::State& s) {
   stateFields(w, s);
   std::ostringstream rng;
   rng << s.rng;
   w.str(rng.str());
 }
 
-void getState(Reader& r, core::State& s) {
+void getState(ByteReader& r, core::State& s) {
   stateFields(r, s);
   std::string rng;
   r.str(rng);
@@ -176,12 +128,12 @@ void getState(Reader& r, core::State& s) {
   }
 }
 
-void putRows(Writer& w, const History& h) {
+void putRows(ByteWriter& w, const History& h) {
   w.pod<std::uint64_t>(h.rows.size());
   for (const HistoryRow& r : h.rows) rowFields(w, r);
 }
 
-void getRows(Reader& rd, History& h) {
+void getRows(ByteReader& rd, History& h) {
   std::uint64_t n = 0;
   rd.pod(n);
   if (n > rd.in.size()) throw InputError(rd.path + ": checkpoint is truncated or damaged");
@@ -192,16 +144,7 @@ void getRows(Reader& rd, History& h) {
 // The file's bytes less its checksum, once the checksum holds. Only a regular file is read
 // (a link to /dev/zero would never end).
 std::string slurp(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": " + what + " not found");
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path + ": not a regular file, so not a quicksand " + what);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": " + what + " cannot be read");
-  std::stringstream b;
-  b << in.rdbuf();
-  std::string bytes = b.str();
+  std::string bytes = readWholeFile(path, what);
   if (bytes.size() < 8 + kChecksumBytes) throw InputError(path + ": " + what + " is truncated or damaged");
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - kChecksumBytes, kChecksumBytes);
@@ -212,12 +155,12 @@ std::string slurp(const std::string& path, const char* what) {
   return bytes;
 }
 
-void writeWithChecksum(const std::string& path, Writer& w) {
+void writeWithChecksum(const std::string& path, ByteWriter& w) {
   w.pod(core::fnv1a(w.out.data(), w.out.size()));
   writeFileAtomically(path, w.out);
 }
 
-void checkMagic(Reader& r, const char (&magic)[8]) {
+void checkMagic(ByteReader& r, const char (&magic)[8]) {
   char m[8];
   r.need(8);
   std::memcpy(m, r.in.data(), 8);
@@ -278,7 +221,7 @@ std::string keyChangingTheRun(const std::string& written, const std::string& now
 }
 
 void writeCheckpoint(const Simulation& sim, const std::string& path) {
-  Writer w;
+  ByteWriter w;
   w.out.append(kMagicSim, 8);
   w.str(resolvedToml(sim.scenario));
   putState(w, sim.state);
@@ -291,7 +234,7 @@ void writeCheckpoint(const Simulation& sim, const std::string& path) {
 
 void readCheckpoint(Simulation& sim, const std::string& path) {
   const std::string bytes = slurp(path, "checkpoint");
-  Reader r{bytes, 0, path};
+  ByteReader r{bytes, 0, path};
   checkMagic(r, kMagicSim);
   std::string toml;
   r.str(toml);
@@ -309,7 +252,7 @@ void readCheckpoint(Simulation& sim, const std::string& path) {
 }
 
 void writeSpecimen(const core::State& state, const std::string& path) {
-  Writer w;
+  ByteWriter w;
   w.out.append(kMagicSpec, 8);
   putState(w, state);
   writeWithChecksum(path, w);
@@ -319,7 +262,7 @@ std::string specimenFormat() { return std::string(kMagicSpec, 8); }
 
 core::State readSpecimen(const std::string& path) {
   const std::string bytes = slurp(path, "specimen file");
-  Reader r{bytes, 0, path};
+  ByteReader r{bytes, 0, path};
   checkMagic(r, kMagicSpec);
   core::State s;
   getState(r, s);
