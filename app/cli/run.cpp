@@ -2,7 +2,8 @@
 // [--vtk] [--resume] [--frames ...]`: the headless runner. It drives the same advanceSimulation
 // as the window and writes DIR/scenario.toml (resolved), DIR/history.csv, DIR/checkpoint.qs every
 // time.checkpoint_steps steps (write-then-rename), DIR/packing.csv when the packing ran first,
-// DIR/strip.csv for sand boiling and, on request, the ParaView series and the frames.
+// DIR/strip.csv for sand boiling, DIR/replay.qsr (the test's state at every output row, for
+// `quicksand gui DIR`) and, on request, the ParaView series and the frames.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "app/io/checkpoint.h"
 #include "app/io/folder_lock.h"
 #include "app/io/memory_budget.h"
+#include "app/io/replay_file.h"
 #include "app/io/history_csv.h"
 #include "app/io/scenario_file.h"
 #include "app/io/specimen_cache.h"
@@ -201,6 +203,19 @@ int runScenario(const RunOptions& opt) {
     frames->capture(sim);
   }
 #endif
+  // replay.qsr holds what the VTK series shows; a run that packs first starts it with the test.
+  const std::string replay_path = dir + "/" + kReplayFileName;
+  std::unique_ptr<ReplayWriter> replay;
+  if (opt.replay && filmed()) {
+    if (opt.resume) {
+      replay = std::make_unique<ReplayWriter>(ReplayWriter::resume(replay_path, sim));
+    } else {
+      replay = std::make_unique<ReplayWriter>(replay_path, sim);
+      replay->write(sim, true);
+    }
+  } else {
+    std::filesystem::remove(replay_path);  // never another run's
+  }
   const std::int64_t ckpt_steps = scenario.checkpoint_steps;
   const std::int64_t vtk_steps = stepsIn(scenario.vtk_interval, scenario.dt);
   const std::int64_t out_steps = stepsIn(scenario.output_interval, scenario.dt);
@@ -234,6 +249,11 @@ int runScenario(const RunOptions& opt) {
       history.update(sim.history);
       if (restarted) strip.restart();
       if (sim.state.step % out_steps == 0 || restarted) strip.write(sim);
+      if (opt.replay && filmed()) {
+        // Before the checkpoint of the same step, so that a resumed run keeps this record.
+        if (restarted || !replay) replay = std::make_unique<ReplayWriter>(replay_path, sim);
+        replay->write(sim, restarted || simulationDone(sim));
+      }
 #if QS_HAVE_VTK
       if (vtk && filmed() && (sim.state.step % vtk_steps == 0 || restarted)) vtk->write(sim);
 #endif

@@ -66,6 +66,7 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
       ->check(threadCount());
   cmd->add_flag("--vtk", opt.vtk, "write a ParaView series (particles .vtp, cells .vti, .pvd)");
   cmd->add_flag("--resume", opt.resume, "continue from DIR/checkpoint.qs");
+  cmd->add_flag("!--no-replay", opt.replay, "do not write DIR/replay.qsr (what `quicksand gui DIR` opens)");
   cmd->add_flag("--frames", opt.frames,
                 "write PNG frames DIR/frames/frame_NNNNN.png (OSMesa) during the test");
   cmd->add_option("--fps", opt.fps, "with --frames: the film's frames per second of playback (default 25)")

@@ -16,6 +16,7 @@ struct RunOptions {
   int threads = -1;
   bool vtk = false;
   bool resume = false;
+  bool replay = true;        // DIR/replay.qsr (--no-replay: none)
   bool frames = false;       // --frames: PNG frames through OSMesa
   double fps = 25.0;         // the film's frames per second of playback
   double speed = 0.0;        // simulated seconds a film second shows (0: from the duration)

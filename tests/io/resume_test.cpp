@@ -1,6 +1,6 @@
 // Checkpoints: a run killed (SIGKILL) after it wrote a checkpoint, or at random moments while it
 // writes them, and resumed with --resume ends in exactly the bytes of an unbroken run (state,
-// controller and history), and in-process a save / load / continue equals continuing.
+// controller and history; the replay file too), and in-process a save / load / continue equals continuing.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -92,6 +92,9 @@ TEST(Resume, KilledRunResumesBitForBit) {
   ASSERT_FALSE(full.empty());
   EXPECT_TRUE(full == slurp(out + "/checkpoint.qs")) << "final checkpoints differ";
   EXPECT_EQ(slurp(dir + "/full/history.csv"), slurp(out + "/history.csv"));
+  // The replay file too: the records past the checkpoint (a torn one among them, perhaps) were
+  // cut and written again, none twice.
+  EXPECT_TRUE(slurp(dir + "/full/replay.qsr") == slurp(out + "/replay.qsr")) << "replay files differ";
 }
 
 
