@@ -1,4 +1,4 @@
-// `quicksand gui [SCENARIO]`: the live window (gui_window.h).
+// `quicksand gui [SCENARIO | DIR]`: the live window, or the replay of a run's folder (window.h).
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,8 +14,12 @@ namespace qs::app {
 void addGuiCommand(CLI::App& cli, Action& action) {
   auto opt = std::make_shared<GuiOptions>();
   CLI::App* cmd = cli.add_subcommand(
-      "gui", "open the live window: step a scenario, colour, inspect and plot it (F1: keys)");
-  cmd->add_option("scenario", opt->scenario, "built-in name or scenario file (default: demo)");
+      "gui", "open the live window: step a scenario, colour, inspect and plot it (F1: keys); "
+             "or replay a finished run's folder");
+  cmd->add_option("scenario", opt->scenario,
+                  "built-in name or scenario file (default: demo), or a run's folder (its replay.qsr)");
+  cmd->add_option("--at", opt->replay_at, "replay: open at this simulated time, s (default: the last record)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", opt->sets, "override a scenario key, key=value (repeatable)");
   cmd->add_option("--threads", opt->threads,
                   "physics threads (default: all cores but one, so drawing keeps a core)")

@@ -6,9 +6,10 @@ namespace qs::app {
 
 const KeyHelp kKeyHelp[] = {
     {"Space", "play / pause"},
-    {"Right", "single step (pauses)"},
-    {"+  /  -", "speed: more / fewer steps per frame"},
-    {"Backspace", "reset the scenario to its start"},
+    {"Right", "single step (pauses); replay: one record on"},
+    {"Left  Home  End", "replay: one record back, the first record, the last"},
+    {"+  /  -", "speed: more / fewer steps (replay: records) per frame"},
+    {"Backspace", "reset the scenario to its start (replay: the first record)"},
     {"Ctrl+K", "restart from the packed specimen"},
     {"Ctrl+P", "screenshot of the window (screenshot_000000.png, ...)"},
     {"Ctrl+R", "start / stop recording frames of the 3-D view to a folder"},

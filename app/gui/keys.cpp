@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app/gui/timeline.h"
 #include "app/gui/view.h"
 
 namespace qs::app {
@@ -21,7 +22,7 @@ render::CellView nextCellView(render::CellView v) {
   return render::CellView::kHidden;
 }
 
-void handleKeys(GuiState& g, SimThread& sim) {
+void handleKeys(GuiState& g, SnapshotSource& sim) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
   auto pressed = [](int key, bool repeat = false) { return ImGui::IsKeyPressed(key, repeat); };
@@ -45,6 +46,7 @@ void handleKeys(GuiState& g, SimThread& sim) {
     if (pressed(GLFW_KEY_Q)) g.quit = true;
     return;
   }
+  if (g.replay) handleTimelineKeys(*g.replay);
   if (pressed(GLFW_KEY_SPACE)) sim.withControls(togglePlay);
   if (pressed(GLFW_KEY_RIGHT, true)) sim.withControls(requestSingleStep);
   if (pressed(GLFW_KEY_EQUAL, true) || pressed(GLFW_KEY_KP_ADD, true)) sim.withControls(speedUp);
@@ -53,7 +55,9 @@ void handleKeys(GuiState& g, SimThread& sim) {
   }
   if (pressed(GLFW_KEY_BACKSPACE)) sim.withControls(requestReset);
   if (pressed(GLFW_KEY_C)) {
-    chooseQuantity(g.view, nextQuantity(g.view.color_by), g.snap.sim.scenario);
+    Quantity q = nextQuantity(g.view.color_by);
+    while (g.replay && !g.replay->holds(q)) q = nextQuantity(q);  // what the file holds
+    chooseQuantity(g.view, q, g.snap.sim.scenario);
     g.view_dirty = true;
   }
   if (pressed(GLFW_KEY_B)) {

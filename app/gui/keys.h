@@ -7,7 +7,7 @@
 
 namespace qs::app {
 
-void handleKeys(GuiState& g, SimThread& sim);
+void handleKeys(GuiState& g, SnapshotSource& sim);
 
 // The next colour-by quantity after c in the quantity table (wrapping), and the next cell view.
 Quantity nextQuantity(Quantity c);

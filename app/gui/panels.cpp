@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/gui/plot.h"
+#include "app/gui/timeline.h"
 #include "app/gui/view.h"
 #include "app/io/scenario_file.h"
 #include "core/domain.h"
@@ -58,7 +59,7 @@ int touchingContacts(const core::State& state, const core::Domain& domain, std::
 
 // A slider over a live parameter shown in its display unit (live.h's table); queues an edit when
 // the user lets go of it (so a drag is one logged edit, not hundreds).
-static void paramSlider(GuiState& g, SimThread& sim, const LiveParameter& row, double scenario) {
+static void paramSlider(GuiState& g, SnapshotSource& sim, const LiveParameter& row, double scenario) {
   double value = row.get(g.edit);
   float v = static_cast<float>(value * row.display_scale);
   const std::string label = std::string(row.label) + " (" + row.display_unit + ")";
@@ -75,7 +76,30 @@ static void paramSlider(GuiState& g, SimThread& sim, const LiveParameter& row, d
   }
 }
 
-static void simulationSection(GuiState& g, SimThread& sim, const Controls& c) {
+void drawSpeedButtons(SnapshotSource& sim, int per_frame, const char* unit, const char* tooltip) {
+  const float bw = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  if (ImGui::Button(" - ", ImVec2(bw, 0))) sim.withControls(speedDown);
+  ImGui::SameLine();
+  ImGui::Button((std::to_string(per_frame) + unit).c_str(), ImVec2(bw, 0));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
+  ImGui::SameLine();
+  if (ImGui::Button(" + ", ImVec2(bw, 0))) sim.withControls(speedUp);
+}
+
+void drawCaptureButtons(GuiState& g) {
+  const float bw = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  if (ImGui::Button("Screenshot", ImVec2(1.5f * bw, 0))) g.screenshot_requested = true;
+  ImGui::SameLine();
+  if (ImGui::Button(g.recording ? "Stop recording" : "Record frames", ImVec2(-1.0f, 0))) {
+    g.recording = !g.recording;
+  }
+  if (g.recording) {
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s/frame_%05d.png",
+                       g.record_dir.c_str(), g.record_index);
+  }
+}
+
+static void simulationSection(GuiState& g, SnapshotSource& sim, const Controls& c) {
   const Snapshot& s = g.snap;
   ImGui::Text("Scenario");
   ImGui::SameLine();
@@ -98,30 +122,17 @@ static void simulationSection(GuiState& g, SimThread& sim, const Controls& c) {
   if (ImGui::Button("Step", ImVec2(bw, 0))) sim.withControls(requestSingleStep);
   ImGui::SameLine();
   if (ImGui::Button("Reset", ImVec2(bw, 0))) sim.withControls(requestReset);
-  if (ImGui::Button(" - ", ImVec2(bw, 0))) sim.withControls(speedDown);
-  ImGui::SameLine();
-  ImGui::Button((std::to_string(c.steps_per_frame) + "/frame").c_str(), ImVec2(bw, 0));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("steps per frame (+/- keys)");
-  ImGui::SameLine();
-  if (ImGui::Button(" + ", ImVec2(bw, 0))) sim.withControls(speedUp);
+  drawSpeedButtons(sim, c.steps_per_frame, "/frame", "steps per frame (+/- keys)");
   if (ImGui::Button("Restart from packed specimen", ImVec2(-1.0f, 0))) {
     sim.withControls(requestRestartPacked);
   }
-  if (ImGui::Button("Screenshot", ImVec2(1.5f * bw, 0))) g.screenshot_requested = true;
-  ImGui::SameLine();
-  if (ImGui::Button(g.recording ? "Stop recording" : "Record frames", ImVec2(-1.0f, 0))) {
-    g.recording = !g.recording;
-  }
-  if (g.recording) {
-    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s/frame_%05d.png",
-                       g.record_dir.c_str(), g.record_index);
-  }
+  drawCaptureButtons(g);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("%s", s.sim.scenario.description.c_str());
   ImGui::PopStyleColor();
 }
 
-static void parameterSection(GuiState& g, SimThread& sim) {
+static void parameterSection(GuiState& g, SnapshotSource& sim) {
   const Scenario& sc = g.snap.sim.scenario;
   LiveParameters& p = g.edit;
   const bool boiling = sc.procedure == Procedure::kSandBoiling;
@@ -166,7 +177,10 @@ static void viewSection(GuiState& g) {
   ImGui::PushItemWidth(-7.0f * ImGui::GetFontSize());
   if (ImGui::BeginCombo("colour by", quantityInfo(v.color_by).label)) {
     for (const QuantityInfo& q : quantities()) {
-      if (ImGui::Selectable(q.label, q.quantity == v.color_by)) {
+      // A replay offers only what its file holds.
+      const bool held = !g.replay || g.replay->holds(q.quantity);
+      if (ImGui::Selectable(q.label, q.quantity == v.color_by,
+                            held ? ImGuiSelectableFlags_None : ImGuiSelectableFlags_Disabled)) {
         chooseQuantity(v, q.quantity, g.snap.sim.scenario);
         changed = true;
       }
@@ -228,17 +242,21 @@ static void logSection(const GuiState& g) {
   ImGui::EndChild();
 }
 
-void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout) {
+void drawControlPanel(GuiState& g, SnapshotSource& sim, const GuiLayout& layout) {
   const Controls c = sim.peekControls();
   ImGui::SetNextWindowPos(layout.left_pos);
   ImGui::SetNextWindowSize(layout.left_size);
   ImGui::Begin("quicksand", nullptr, kPanelFlags);
   g.editing = false;
-  if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
-    simulationSection(g, sim, c);
-  }
-  if (ImGui::CollapsingHeader("Live parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
-    parameterSection(g, sim);
+  if (g.replay) {
+    if (ImGui::CollapsingHeader("Replay", ImGuiTreeNodeFlags_DefaultOpen)) drawTimeline(g, *g.replay);
+  } else {
+    if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
+      simulationSection(g, sim, c);
+    }
+    if (ImGui::CollapsingHeader("Live parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+      parameterSection(g, sim);
+    }
   }
   if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) viewSection(g);
   if (ImGui::CollapsingHeader("Log", ImGuiTreeNodeFlags_DefaultOpen)) logSection(g);
@@ -265,6 +283,7 @@ void drawPlotPanel(const GuiState& g, const GuiLayout& layout) {
   const float ph = avail / n_plots - ImGui::GetStyle().ItemSpacing.y;
   const ImVec2 size(ImGui::GetContentRegionAvail().x, ph);
   const ImU32 white = IM_COL32(235, 235, 235, 255);
+  const bool replay = g.replay != nullptr;  // a dot marks the record's time on every plot
 
   std::vector<PlotSeries> u_series, e_series;
   u_series.push_back({"mean", white, &h.time, &h.u_mean});
@@ -278,22 +297,26 @@ void drawPlotPanel(const GuiState& g, const GuiLayout& layout) {
     PlotSpec d{"(a) input displacement", "time (s)", "shear displacement (mm)"};
     d.y_scale = 1e3;
     d.zero_line = true;
+    d.mark_last = replay;
     d.line_width = lw;
     drawPlot(d, {{"loading plate", seriesColor(0), &h.time, &h.shear_displacement}}, size);
   }
   PlotSpec u{"(b) excess pore pressure", "time (s)", "u (kPa)"};
   u.y_scale = 1e-3;
   u.zero_line = true;
+  u.mark_last = replay;
   u.line_width = lw;
   drawPlot(u, u_series, size);
   if (!g.classroom) {
     PlotSpec e{"(c) void ratio", "time (s)", "e (-)"};
+    e.mark_last = replay;
     e.line_width = lw;
     drawPlot(e, e_series, size);
   }
   PlotSpec t{"(d) shear stress at the base", "time (s)", "tau (kPa)"};
   t.y_scale = 1e-3;
   t.zero_line = true;
+  t.mark_last = replay;
   t.line_width = lw;
   drawPlot(t, {{"base plate", seriesColor(1), &h.time, &h.shear_stress_base}}, size);
   PlotSpec sp{"effective stress path", "mean effective stress p' (kPa)", "tau (kPa)"};
@@ -332,8 +355,14 @@ void drawInspector(const GuiState& g, const GuiLayout& layout) {
                 touchingContacts(st, s.sim.model.domain, i));
     ImGui::Text("x = (%.2f, %.2f, %.2f) mm", st.x[i].x() * 1e3, st.x[i].y() * 1e3,
                 st.x[i].z() * 1e3);
-    ImGui::Text("v = (%.3g, %.3g, %.3g) m/s", st.v[i].x(), st.v[i].y(), st.v[i].z());
-    ImGui::Text("|F| = %.3g N", st.force[i].norm());
+    if (g.replay) {
+      // A replay keeps positions and travel, not velocities and forces.
+      const core::Vec3 d = st.travel[i] - g.replay->travelReference()[i];
+      ImGui::Text("displacement = (%.3g, %.3g, %.3g) mm", d.x() * 1e3, d.y() * 1e3, d.z() * 1e3);
+    } else {
+      ImGui::Text("v = (%.3g, %.3g, %.3g) m/s", st.v[i].x(), st.v[i].y(), st.v[i].z());
+      ImGui::Text("|F| = %.3g N", st.force[i].norm());
+    }
   }
   if (sel.cell) {
     const Cell& c = *sel.cell;

@@ -1,7 +1,7 @@
 // The window's panels: the control panel on the left (simulation controls, live parameters,
 // view settings, log), the plots on the right (seed Fig. 8 time histories and the effective
 // stress path), and the inspector of the picked element or cell. Each draws from GuiState and
-// sends what the user asks for to the physics thread through SimThread::withControls.
+// sends what the user asks for to its source (source.h: the physics thread or a replay).
 #pragma once
 
 #include <string>
@@ -22,7 +22,11 @@ struct GuiLayout {
 };
 GuiLayout computeLayout(float status_height, bool classroom);
 
-void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout);
+// The live and the replay controls share these: the speed (- / per_frame unit / +, the
+// Controls' steps_per_frame), the screenshot and record-frames buttons.
+void drawSpeedButtons(SnapshotSource& sim, int per_frame, const char* unit, const char* tooltip);
+void drawCaptureButtons(GuiState& g);
+void drawControlPanel(GuiState& g, SnapshotSource& sim, const GuiLayout& layout);
 void drawPlotPanel(const GuiState& g, const GuiLayout& layout);
 void drawInspector(const GuiState& g, const GuiLayout& layout);
 

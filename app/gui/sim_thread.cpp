@@ -22,6 +22,17 @@ static double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+std::vector<ProbeSample> sampleProbes(const Simulation& sim, const std::vector<Cell>& cells) {
+  std::vector<ProbeSample> out;
+  for (const Cell& c : cells) {
+    ProbeSample p;
+    p.cell = c;
+    p.valid = cellValues(sim, c.j, c.k, c.l, p.u, p.e);
+    out.push_back(p);
+  }
+  return out;
+}
+
 bool applyLiveEdit(LiveParameters& live, const ParamEdit& edit) {
   return setLive(live, edit.key, edit.value);
 }
@@ -104,13 +115,7 @@ void SimThread::publish(Simulation& sim, std::int64_t steps) {
   s.scenario_name = scenario_name_;
   copyForView(sim, s.sim);
   s.row = latestHistory(sim);
-  s.probes.clear();
-  for (const Cell& c : probes) {
-    ProbeSample p;
-    p.cell = c;
-    p.valid = cellValues(sim, c.j, c.k, c.l, p.u, p.e);
-    s.probes.push_back(p);
-  }
+  s.probes = sampleProbes(sim, probes);
   s.caption = phaseCaption(sim);
   s.done = simulationDone(sim);
   s.steps_last_chunk = steps;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "app/gui/controls.h"
+#include "app/gui/source.h"
 #include "app/sim/history.h"
 #include "app/sim/simulation.h"
 
@@ -53,6 +54,9 @@ struct Snapshot {
   std::string error;                 // why the physics stopped (divergence, bad scenario)
 };
 
+// The probe cells' values in sim now (1-based cells; outside the grid: not valid).
+std::vector<ProbeSample> sampleProbes(const Simulation& sim, const std::vector<Cell>& cells);
+
 // Applies one edit to the live parameters (app/sim/live.h, picked up by the next
 // advanceSimulation), by their table's key and range. False for an unknown key or a value out of
 // range (nothing changes then).
@@ -61,19 +65,19 @@ bool applyLiveEdit(LiveParameters& live, const ParamEdit& edit);
 // The copy published in a snapshot: all of `sim` but the workspace and the history rows.
 void copyForView(const Simulation& sim, Simulation& view);
 
-class SimThread {
+class SimThread : public SnapshotSource {
  public:
   // Loads the scenario (built-in name or path, with --set overrides) and starts the thread.
   // Throws InputError for a bad scenario before any thread starts.
   SimThread(const std::string& scenario, const std::vector<std::string>& sets, int threads);
-  ~SimThread();  // stops the thread (interrupting a chunk) and joins it
+  ~SimThread() override;  // stops the thread (interrupting a chunk) and joins it
   SimThread(const SimThread&) = delete;
   SimThread& operator=(const SimThread&) = delete;
 
   // Render thread, once per frame: allows the next chunk to run.
-  void requestFrame();
+  void requestFrame() override;
   // Swaps the newest snapshot into `out` if one was published since the last call; true then.
-  bool takeSnapshot(Snapshot& out);
+  bool takeSnapshot(Snapshot& out) override;
   // Runs f(Controls&) under the lock; wakes the physics thread (an edit or request may be due).
   template <class F>
   void withControls(F&& f) {
@@ -87,13 +91,14 @@ class SimThread {
     }
     wake_.notify_all();
   }
+  void editControls(const std::function<void(Controls&)>& f) override { withControls(f); }
   // A copy of the controls, for display (no wake-up).
-  Controls peekControls() {
+  Controls peekControls() override {
     std::lock_guard<std::mutex> lock(mutex_);
     return controls_;
   }
   // Probe cells sampled after every chunk (1-based).
-  void setProbes(const std::vector<Cell>& probes);
+  void setProbes(const std::vector<Cell>& probes) override;
 
   std::int64_t chunksDone() const { return chunks_done_.load(); }
   // True while the physics thread builds a new scenario (the snapshot is the old one).

@@ -18,6 +18,7 @@
 
 namespace qs::app {
 
+class ReplaySource;
 
 struct ViewSettings {
   render::Camera camera;
@@ -42,7 +43,8 @@ struct Selection {
 };
 
 struct GuiState {
-  Snapshot snap;                    // newest snapshot taken from the physics thread
+  Snapshot snap;                    // newest snapshot taken from the source (source.h)
+  ReplaySource* replay = nullptr;   // the source when the window replays a finished run
   bool have_snap = false;
   GuiHistory history;
   ViewSettings view;

@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include "app/gui/replay_source.h"
+
 namespace qs::app {
 
 static std::string withThousands(double v) {
@@ -27,6 +29,15 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
   const double contacts = 0.5 * s.row.coordination * static_cast<double>(n);
   const int cells = s.sim.model.fluid.grid.count();
   char buf[512];
+  if (g.replay) {
+    std::snprintf(buf, sizeof buf,
+                  "replay   |   t = %.4f s   |   record %zu of %zu   |   %s particles   |   %d cells   |   "
+                  "r_u = %.2f   |   %.0f frames/s   |   %s, %d records/frame",
+                  s.sim.state.time, g.replay->index() + 1, g.replay->count(),
+                  withThousands(static_cast<double>(n)).c_str(), cells, s.row.r_u, g.fps,
+                  playing ? "playing" : "paused", steps_per_frame);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf,
                 "t = %.4f s   |   %s steps/s   |   real time x %.3g   |   %s particles   |   "
                 "%s contacts   |   %d cells   |   r_u = %.2f   |   %.0f frames/s   |   %s, %d "

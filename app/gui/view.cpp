@@ -116,7 +116,7 @@ Selection pickInScene(const render::Scene& scene, double px, double py, int widt
   return sel;
 }
 
-void handleViewMouse(GuiState& g, SimThread& sim, ImVec2 pos, ImVec2 size,
+void handleViewMouse(GuiState& g, SnapshotSource& sim, ImVec2 pos, ImVec2 size,
                      const render::Scene& scene) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool hovered = ImGui::IsItemHovered();

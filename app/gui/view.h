@@ -26,7 +26,7 @@ Eigen::Matrix4d inverseViewProjection(const render::Camera& camera, float aspect
 // Handles the mouse over the view image whose top-left corner is `pos` and size `size`
 // (ImGui screen units); the ImGui item just drawn must be that image. Marks the view dirty when
 // the camera moves; on a click picks with `scene` (the scene last drawn) and updates the probes.
-void handleViewMouse(GuiState& g, SimThread& sim, ImVec2 pos, ImVec2 size,
+void handleViewMouse(GuiState& g, SnapshotSource& sim, ImVec2 pos, ImVec2 size,
                      const render::Scene& scene);
 
 // Picks what lies under view pixel (px, py) of a width x height view of `scene`: the nearest

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include "app/gui/glfw_context.h"
@@ -23,7 +24,9 @@
 #include "app/gui/status.h"
 #include "app/gui/view.h"
 #include "app/io/png_writer.h"
+#include "app/gui/replay_source.h"
 #include "app/gui/sim_thread.h"
+#include "app/gui/timeline.h"
 #include "render/renderer.h"
 
 namespace qs::app {
@@ -114,7 +117,19 @@ int runGui(const GuiOptions& opt) {
   if (threads <= 0) {
     threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
   }
-  SimThread sim(opt.scenario, opt.sets, threads);
+  // A run's folder replays that run; anything else names a scenario to simulate.
+  const std::string replay_dir = replayFolder(opt.scenario);
+  std::unique_ptr<SnapshotSource> source;
+  ReplaySource* replay = nullptr;
+  if (!replay_dir.empty()) {
+    auto r = std::make_unique<ReplaySource>(replay_dir, opt.replay_at);
+    replay = r.get();
+    source = std::move(r);
+    if (!replay->problem().empty()) std::cerr << "quicksand gui: " << replay->problem() << "\n";
+  } else {
+    source = std::make_unique<SimThread>(opt.scenario, opt.sets, threads);
+  }
+  SnapshotSource& sim = *source;
   if (opt.steps_per_frame > 0) {
     sim.withControls([&](Controls& c) { c.steps_per_frame = opt.steps_per_frame; });
   }
@@ -130,7 +145,7 @@ int runGui(const GuiOptions& opt) {
       }
     }
   }
-  GlfwContext ctx(width, height, "quicksand — " + opt.scenario);
+  GlfwContext ctx(width, height, "quicksand — " + (replay ? "replay of " : std::string()) + opt.scenario);
   ctx.makeCurrent();
   ctx.setSwapInterval(0);
   const GuiGl gl = loadGuiGl(ctx);
@@ -148,6 +163,7 @@ int runGui(const GuiOptions& opt) {
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   GuiState g;
+  g.replay = replay;
   g.classroom = opt.classroom;
   g.record_dir = opt.record_dir;
   ViewTexture view_tex;
@@ -168,7 +184,11 @@ int runGui(const GuiOptions& opt) {
     sim.requestFrame();
     if (sim.takeSnapshot(g.snap)) {
       g.have_snap = true;
-      appendSample(g.history, g.snap);
+      if (replay) {
+        showRecord(g, *replay);
+      } else {
+        appendSample(g.history, g.snap);
+      }
       g.view_dirty = true;
       if (!g.editing) g.edit = g.snap.sim.live;
     }

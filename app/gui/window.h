@@ -1,5 +1,6 @@
 // `quicksand gui`: the window loop. The render thread (this one) polls events, takes the newest
-// snapshot from the physics thread (sim_thread.h), lays out the panels, redraws the 3-D view
+// snapshot from its source (the physics thread, sim_thread.h, or a finished run's replay,
+// replay_source.h), lays out the panels, redraws the 3-D view
 // only when something changed, draws ImGui, and handles screenshots and frame recording.
 #pragma once
 
@@ -9,7 +10,7 @@
 namespace qs::app {
 
 struct GuiOptions {
-  std::string scenario = "demo";
+  std::string scenario = "demo";   // or a run's folder (replay.qsr in it): replay that run
   std::vector<std::string> sets;   // --set key=value overrides
   int width = 0, height = 0;       // window size; 0 = 1600 x 900 or the screen if smaller
   int threads = 0;                 // physics threads; 0 = all cores but one (at least one)
@@ -18,6 +19,7 @@ struct GuiOptions {
   bool classroom = false;          // start with the classroom preset
   int steps_per_frame = 0;         // 0: keep the default
   std::string record_dir = "out/gui/frames";
+  double replay_at = -1.0;         // a replay opens at this time, s (< 0: its last record)
 };
 
 // Runs the window until it is closed; returns the exit code. Prints the frame count, frames/s
