@@ -1,7 +1,7 @@
 // The window's panels: the control panel on the left (simulation controls, live parameters,
 // view settings, log), the plots on the right (seed Fig. 8 time histories and the effective
 // stress path), and the inspector of the picked element or cell. Each draws from GuiState and
-// sends what the user asks for to the physics thread through SimThread::withControls.
+// sends what the user asks for to its source (source.h: the physics thread or a replay).
 #pragma once
 
 #include <string>
@@ -22,11 +22,17 @@ struct GuiLayout {
 };
 GuiLayout computeLayout(float status_height, bool classroom);
 
-void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout);
+// The live and the replay controls share these: the speed (- / per_frame unit / +, the
+// Controls' steps_per_frame; "flat out" for a live run that steps as fast as it can, a click
+// slows it), the screenshot and record-frames buttons.
+void drawSpeedButtons(SnapshotSource& sim, int per_frame, const char* unit, const char* tooltip,
+                      bool flat_out = false);
+void drawCaptureButtons(GuiState& g);
+void drawControlPanel(GuiState& g, SnapshotSource& sim, const GuiLayout& layout);
 void drawPlotPanel(const GuiState& g, const GuiLayout& layout);
 // The classroom preset's controls: Play/Pause, Start again, Help and All controls (leaves the
 // preset), large, over the view's top left corner.
-void drawClassroomStrip(GuiState& g, SimThread& sim, const GuiLayout& layout);
+void drawClassroomStrip(GuiState& g, SnapshotSource& sim, const GuiLayout& layout);
 void drawInspector(const GuiState& g, const GuiLayout& layout);
 
 // Touching contacts of element i in the snapshot's state (pairs closer than r_i + r_j).

@@ -8,6 +8,8 @@
 
 #include <imgui.h>
 
+#include "app/gui/replay_source.h"
+
 namespace qs::app {
 
 static std::string withThousands(double v) {
@@ -35,6 +37,15 @@ std::string statusLine(const GuiState& g, bool playing, int steps_per_frame) {
     std::snprintf(pace, sizeof pace, "flat out");
   }
   char buf[512];
+  if (g.replay) {
+    std::snprintf(buf, sizeof buf,
+                  "replay   |   t = %.4f s   |   record %zu of %zu   |   %s particles   |   %d cells   |   "
+                  "r_u = %.2f   |   %.0f frames/s   |   %s, %d records/frame",
+                  s.sim.state.time, g.replay->index() + 1, g.replay->count(),
+                  withThousands(static_cast<double>(n)).c_str(), cells, s.row.r_u, g.fps,
+                  playing ? "playing" : "paused", steps_per_frame);
+    return buf;
+  }
   if (g.classroom) {
     // What a class reads from the back of the room; the rest is in the full status line.
     std::snprintf(buf, sizeof buf, "time %.3f s   |   r_u = %.2f   |   %s   |   %s particles",
