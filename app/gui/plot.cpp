@@ -5,54 +5,13 @@
 #include <cstdio>
 #include <limits>
 
+#include "render/ticks.h"
+
 namespace qs::app {
 
-double niceStep(double span, int target) {
-  if (!(span > 0.0) || target < 1) return 1.0;
-  const double raw = span / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  const double nice = f < 1.5 ? 1.0 : (f < 3.5 ? 2.0 : (f < 7.5 ? 5.0 : 10.0));
-  return nice * mag;
-}
-
-namespace {
-
-struct Range {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  bool empty() const { return !(lo <= hi); }
-};
-
-// Pads a range by 5 % (a flat one to a unit-ish width around its value).
-void pad(Range& r) {
-  if (r.empty()) {
-    r.lo = 0.0;
-    r.hi = 1.0;
-    return;
-  }
-  const double span = r.hi - r.lo;
-  const double m = span > 0.0 ? 0.05 * span : (r.lo != 0.0 ? std::abs(r.lo) * 0.1 : 1.0);
-  r.lo -= m;
-  r.hi += m;
-}
-
-void formatTick(char* buf, std::size_t n, double v, double step) {
-  if (std::abs(v) < step * 1e-6) v = 0.0;
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 6);
-  if (std::abs(v) >= 1e5 || (std::abs(v) > 0.0 && std::abs(v) < 1e-4)) {
-    std::snprintf(buf, n, "%.1e", v);
-  } else {
-    std::snprintf(buf, n, "%.*f", decimals, v);
-  }
-}
-
-}  // namespace
+using render::AxisRange;
+using render::formatTick;
+using render::niceStep;
 
 void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec2 size) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -64,29 +23,9 @@ void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec
   const ImU32 frame = IM_COL32(160, 160, 160, 200);
 
   // Data range in display units.
-  Range xr, yr;
-  for (const PlotSeries& s : series) {
-    if (!s.x || !s.y) continue;
-    const std::size_t n = std::min(s.x->size(), s.y->size());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite((*s.y)[i])) continue;
-      xr.add((*s.x)[i] * spec.x_scale);
-      yr.add((*s.y)[i] * spec.y_scale);
-    }
-  }
-  if (spec.x_from_zero && !xr.empty()) xr.lo = std::min(xr.lo, 0.0);
-  if (spec.y_from_zero && !yr.empty()) {
-    yr.lo = std::min(yr.lo, 0.0);
-    yr.hi = std::max(yr.hi, 0.0);
-  }
-  const bool no_data = xr.empty();
-  pad(yr);
-  if (no_data) {
-    xr.lo = 0.0;
-    xr.hi = 1.0;
-  } else if (xr.hi - xr.lo <= 0.0) {
-    pad(xr);
-  }
+  AxisRange xr, yr;
+  render::seriesRanges(series, spec.x_scale, spec.y_scale, xr, yr);
+  const bool no_data = !render::plotRanges(xr, yr, spec.x_from_zero, spec.y_from_zero);
 
   // Layout: title line, then the frame with tick labels left of and below it, the x title under.
   char buf[64];
@@ -138,7 +77,6 @@ void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec
   for (const PlotSeries& s : series) {
     if (!s.x || !s.y) continue;
     const std::size_t n = std::min(s.x->size(), s.y->size());
-    const std::size_t stride = std::max<std::size_t>(1, n / std::max(1.0f, 2.0f * (b.x - a.x)));
     std::vector<ImVec2> pts;
     auto flush = [&] {
       if (pts.size() >= 2) {
@@ -146,16 +84,9 @@ void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec
       }
       pts.clear();
     };
-    for (std::size_t i = 0; i < n; i += stride) {
-      const std::size_t k = (i + stride >= n) ? n - 1 : i;  // always end on the latest point
-      const double xv = (*s.x)[k], yv = (*s.y)[k];
-      if (!std::isfinite(yv) || !std::isfinite(xv)) {
-        flush();
-        continue;
-      }
-      pts.emplace_back(X(xv * spec.x_scale), Y(yv * spec.y_scale));
-      if (k == n - 1) break;
-    }
+    render::walkPoints(
+        s, b.x - a.x, [&](double xv, double yv) { pts.emplace_back(X(xv * spec.x_scale), Y(yv * spec.y_scale)); },
+        flush);
     flush();
     if (spec.mark_last && n > 0 && std::isfinite((*s.y)[n - 1])) {
       dl->AddCircleFilled(ImVec2(X((*s.x)[n - 1] * spec.x_scale), Y((*s.y)[n - 1] * spec.y_scale)),

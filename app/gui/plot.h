@@ -34,7 +34,4 @@ struct PlotSpec {
 // Draws the plot into the current ImGui window, taking `size` pixels of layout.
 void drawPlot(const PlotSpec& spec, const std::vector<PlotSeries>& series, ImVec2 size);
 
-// The tick step for a range of `span` with about `target` ticks: 1, 2 or 5 x 10^k.
-double niceStep(double span, int target);
-
 }  // namespace qs::app
