@@ -12,6 +12,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_path(QS_STB_INCLUDE stb/stb_image_write.h REQUIRED)
 target_include_directories(quicksand_io PRIVATE ${QS_STB_INCLUDE})
+# The canvas's TrueType text (render/canvas.cpp) comes from the same package.
+target_include_directories(quicksand_render PRIVATE ${QS_STB_INCLUDE})
 
 qs_app_library(quicksand_view app/view)
 add_library(qs::view ALIAS quicksand_view)
