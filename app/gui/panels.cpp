@@ -7,6 +7,7 @@
 #include "app/gui/plot.h"
 #include "app/gui/view.h"
 #include "app/io/scenario_file.h"
+#include "app/view/plots.h"
 #include "core/domain.h"
 
 namespace qs::app {
@@ -247,11 +248,11 @@ void drawControlPanel(GuiState& g, SimThread& sim, const GuiLayout& layout) {
 
 // ---- right panel: plots -------------------------------------------------------------------------
 
-static const ImU32 kSeriesColors[] = {IM_COL32(90, 180, 255, 255), IM_COL32(255, 150, 60, 255),
-                                      IM_COL32(120, 220, 110, 255), IM_COL32(240, 90, 200, 255),
-                                      IM_COL32(255, 230, 80, 255)};
+// The curve colours of the film's plots (app/view/plots.h), from the first after its white.
 static ImU32 seriesColor(std::size_t i) {
-  return kSeriesColors[i % (sizeof kSeriesColors / sizeof kSeriesColors[0])];
+  const render::Color c = plotColor(static_cast<int>(i) + 1);
+  return IM_COL32(static_cast<int>(255.0f * c.r + 0.5f), static_cast<int>(255.0f * c.g + 0.5f),
+                  static_cast<int>(255.0f * c.b + 0.5f), 255);
 }
 
 void drawPlotPanel(const GuiState& g, const GuiLayout& layout) {
