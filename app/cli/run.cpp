@@ -147,12 +147,13 @@ int runScenario(const RunOptions& opt) {
     throw InputError(ckpt + ": no checkpoint to resume from (expected the DIR of an earlier run)");
   }
   // The outputs asked for, checked before anything runs.
+  if (!opt.layout.empty() && !opt.frames) throw InputError("--layout " + opt.layout + ": only with --frames");
 #if QS_WITH_RENDER
   std::unique_ptr<RunFrames> frames;
   if (opt.frames) {
     frames = std::make_unique<RunFrames>(planFrames(scenario, dir, opt.size, opt.color_by, opt.view,
                                                     opt.range, opt.fps, opt.speed, opt.duration, opt.section,
-                                                    opt.movie));
+                                                    opt.movie, opt.layout.empty() ? "auto" : opt.layout));
   }
 #else
   if (opt.frames) throw InputError("--frames: this build has no renderer (QS_WITH_RENDER=OFF)");

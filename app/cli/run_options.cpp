@@ -84,6 +84,10 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
   cmd->add_option("--range", opt.range,
                   "with --frames: fixed colour range LO:HI (default: cyclic torsion pressure "
                   "+-sigma_v, r_u 0:1, else the first frame's range, kept for the series)");
+  cmd->add_option("--layout", opt.layout,
+                  "with --frames: plots (the 3-D view with a caption, its colour bar and scale bar, and the "
+                  "procedure's four time-history plots), view (the 3-D view alone) or auto (plots from 960 "
+                  "pixels wide; the default)");
   cmd->add_flag("--section", opt.section,
                 "with --frames: the vertical section of seed Fig. 11 (cells cut by the mid y "
                 "plane, the strip's elements small with displacement vectors, looking along y)");

@@ -23,6 +23,7 @@ struct RunOptions {
   std::string size = "1280x720";
   std::string color_by = "pressure";
   std::string view = "iso";
+  std::string layout;        // --layout auto|view|plots (empty: auto)
   bool section = false;      // --section: the vertical section of seed Fig. 11
   std::string range;         // --range LO:HI, the fixed colour range
   bool movie = false;

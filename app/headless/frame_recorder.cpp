@@ -34,14 +34,21 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const core::Model& mod
   }
   steps_per_frame_ = stepsPerFrame(model.dt, options_.fps);
   if (!options_.dir.empty()) std::filesystem::create_directories(options_.dir);
-  context_ = std::make_unique<OsMesaContext>(options_.width, options_.height);
+  if (options_.view_width < 0 || options_.view_height < 0 || options_.view_width > options_.width ||
+      options_.view_height > options_.height) {
+    throw std::runtime_error("frames: the view must fit in the frame");
+  }
+  context_ = std::make_unique<OsMesaContext>(viewWidth(), viewHeight());
   renderer_ = std::make_unique<RendererHolder>(*context_);
-  const float aspect = static_cast<float>(options_.width) / options_.height;
+  const float aspect = static_cast<float>(viewWidth()) / viewHeight();
   scene_.camera = defaultCamera(model, start, options_.scene.view, aspect);
   range_fixed_ = !options_.scene.auto_range;
 }
 
 FrameRecorder::~FrameRecorder() = default;
+
+int FrameRecorder::viewWidth() const { return options_.view_width > 0 ? options_.view_width : options_.width; }
+int FrameRecorder::viewHeight() const { return options_.view_height > 0 ? options_.view_height : options_.height; }
 
 std::int64_t FrameRecorder::nextFrameStep() const {
   return start_step_ + static_cast<std::int64_t>(frames_) * steps_per_frame_;
@@ -62,10 +69,16 @@ void FrameRecorder::renderImage(const core::Model& model, const core::State& sta
   const render::Camera camera = scene_.camera;
   buildScene(model, state, options_.scene, field, scene_);
   scene_.camera = camera;
+  if (edit_) edit_(scene_);
   context_->makeCurrent();
   renderer_->renderer.render(scene_);
   context_->endFrame();
-  context_->readRgb(image);
+  if (!compose_) {
+    context_->readRgb(image);
+    return;
+  }
+  context_->readRgb(view_);
+  compose_(scene_, view_, image);
 }
 
 bool FrameRecorder::capture(const core::Model& model, const core::State& state,

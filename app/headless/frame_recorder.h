@@ -39,10 +39,20 @@ struct FrameOptions {
   double fps = 25.0;         // frames per simulated second
   SceneOptions scene;        // quantity, colour map, range, view, cells, vectors
   bool fixed_range = true;   // keep one colour range for the whole series
+  // The 3-D view's size when a Compose hook lays the frame out around it (0: the frame's size).
+  int view_width = 0;        // pixels
+  int view_height = 0;       // pixels
 };
 
 class FrameRecorder {
  public:
+  // Called after the scene is built and before it is drawn: adds shapes, reads or empties the
+  // overlay.
+  using SceneEdit = std::function<void(render::Scene& scene)>;
+  // Makes the frame (options' width x height) from the rendered view (view_width x
+  // view_height) and the scene it shows.
+  using Compose = std::function<void(const render::Scene& scene, const render::Image& view, render::Image& frame)>;
+
   // Makes the OSMesa context and the renderer; `start` fixes step 0 of the series and the
   // camera (framed on the specimen at the start). Throws std::runtime_error if there is no GL.
   FrameRecorder(const FrameOptions& options, const core::Model& model, const core::State& start);
@@ -64,6 +74,11 @@ class FrameRecorder {
   void renderImage(const core::Model& model, const core::State& state, const Field* field,
                    render::Image& image);
 
+  void setSceneEdit(SceneEdit edit) { edit_ = std::move(edit); }
+  void setCompose(Compose compose) { compose_ = std::move(compose); }
+  int viewWidth() const;
+  int viewHeight() const;
+
   int framesWritten() const { return frames_; }
   std::string framePath(int k) const;
   const render::Image& lastImage() const { return image_; }
@@ -82,7 +97,10 @@ class FrameRecorder {
   struct RendererHolder;
   std::unique_ptr<RendererHolder> renderer_;
   render::Scene scene_;
-  render::Image image_;
+  render::Image view_;   // the rendered view, when composed
+  render::Image image_;  // the frame
+  SceneEdit edit_;
+  Compose compose_;
 };
 
 // Runs `n_frames` frames from the state: frame 0 is the state as given, then stepsPerFrame()

@@ -11,7 +11,7 @@ namespace qs::app {
 FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const std::string& size,
                      const std::string& color_by, const std::string& view,
                      const std::string& range, double fps, double speed, double duration, bool section,
-                     bool movie) {
+                     bool movie, const std::string& layout) {
   FramePlan p;
   FrameOptions& fo = p.options;
   fo.dir = out_dir + "/frames";
@@ -30,6 +30,12 @@ FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const
   }
   fo.width = w;
   fo.height = h;
+  FrameLayout fl = FrameLayout::kAuto;
+  if (!parseFrameLayout(layout, fl)) {
+    throw InputError("--layout " + layout + ": expected auto (the film layout from " +
+                     std::to_string(kFilmLayoutMinWidth) + " pixels wide), view or plots");
+  }
+  p.film = usesFilmLayout(fl, w);
   p.quantity = findQuantity(color_by);
   if (!p.quantity) {
     throw InputError("--color-by " + color_by + ": expected one of " + quantityNames());
@@ -80,7 +86,13 @@ void RunFrames::start(const Simulation& sim) {
     so.hide_outside_strip = true;
     so.travel_ref = sim.state.travel;
   }
+  if (plan_.film) {
+    film_ = std::make_unique<FilmFrame>(fo.width, fo.height);
+    fo.view_width = static_cast<int>(film_->geometry().view.w);
+    fo.view_height = static_cast<int>(film_->geometry().view.h);
+  }
   rec_ = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
+  const float aspect = static_cast<float>(rec_->viewWidth()) / rec_->viewHeight();
   if (plan_.section) {
     // Frame the sliced grid across x and z (the slice spans it), the section's depth in y, with
     // room above for the grains the seepage lifts.
@@ -89,7 +101,19 @@ void RunFrames::start(const Simulation& sim) {
     lo.y() = fo.scene.strip_lo.y();
     hi.y() = fo.scene.strip_hi.y();
     hi.z() += 0.15 * (hi.z() - lo.z());
-    rec_->camera() = boxCamera(lo, hi, fo.scene.view, static_cast<float>(fo.width) / fo.height);
+    // The film's colour bar has a column of its own: the box is centred in the view.
+    rec_->camera() = plan_.film ? render::frameBox(lo.cast<float>(), hi.cast<float>(), fo.scene.view, aspect)
+                                : boxCamera(lo, hi, fo.scene.view, aspect);
+  } else if (plan_.film) {
+    core::Vec3 lo, hi;
+    specimenBox(sim.model, sim.state, lo, hi);
+    rec_->camera() = render::frameBox(lo.cast<float>(), hi.cast<float>(), fo.scene.view, aspect);
+  }
+  if (plan_.film) {
+    rec_->setSceneEdit([this](render::Scene& scene) { film_->editScene(scene); });
+    rec_->setCompose([this](const render::Scene& scene, const render::Image& view, render::Image& frame) {
+      film_->compose(*sim_, scene, view, plan_.section, frame);
+    });
   }
 }
 
@@ -100,6 +124,7 @@ std::int64_t RunFrames::stepsToNextFrame(const core::State& state) const {
 void RunFrames::capture(const Simulation& sim) {
   if (!rec_) return;
   const Field field = quantityField(sim, *plan_.quantity);
+  sim_ = &sim;
   rec_->capture(sim.model, sim.state, field.per_cell.empty() ? nullptr : &field);
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "app/headless/film_frame.h"
 #include "app/headless/frame_recorder.h"
 #include "app/sim/simulation.h"
 #include "app/view/quantity.h"
@@ -17,6 +18,7 @@ namespace qs::app {
 struct FramePlan {
   FrameOptions options;   // folder, size, rate and the scene's quantity, map, range and view
   const QuantityInfo* quantity = nullptr;
+  bool film = false;      // the film layout (film_frame.h): caption, view, colour bar, plots
   bool section = false;   // seed Fig. 11's vertical section
   bool movie = false;     // encode movie.mp4 at the end
   double playback_fps = 25.0;  // the film's frames per second of playback
@@ -28,11 +30,11 @@ struct FramePlan {
 inline constexpr double kFilmSeconds = 10.0;
 
 // The plan for a run writing into `out_dir`, from the options' words. Throws InputError naming
-// the option and the value when one is not understood.
+// the option and the value when one is not understood (`layout`: auto, view or plots).
 FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const std::string& size,
                      const std::string& color_by, const std::string& view,
                      const std::string& range, double fps, double speed, double duration, bool section,
-                     bool movie);
+                     bool movie, const std::string& layout = "auto");
 
 class RunFrames {
  public:
@@ -50,6 +52,8 @@ class RunFrames {
  private:
   FramePlan plan_;
   std::unique_ptr<FrameRecorder> rec_;
+  std::unique_ptr<FilmFrame> film_;
+  const Simulation* sim_ = nullptr;  // the simulation being captured, for the film's hooks
 };
 
 }  // namespace qs::app
