@@ -214,7 +214,7 @@ void Canvas::blend(int x, int y, float coverage, const Color& c) {
   const float rgb[3] = {c.r, c.g, c.b};
   for (int k = 0; k < 3; ++k) {
     const float v = p[k] + a * (255.0f * std::clamp(rgb[k], 0.0f, 1.0f) - p[k]);
-    p[k] = static_cast<std::uint8_t>(std::lround(v));
+    p[k] = static_cast<std::uint8_t>(v + 0.5f);  // v in [0, 255]
   }
 }
 
@@ -226,8 +226,23 @@ void Canvas::fill(const Color& c) {
 void Canvas::fillRect(const PixelRect& r, const Color& c) {
   // Whole pixels whose centres lie inside the rectangle.
   const Bounds b = bounds(std::round(r.x), std::round(r.y), std::round(r.right()), std::round(r.bottom()));
+  if (c.a < 1.0f) {
+    for (int y = b.y0; y < b.y1; ++y) {
+      for (int x = b.x0; x < b.x1; ++x) blend(x, y, 1.0f, c);
+    }
+    return;
+  }
+  // Opaque: the colour written as it is.
+  const std::uint8_t rgb[3] = {static_cast<std::uint8_t>(255.0f * std::clamp(c.r, 0.0f, 1.0f) + 0.5f),
+                               static_cast<std::uint8_t>(255.0f * std::clamp(c.g, 0.0f, 1.0f) + 0.5f),
+                               static_cast<std::uint8_t>(255.0f * std::clamp(c.b, 0.0f, 1.0f) + 0.5f)};
   for (int y = b.y0; y < b.y1; ++y) {
-    for (int x = b.x0; x < b.x1; ++x) blend(x, y, 1.0f, c);
+    std::uint8_t* p = image_.rgb.data() + 3 * (static_cast<std::size_t>(y) * image_.width + b.x0);
+    for (int x = b.x0; x < b.x1; ++x, p += 3) {
+      p[0] = rgb[0];
+      p[1] = rgb[1];
+      p[2] = rgb[2];
+    }
   }
 }
 
