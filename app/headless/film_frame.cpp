@@ -1,6 +1,7 @@
 #include "app/headless/film_frame.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -290,11 +291,12 @@ void FilmFrame::drawInjectionCell(render::Canvas& c, const Simulation& sim, cons
     return Eigen::Vector2f(p.x() + v.x, p.y() + v.y);
   };
   // The edges: in the section the cell's cut by the slice plane, else its box.
-  std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>> edges;
+  std::array<std::pair<Eigen::Vector2f, Eigen::Vector2f>, 12> edges;
+  int n_edges = 0;
   if (section) {
     const double y = scene.cells.slice_position;
     const Eigen::Vector2f q[4] = {at(lo.x(), y, lo.z()), at(hi.x(), y, lo.z()), at(hi.x(), y, hi.z()), at(lo.x(), y, hi.z())};
-    for (int i = 0; i < 4; ++i) edges.push_back({q[i], q[(i + 1) % 4]});
+    for (int i = 0; i < 4; ++i) edges[n_edges++] = {q[i], q[(i + 1) % 4]};
   } else {
     for (int axis = 0; axis < 3; ++axis) {
       for (int k = 0; k < 4; ++k) {
@@ -303,20 +305,22 @@ void FilmFrame::drawInjectionCell(render::Canvas& c, const Simulation& sim, cons
         p[a1] = e[a1] = (k & 1) ? hi[a1] : lo[a1];
         p[a2] = e[a2] = (k & 2) ? hi[a2] : lo[a2];
         e[axis] = hi[axis];
-        edges.push_back({at(p.x(), p.y(), p.z()), at(e.x(), e.y(), e.z())});
+        edges[n_edges++] = {at(p.x(), p.y(), p.z()), at(e.x(), e.y(), e.z())};
       }
     }
   }
   c.setClip(v);
   const render::Color shadow = {0.0f, 0.0f, 0.0f, 0.7f}, white = {1.0f, 1.0f, 1.0f, 1.0f};
   float top = 1e9f, right = -1e9f;
-  for (const auto& [p, q] : edges) c.line(p.x(), p.y(), q.x(), q.y(), 4.0f, shadow);
-  for (const auto& [p, q] : edges) {
+  for (int i = 0; i < n_edges; ++i) c.line(edges[i].first.x(), edges[i].first.y(), edges[i].second.x(), edges[i].second.y(), 4.0f, shadow);
+  for (int i = 0; i < n_edges; ++i) {
+    const auto& [p, q] = edges[i];
     c.line(p.x(), p.y(), q.x(), q.y(), 2.0f, white);
     top = std::min({top, p.y(), q.y()});
     right = std::max({right, p.x(), q.x()});
   }
   const float fs = geo_.text_px;
+  c.text(right + 0.4f * fs + 1.0f, top - 0.2f * fs + 1.0f, "injection", fs, shadow);
   c.text(right + 0.4f * fs, top - 0.2f * fs, "injection", fs, white);
   c.clearClip();
 }
