@@ -97,8 +97,7 @@ std::string filmCaption(const Simulation& sim) {
     std::snprintf(buf, sizeof buf, "injection\u00a0cell\u00a0(%d,%d,%d)", cell[0], cell[1], cell[2]);
     addPiece(caption, buf);
   }
-  addPiece(caption, phaseCaption(sim));
-  return caption;
+  return caption + "\n" + phaseCaption(sim);
 }
 
 FilmFrame::FilmFrame(int width, int height, const std::string& font_path)
@@ -139,13 +138,20 @@ void FilmFrame::updateColumns(const Simulation& sim) {
 
 void FilmFrame::drawCaption(render::Canvas& c, const Simulation& sim) {
   const std::string text = filmCaption(sim);
-  // The largest size up to the layout's at which the caption fits its two lines.
-  float px = geo_.caption_px;
-  std::vector<std::string> lines = render::wrapText(font_, text, px, geo_.caption.w);
-  while (lines.size() > 2 && px > 9.0f) {
+  const std::size_t cut = text.find('\n');
+  const std::string_view parts[2] = {std::string_view(text).substr(0, cut),
+                                     cut == std::string::npos ? std::string_view() : std::string_view(text).substr(cut + 1)};
+  // Each part wrapped on its own; the largest size up to the layout's at which they fit the
+  // caption's two lines.
+  std::vector<std::string> lines;
+  float px = geo_.caption_px + 1.0f;
+  do {
     px -= 1.0f;
-    lines = render::wrapText(font_, text, px, geo_.caption.w);
-  }
+    lines.clear();
+    for (std::string_view part : parts) {
+      for (std::string& line : render::wrapText(font_, part, px, geo_.caption.w)) lines.push_back(std::move(line));
+    }
+  } while (lines.size() > 2 && px > 9.0f);
   const float lh = font_.lineHeight(px);
   for (std::size_t i = 0; i < lines.size() && i < 2; ++i) {
     c.text(geo_.caption.x, geo_.caption.y + i * lh, lines[i], px, overlay_.text_color);

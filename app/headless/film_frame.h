@@ -39,8 +39,8 @@ struct FilmGeometry {
 FilmGeometry filmGeometry(int width, int height, const render::Font& font);
 
 // The caption's text for the state: the procedure, the time, the cycle and r_u where they mean
-// something, and phaseCaption. Its numbers are joined to their names by no-break spaces, so a
-// wrapped caption never splits one.
+// something, then a newline and phaseCaption (the caption's second line). Its numbers are
+// joined to their names by no-break spaces, so a wrapped caption never splits one.
 std::string filmCaption(const Simulation& sim);
 
 class FilmFrame {
