@@ -108,7 +108,6 @@ const Font::Glyph& Font::glyph(SizeCache& cache, std::uint32_t cp, float px) {
       if (rows[y / s] & (0x80u >> (x / s))) g.coverage[static_cast<std::size_t>(y) * g.w + x] = 255;
     }
   }
-  (void)px;
   return g;
 }
 
