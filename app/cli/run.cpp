@@ -150,11 +150,13 @@ int runScenario(const RunOptions& opt) {
     throw InputError(ckpt + ": no checkpoint to resume from (expected the DIR of an earlier run)");
   }
   // The outputs asked for, checked before anything runs.
+  if (!opt.layout.empty() && !opt.frames) throw InputError("--layout " + opt.layout + ": only with --frames");
 #if QS_WITH_RENDER
   std::unique_ptr<RunFrames> frames;
   if (opt.frames) {
     FramePlan plan = planFrames(scenario, dir, opt.size, opt.color_by, opt.view, opt.range, opt.fps,
-                                opt.speed, opt.duration, opt.section, opt.movie);
+                                opt.speed, opt.duration, opt.section, opt.movie,
+                                opt.layout.empty() ? "auto" : opt.layout);
     plan.options.scene.force_network = opt.force_network;
     frames = std::make_unique<RunFrames>(std::move(plan));
   }
