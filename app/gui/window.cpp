@@ -10,9 +10,11 @@
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "app/gui/glfw_context.h"
@@ -116,6 +118,17 @@ int runGui(const GuiOptions& opt) {
   int threads = opt.threads;
   if (threads <= 0) {
     threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  }
+  // Mesa's software rasteriser (llvmpipe, where there is no GPU) draws with a thread per core;
+  // beside a physics thread on every core but one those workers take the physics' cores from it
+  // (the physics runs at a lower priority so that the window answers). Unless the user chose,
+  // llvmpipe gets the cores the physics leaves: none on two cores, so it draws on this thread.
+  // Measured on two cores, cyclic torsion with one physics thread: 998 steps/s with llvmpipe's
+  // two workers, 1404 with none, against 1454 headless (docs/performance.md).
+  if (!std::getenv("LP_NUM_THREADS")) {
+    const int cores = static_cast<int>(std::thread::hardware_concurrency());
+    const int spare = std::max(0, cores - 1 - threads);
+    setenv("LP_NUM_THREADS", std::to_string(spare).c_str(), 0);
   }
   // A run's folder replays that run; anything else names a scenario to simulate.
   const std::string replay_dir = replayFolder(opt.scenario);
