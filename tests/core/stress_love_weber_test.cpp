@@ -14,24 +14,36 @@ namespace {
 // Columns of equal spheres on a square a x a grid, touching only along z with spacing
 // d = 2r - delta: every contact carries F = k_n delta, and there is one contact per a*a*d of
 // volume, so sigma_zz = F d / (a^2 d) = F / a^2 and every other component is zero.
-TEST(StressLoveWeber, ColumnLatticeMatchesClosedForm) {
-  const double r = 1.0e-3, delta = 1.0e-5, a = 2.5e-3, d = 2.0 * r - delta;
-  const int nx = 4, ny = 3, nz = 6;
+// nx * ny * nz spheres of radius r in columns a apart, d = 2r - delta apart along z, in a box
+// periodic on every axis, no gravity, no dashpots; forces evaluated.
+struct ColumnLattice {
+  static constexpr double r = 1.0e-3, delta = 1.0e-5, a = 2.5e-3, d = 2.0 * r - delta;
   Model model;
-  model.domain.lo = Vec3::Zero();
-  model.domain.hi = Vec3(nx * a, ny * a, nz * d);
-  model.domain.periodic = {true, true, true};
-  model.gravity.setZero();
-  model.contact.damping_normal = 0.0;
-  model.contact.damping_tangential = 0.0;
-  model.n_threads = 1;
   State state;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) addParticle(state, Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * d), r, 2650.0);
-  prepareState(state, 0);
   Workspace ws;
-  evaluateForces(model, state, ws);
+  ColumnLattice(int nx, int ny, int nz) {
+    model.domain.lo = Vec3::Zero();
+    model.domain.hi = Vec3(nx * a, ny * a, nz * d);
+    model.domain.periodic = {true, true, true};
+    model.gravity.setZero();
+    model.contact.damping_normal = 0.0;
+    model.contact.damping_tangential = 0.0;
+    model.n_threads = 1;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) addParticle(state, Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * d), r, 2650.0);
+    prepareState(state, 0);
+    evaluateForces(model, state, ws);
+  }
+};
+
+TEST(StressLoveWeber, ColumnLatticeMatchesClosedForm) {
+  const int nx = 4, ny = 3, nz = 6;
+  ColumnLattice lattice(nx, ny, nz);
+  const double r = lattice.r, delta = lattice.delta, a = lattice.a, d = lattice.d;
+  const Model& model = lattice.model;
+  const State& state = lattice.state;
+  const Workspace& ws = lattice.ws;
   const double f = normalStiffness(model.contact, r, r) * delta;
   StressRegion region;
   region.lo = Vec3::Zero();
@@ -124,45 +136,24 @@ TEST(StressLoveWeber, WallNormalForceIsTheWallContactsSpringAndDashpot) {
   EXPECT_EQ(wallNormalForce(model, state, 3), 0.0);  // no such wall
 }
 
-}  // namespace
-}  // namespace qs::core
-
-namespace qs::core {
-namespace {
-
 // The same column lattice, grain by grain: each sphere has a contact above and below, each with
 // F at r - delta/2 from its centre along z, and its share of the box is V_s / solid fraction =
 // a^2 d, so every grain carries sigma_zz = 2 F (d/2) / (a^2 d) = F / a^2, the lattice's stress.
 TEST(GrainStress, ColumnLatticeGrainsCarryTheLatticeStress) {
-  const double r = 1.0e-3, delta = 1.0e-5, a = 2.5e-3, d = 2.0 * r - delta;
-  const int nx = 3, ny = 3, nz = 4;
-  Model model;
-  model.domain.lo = Vec3::Zero();
-  model.domain.hi = Vec3(nx * a, ny * a, nz * d);
-  model.domain.periodic = {true, true, true};
-  model.gravity.setZero();
-  model.contact.damping_normal = 0.0;
-  model.contact.damping_tangential = 0.0;
-  model.n_threads = 1;
-  State state;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) addParticle(state, Vec3((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * d), r, 2650.0);
-  prepareState(state, 0);
-  Workspace ws;
-  evaluateForces(model, state, ws);
+  ColumnLattice l(3, 3, 4);
   std::vector<ContactForce> contacts;
-  touchingContacts(model, state, ws, contacts);
-  ASSERT_EQ(contacts.size(), static_cast<std::size_t>(nx * ny * nz));  // one below each grain
-  const double f = normalStiffness(model.contact, r, r) * delta;
-  const double solid_fraction = state.size() * (4.0 / 3.0) * M_PI * r * r * r / (nx * a * ny * a * nz * d);
+  touchingContacts(l.model, l.state, l.ws, contacts);
+  ASSERT_EQ(contacts.size(), l.state.size());  // one below each grain
+  const double sigma = normalStiffness(l.model.contact, l.r, l.r) * l.delta / (l.a * l.a);
+  // Each grain's share of the box: a column's cross-section times the layer height.
+  const double share = l.a * l.a * l.d, grain = (4.0 / 3.0) * M_PI * l.r * l.r * l.r;
   std::vector<Mat3> s;
-  grainStress(model, state, contacts, solid_fraction, s);
-  ASSERT_EQ(s.size(), state.size());
+  grainStress(l.model, l.state, contacts, grain / share, s);
+  ASSERT_EQ(s.size(), l.state.size());
   for (const Mat3& g : s) {
-    EXPECT_NEAR(g(2, 2), f / (a * a), 1e-9 * f / (a * a));
-    EXPECT_NEAR(g(0, 0), 0.0, 1e-12 * f / (a * a));
-    EXPECT_NEAR(g(0, 2), 0.0, 1e-12 * f / (a * a));
+    EXPECT_NEAR(g(2, 2), sigma, 1e-9 * sigma);
+    EXPECT_NEAR(g(0, 0), 0.0, 1e-12 * sigma);
+    EXPECT_NEAR(g(0, 2), 0.0, 1e-12 * sigma);
   }
 }
 
