@@ -37,9 +37,13 @@ void addGuiCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--quit-after-frames", opt->quit_after_frames,
                   "close after N frames (for tests)")
       ->check(wholeNumber(1, 1000000000, "frames"));
+  cmd->add_option("--quit-at", opt->quit_at,
+                  "close once the test (not the packing) has reached this simulated time, s "
+                  "(with --screenshot: a picture of that moment on any machine)")
+      ->check(CLI::Range(1e-9, 1e6));
   cmd->add_option("--screenshot", opt->screenshot,
-                  "write a PNG of the whole window on exit (with --quit-after-frames: the last "
-                  "frame)");
+                  "write a PNG of the whole window on exit (with --quit-after-frames or --quit-at: "
+                  "the last frame)");
 #if QS_WITH_GUI
   cmd->callback([&action, opt] { action = [opt] { return runGui(*opt); }; });
 #else

@@ -98,6 +98,11 @@ void drawCaptureButtons(GuiState& g) {
   if (ImGui::Button(g.recording ? "Stop recording" : "Record frames", ImVec2(-1.0f, 0))) {
     g.recording = !g.recording;
   }
+  ImGui::Checkbox("record the whole window", &g.record_window);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("frames of the whole window (else the 3-D view); when recording ends they\n"
+                      "become a movie beside the folder if ffmpeg is installed");
+  }
   if (g.recording) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s/frame_%05d.png",
                        g.record_dir.c_str(), g.record_index);

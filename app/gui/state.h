@@ -61,6 +61,8 @@ struct GuiState {
   int screenshot_index = 0;         // next screenshot_NNNNNN.png
   bool screenshot_requested = false;
   bool recording = false;
+  bool record_window = false;       // record the whole window, not the 3-D view alone
+  bool was_recording = false;       // recording in the last frame (its end encodes the movie)
   std::string record_dir = "out/gui_frames";
   int record_index = 0;             // next frame_NNNNN.png
   std::uint64_t recorded_serial = 0;

@@ -25,6 +25,7 @@
 #include "app/gui/state.h"
 #include "app/gui/status.h"
 #include "app/gui/view.h"
+#include "app/headless/frame_recorder.h"
 #include "app/io/png_writer.h"
 #include "app/gui/replay_source.h"
 #include "app/gui/sim_thread.h"
@@ -92,6 +93,20 @@ void printSummary(long frames, double seconds, const Snapshot& s, const FrameTim
               1e3 * t.panels / n, 1e3 * t.view / n, t.view_redraws,
               t.view_redraws ? 1e3 * t.view / t.view_redraws : 0.0, 1e3 * t.draw / n);
   std::fflush(stdout);
+}
+
+// A recording just ended: its frames (record_dir/frame_NNNNN.png, a frame per new snapshot)
+// become record_dir.mp4 at 25 frames/s when ffmpeg is on the PATH.
+void finishRecording(GuiState& g) {
+  std::string dir = g.record_dir;
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  std::string message;
+  if (makeMovie(dir, dir + ".mp4", 25.0, &message)) {
+    g.message = "recorded " + std::to_string(g.record_index) + " frames: " + dir + ".mp4";
+  } else {
+    g.message = "recorded " + std::to_string(g.record_index) + " frames in " + dir + " (" + message + ")";
+  }
+  std::printf("quicksand gui: %s\n", g.message.c_str());
 }
 
 // CPU seconds this thread has used (with LP_NUM_THREADS=0 llvmpipe renders on it too).
@@ -261,7 +276,7 @@ int runGui(const GuiOptions& opt) {
       ++times.view_redraws;
       last_scene = buildViewScene(g, vw, vh);
       renderer.render(last_scene, vw, vh);
-      if (g.recording && g.snap.serial != g.recorded_serial) {
+      if (g.recording && !g.record_window && g.snap.serial != g.recorded_serial) {
         renderer.readPixels(image);
         render::cropToEvenSize(image);  // so that the frames encode as H.264
         std::filesystem::create_directories(g.record_dir);
@@ -285,7 +300,18 @@ int runGui(const GuiOptions& opt) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frames;
     ++fps_frames;
-    const bool last = opt.quit_after_frames > 0 && frames >= opt.quit_after_frames;
+    const bool test_reached = opt.quit_at > 0.0 && g.have_snap && g.snap.sim.control.phase != Phase::kPacking &&
+                              g.snap.sim.state.time >= opt.quit_at;
+    const bool last = (opt.quit_after_frames > 0 && frames >= opt.quit_after_frames) || test_reached;
+    if (g.recording && g.record_window && g.have_snap && g.snap.serial != g.recorded_serial) {
+      readBackBuffer(gl, fbw, fbh, image);
+      render::cropToEvenSize(image);
+      std::filesystem::create_directories(g.record_dir);
+      writePng(numbered(g.record_dir, "frame", 5, g.record_index++), image);
+      g.recorded_serial = g.snap.serial;
+    }
+    if (g.was_recording && (!g.recording || last)) finishRecording(g);
+    g.was_recording = g.recording;
     if (g.screenshot_requested || (last && !opt.screenshot.empty())) {
       readBackBuffer(gl, fbw, fbh, image);
       std::string path;

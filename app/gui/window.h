@@ -15,6 +15,8 @@ struct GuiOptions {
   int width = 0, height = 0;       // window size; 0 = 1600 x 900 or the screen if smaller
   int threads = 0;                 // physics threads; 0 = all cores but one (at least one)
   long quit_after_frames = 0;      // > 0: close after this many frames (tests)
+  double quit_at = 0.0;            // > 0: close at the first frame showing the test at this
+                                   // simulated time or later (screenshots on any machine)
   std::string screenshot;          // write the last frame here on exit (tests)
   bool classroom = false;          // start with the classroom preset
   int steps_per_frame = 0;         // 0: keep the default

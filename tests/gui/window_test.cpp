@@ -118,4 +118,41 @@ TEST(GuiWindow, OpensStepsAndScreenshotsUnderXvfb) {
   stbi_image_free(px);
 }
 
+// The classroom preset, closed by --quit-at once the test has reached 2 ms on its clock (from the
+// suite's packed demo specimen, or packing it first): the window stepped the test flat out to
+// that time, and its screenshot shows the classroom's strip of buttons over the view's top left
+// and its four plots on the right.
+TEST(GuiWindow, ClassroomPresetQuitsAtATestTime) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)";
+  }
+  const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
+  fs::create_directories(dir);
+  const fs::path shot = dir / "gui_classroom.png";
+  fs::remove(shot);
+  const std::string cmd = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
+                          std::string(QS_BINARY_DIR) + "/quicksand' gui demo --classroom --quit-at 0.002 " +
+                          "--set specimen.cache_dir='" + std::string(QS_BINARY_DIR) +
+                          "/test-specimens' --screenshot '" + shot.string() + "' 2>&1";
+  int status = 0;
+  const std::string out = runCapture(cmd, status);
+  ASSERT_EQ(status, 0) << cmd << "\n" << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex("simulated time ([0-9.eE+-]+) s after (\\d+) steps"))) << out;
+  EXPECT_GE(std::stod(m[1]), 0.002) << out;
+  EXPECT_LT(std::stod(m[1]), 0.1) << out;  // it closed near the time asked for
+
+  int w = 0, h = 0, channels = 0;
+  unsigned char* px = stbi_load(shot.string().c_str(), &w, &h, &channels, 3);
+  ASSERT_NE(px, nullptr) << "no screenshot at " << shot;
+  const int panel_bg[3] = {41, 43, 51};
+  // The buttons' strip (ImGui's blue buttons) under the time line at the view's top left.
+  const Stats strip = regionStats(px, w, h, 0.01, 0.08, 0.25, 0.13, panel_bg);
+  EXPECT_GT(strip.mean[2], strip.mean[0] + 15.0) << "no Play/Pause strip";
+  // The four plots on the right.
+  const Stats right = regionStats(px, w, h, 0.64, 0.05, 1.0, 0.9, panel_bg);
+  EXPECT_GT(right.off_bg, 0.01) << "plot panel is empty";
+  stbi_image_free(px);
+}
+
 }  // namespace
