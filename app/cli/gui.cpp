@@ -34,6 +34,10 @@ void addGuiCommand(CLI::App& cli, Action& action) {
                 "classroom preset: large fonts, thick lines, a caption of what is happening");
   cmd->add_option("--record-dir", opt->record_dir,
                   "folder for recorded frames (Ctrl+R), default out/gui/frames");
+  cmd->add_option("--record", opt->record,
+                  "record from the first frame, as Ctrl+R: the 3-D view (view) or the whole window "
+                  "(window); the movie is made when the window closes")
+      ->check(CLI::IsMember({"view", "window"}));
   cmd->add_option("--quit-after-frames", opt->quit_after_frames,
                   "close after N frames (for tests)")
       ->check(wholeNumber(1, 1000000000, "frames"));

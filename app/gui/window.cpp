@@ -197,6 +197,8 @@ int runGui(const GuiOptions& opt) {
   g.replay = replay;
   g.classroom = opt.classroom;
   g.record_dir = opt.record_dir;
+  g.recording = !opt.record.empty();
+  g.record_window = opt.record == "window";
   ViewTexture view_tex;
   render::Scene last_scene;
   render::Image image;

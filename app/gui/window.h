@@ -21,6 +21,7 @@ struct GuiOptions {
   bool classroom = false;          // start with the classroom preset
   int steps_per_frame = 0;         // 0: keep the default
   std::string record_dir = "out/gui/frames";
+  std::string record;              // "view" or "window": record from the first frame (as Ctrl+R)
   double replay_at = -1.0;         // a replay opens at this time, s (< 0: its last record)
 };
 

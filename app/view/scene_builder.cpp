@@ -164,8 +164,8 @@ double normalForce(const core::ContactForce& c) {
 namespace {
 
 // The bands of the force network: width from F / force_scale, so a contact carrying the
-// reference force is a fifth of a mean grain wide, the strongest chains (2.5 times and more)
-// half a grain, and the weakest hairlines; a pale neutral colour that stands apart from any
+// reference force is an eighth of a mean grain wide, the strongest chains (2.5 times and more)
+// as wide as the grains drawn at 0.3 of their radius, and the weakest hairlines; a pale neutral colour that stands apart from any
 // colour map the grains may carry.
 void forceNetwork(const core::State& state, const SceneOptions& o,
                   const std::vector<core::ContactForce>& contacts, std::vector<render::Ribbon>& out) {
@@ -186,7 +186,7 @@ void forceNetwork(const core::State& state, const SceneOptions& o,
     const double f = scale > 0.0 ? normalForce(c) / scale : 0.0;
     const double w = std::clamp(f, 0.0, 2.5);
     const core::Vec3 a = state.x[c.i];
-    out.push_back({toF(a), toF(a + c.branch), static_cast<float>(std::max(0.03, 0.2 * w) * r_mean),
+    out.push_back({toF(a), toF(a + c.branch), static_cast<float>(std::max(0.02, 0.12 * w) * r_mean),
                    {0.93f, 0.91f, 0.84f, 1.0f}});
   }
 }

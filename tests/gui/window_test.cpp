@@ -155,4 +155,40 @@ TEST(GuiWindow, ClassroomPresetQuitsAtATestTime) {
   stbi_image_free(px);
 }
 
+// A recording of the whole window from the first frame (--record window, as Ctrl+R and the
+// checkbox): its frames have even sides whatever the window's size (H.264 takes no odd ones),
+// and when the window closes they become a movie when ffmpeg is installed.
+TEST(GuiWindow, RecordsEvenSizedFramesAndAMovie) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)";
+  }
+  const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
+  const fs::path frames = dir / "recording";
+  fs::create_directories(dir);
+  fs::remove_all(frames);
+  fs::remove(dir / "recording.mp4");
+  const std::string cmd = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
+                          std::string(QS_BINARY_DIR) + "/quicksand' gui demo --size 801x603 --record window " +
+                          "--record-dir '" + frames.string() + "' --quit-after-frames 40 --set specimen.cache_dir='" +
+                          std::string(QS_BINARY_DIR) + "/test-specimens' 2>&1";
+  int status = 0;
+  const std::string out = runCapture(cmd, status);
+  ASSERT_EQ(status, 0) << cmd << "\n" << out;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(frames)) {
+    if (e.path().extension() != ".png") continue;
+    ++n;
+    int w = 0, h = 0, channels = 0;
+    ASSERT_TRUE(stbi_info(e.path().string().c_str(), &w, &h, &channels)) << e.path();
+    EXPECT_EQ(w % 2, 0) << e.path();
+    EXPECT_EQ(h % 2, 0) << e.path();
+    EXPECT_GE(w, 790) << "the whole window, not the 3-D view alone";
+  }
+  EXPECT_GT(n, 2) << out;
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(fs::exists(dir / "recording.mp4")) << out;
+    EXPECT_GT(fs::file_size(dir / "recording.mp4"), 1000u);
+  }
+}
+
 }  // namespace
