@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(QS_IMGUI REQUIRED IMPORTED_TARGET imgui)
 qs_app_library(quicksand_gui app/gui)
 add_library(qs::gui ALIAS quicksand_gui)
-target_link_libraries(quicksand_gui PUBLIC qs::view qs::io qs::headless glfw PkgConfig::QS_IMGUI ${CMAKE_DL_LIBS}
+target_link_libraries(quicksand_gui PUBLIC qs::view qs::io glfw PkgConfig::QS_IMGUI ${CMAKE_DL_LIBS}
                                            Threads::Threads)
 target_link_libraries(quicksand PRIVATE qs::gui)
 target_compile_definitions(quicksand PRIVATE QS_WITH_GUI=1)

@@ -25,7 +25,7 @@
 #include "app/gui/state.h"
 #include "app/gui/status.h"
 #include "app/gui/view.h"
-#include "app/headless/frame_recorder.h"
+#include "app/io/movie.h"
 #include "app/io/png_writer.h"
 #include "app/gui/replay_source.h"
 #include "app/gui/sim_thread.h"

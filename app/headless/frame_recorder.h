@@ -21,6 +21,7 @@
 #include <memory>
 #include <string>
 
+#include "app/io/movie.h"
 #include "app/view/scene_builder.h"
 #include "core/model.h"
 #include "core/state.h"
@@ -111,14 +112,5 @@ class FrameRecorder {
 void recordFrames(const core::Model& model, core::State& state, core::Workspace& ws,
                   FrameRecorder& recorder, int n_frames,
                   const std::function<const Field*()>& field = {});
-
-// True when an `ffmpeg` executable is on the PATH.
-bool ffmpegAvailable();
-
-// Encodes frames_dir/frame_%05d.png into `movie_path` (H.264, yuv420p, even size) at
-// `video_fps` frames per second of video. Returns false with a reason in `message` when ffmpeg
-// is missing or fails.
-bool makeMovie(const std::string& frames_dir, const std::string& movie_path, double video_fps,
-               std::string* message = nullptr);
 
 }  // namespace qs::app

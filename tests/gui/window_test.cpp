@@ -66,19 +66,27 @@ std::string runCapture(const std::string& cmd, int& status) {
   return out;
 }
 
-TEST(GuiWindow, OpensStepsAndScreenshotsUnderXvfb) {
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)";
-  }
-  const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
+// GTEST_SKIP returns from the test's body only, so the check is a macro.
+#define QS_SKIP_WITHOUT_XVFB()                                    \
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)    \
+  GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)"
+
+// `quicksand gui ARGS` in its own folder `dir` (the packed-specimen cache and any output land
+// there) on a virtual X server, stderr with stdout.
+std::string guiCommand(const fs::path& dir, const std::string& args) {
   fs::create_directories(dir);
+  return "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" + std::string(QS_BINARY_DIR) +
+         "/quicksand' gui " + args + " 2>&1";
+}
+
+std::string testSpecimens() { return "--set specimen.cache_dir='" + std::string(QS_BINARY_DIR) + "/test-specimens'"; }
+
+TEST(GuiWindow, OpensStepsAndScreenshotsUnderXvfb) {
+  QS_SKIP_WITHOUT_XVFB();
+  const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
   const fs::path shot = dir / "gui_window.png";
   fs::remove(shot);
-  // Run in its own folder: the packed-specimen cache and any output land there.
-  const std::string cmd = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
-                          std::string(QS_BINARY_DIR) +
-                          "/quicksand' gui demo --quit-after-frames 120 --screenshot '" +
-                          shot.string() + "' 2>&1";
+  const std::string cmd = guiCommand(dir, "demo --quit-after-frames 120 --screenshot '" + shot.string() + "'");
   int status = 0;
   const std::string out = runCapture(cmd, status);
   ASSERT_EQ(status, 0) << cmd << "\n" << out;
@@ -123,17 +131,12 @@ TEST(GuiWindow, OpensStepsAndScreenshotsUnderXvfb) {
 // that time, and its screenshot shows the classroom's strip of buttons over the view's top left
 // and its four plots on the right.
 TEST(GuiWindow, ClassroomPresetQuitsAtATestTime) {
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)";
-  }
+  QS_SKIP_WITHOUT_XVFB();
   const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
-  fs::create_directories(dir);
   const fs::path shot = dir / "gui_classroom.png";
   fs::remove(shot);
-  const std::string cmd = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
-                          std::string(QS_BINARY_DIR) + "/quicksand' gui demo --classroom --quit-at 0.002 " +
-                          "--set specimen.cache_dir='" + std::string(QS_BINARY_DIR) +
-                          "/test-specimens' --screenshot '" + shot.string() + "' 2>&1";
+  const std::string cmd = guiCommand(dir, "demo --classroom --quit-at 0.002 " + testSpecimens() +
+                                              " --screenshot '" + shot.string() + "'");
   int status = 0;
   const std::string out = runCapture(cmd, status);
   ASSERT_EQ(status, 0) << cmd << "\n" << out;
@@ -159,18 +162,13 @@ TEST(GuiWindow, ClassroomPresetQuitsAtATestTime) {
 // checkbox): its frames have even sides whatever the window's size (H.264 takes no odd ones),
 // and when the window closes they become a movie when ffmpeg is installed.
 TEST(GuiWindow, RecordsEvenSizedFramesAndAMovie) {
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "xvfb-run is not installed (scripts/deps installs xvfb and xauth)";
-  }
+  QS_SKIP_WITHOUT_XVFB();
   const fs::path dir = fs::path(QS_BINARY_DIR) / "gui_test";
   const fs::path frames = dir / "recording";
-  fs::create_directories(dir);
   fs::remove_all(frames);
   fs::remove(dir / "recording.mp4");
-  const std::string cmd = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
-                          std::string(QS_BINARY_DIR) + "/quicksand' gui demo --size 801x603 --record window " +
-                          "--record-dir '" + frames.string() + "' --quit-after-frames 40 --set specimen.cache_dir='" +
-                          std::string(QS_BINARY_DIR) + "/test-specimens' 2>&1";
+  const std::string cmd = guiCommand(dir, "demo --size 801x603 --record window --record-dir '" + frames.string() +
+                                              "' --quit-after-frames 40 " + testSpecimens());
   int status = 0;
   const std::string out = runCapture(cmd, status);
   ASSERT_EQ(status, 0) << cmd << "\n" << out;
