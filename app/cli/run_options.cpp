@@ -83,8 +83,10 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
                   "with --frames: " + quantityNames() + " (default pressure)");
   cmd->add_option("--view", opt.view, "iso, x, y or z (default iso)");
   cmd->add_option("--range", opt.range,
-                  "with --frames: fixed colour range LO:HI (default: cyclic torsion pressure "
-                  "+-sigma_v, r_u 0:1, else the first frame's range, kept for the series)");
+                  "with --frames: the colour range: LO:HI, auto (each frame its own) or auto-run (over "
+                  "the whole run: the filmed part runs twice); default the test's physical range (the "
+                  "pressure +- the stress the water carries, r_u 0:1, the effective stress 0:sigma'_v), "
+                  "else the first frame's, kept for the series");
   cmd->add_option("--layout", opt.layout,
                   "with --frames: plots (the 3-D view with a caption, its colour bar and scale bar, and the "
                   "procedure's four time-history plots), view (the 3-D view alone) or auto (plots from 960 "

@@ -82,15 +82,44 @@ void FrameRecorder::renderImage(const core::Model& model, const core::State& sta
   compose_(scene_, view_, image);
 }
 
+namespace {
+
+// Every value a frame shows in colour: the grains' and, when the cells are drawn, the cells'.
+std::vector<float> shownValues(const core::State& state, const SceneOptions& o, const Field* field) {
+  std::vector<float> s = particleScalar(state, o, field, nullptr, nullptr);
+  if (field && o.cell_view != render::CellView::kHidden) {
+    for (double v : field->per_cell) s.push_back(static_cast<float>(v));
+  }
+  return s;
+}
+
+}  // namespace
+
+bool FrameRecorder::measure(const core::State& state, const Field* field, double& lo, double& hi) {
+  if (state.step < nextFrameStep()) return false;
+  for (float v : shownValues(state, options_.scene, field)) {
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, static_cast<double>(v));
+    hi = std::max(hi, static_cast<double>(v));
+  }
+  ++frames_;
+  return true;
+}
+
+void FrameRecorder::restart(double lo, double hi) {
+  frames_ = 0;
+  options_.scene.auto_range = false;
+  options_.scene.lo = lo;
+  options_.scene.hi = hi;
+  range_fixed_ = true;
+}
+
 bool FrameRecorder::capture(const core::Model& model, const core::State& state,
                             const Field* field, const std::vector<core::ContactForce>* contacts) {
   if (state.step < nextFrameStep()) return false;
   if (options_.fixed_range && !range_fixed_) {
     // Fix the range at the first frame whose values spread.
-    std::vector<float> s = particleScalar(state, options_.scene, field, nullptr, nullptr);
-    if (field && options_.scene.cell_view != render::CellView::kHidden) {
-      for (double v : field->per_cell) s.push_back(static_cast<float>(v));
-    }
+    std::vector<float> s = shownValues(state, options_.scene, field);
     float a = 0.0f, b = 0.0f;
     bool any = false;
     for (float v : s) {

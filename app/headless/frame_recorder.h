@@ -77,6 +77,12 @@ class FrameRecorder {
   void renderImage(const core::Model& model, const core::State& state, const Field* field,
                    render::Image& image, const std::vector<core::ContactForce>* contacts = nullptr);
 
+  // Counts the frame due at this step without drawing it, widening `lo`..`hi` to the values it
+  // would show (a first pass for a range over the whole run); returns whether one was due.
+  bool measure(const core::State& state, const Field* field, double& lo, double& hi);
+  // Starts the series again at its first frame with the range fixed to lo..hi (the second pass).
+  void restart(double lo, double hi);
+
   void setSceneEdit(SceneEdit edit) { edit_ = std::move(edit); }
   void setCompose(Compose compose) { compose_ = std::move(compose); }
   int viewWidth() const;

@@ -1,6 +1,8 @@
 #include "app/headless/run_frames.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <ostream>
 
 #include "app/sim/error.h"
@@ -47,10 +49,17 @@ FramePlan planFrames(const Scenario& scenario, const std::string& out_dir, const
   }
   fo.scene.title = scenario.name;
   double lo = 0.0, hi = 0.0;
-  if (!range.empty()) {
+  if (range == "auto") {
+    fo.fixed_range = false;  // each frame its own range, as asked
+    fo.scene.auto_range = true;
+  } else if (range == "auto-run") {
+    p.range_over_run = true;
+    fo.scene.auto_range = true;
+  } else if (!range.empty()) {
     char tail = 0;
     if (std::sscanf(range.c_str(), "%lf:%lf%c", &lo, &hi, &tail) != 2 || !(hi > lo)) {
-      throw InputError("--range " + range + ": expected LO:HI with LO < HI, e.g. -2e4:2e4");
+      throw InputError("--range " + range + ": expected LO:HI with LO < HI (e.g. -2e4:2e4), auto (each "
+                       "frame's own) or auto-run (over the whole run)");
     }
     fo.scene.auto_range = false;
   } else if (defaultRange(*p.quantity, scenario, lo, hi)) {
@@ -93,6 +102,7 @@ void RunFrames::start(const Simulation& sim) {
     fo.view_height = static_cast<int>(film_->geometry().view.h);
   }
   rec_ = std::make_unique<FrameRecorder>(fo, sim.model, sim.state);
+  if (plan_.range_over_run) first_ = std::make_unique<Simulation>(sim);
   const float aspect = static_cast<float>(rec_->viewWidth()) / rec_->viewHeight();
   if (plan_.section) {
     // Frame the sliced grid across x and z (the slice spans it), the section's depth in y, with
@@ -126,14 +136,50 @@ void RunFrames::capture(const Simulation& sim) {
   if (!rec_ || sim.state.step < rec_->nextFrameStep()) return;
   const Field field = quantityField(sim, *plan_.quantity);
   const bool has_field = !field.per_cell.empty() || !field.per_particle.empty();
+  if (plan_.range_over_run && first_) {
+    if (run_lo_ > run_hi_) {
+      run_lo_ = std::numeric_limits<double>::infinity();
+      run_hi_ = -run_lo_;
+    }
+    rec_->measure(sim.state, has_field ? &field : nullptr, run_lo_, run_hi_);
+    return;
+  }
   if (plan_.options.scene.force_network) core::touchingContacts(sim.model, sim.state, sim.ws, contacts_);
   sim_ = &sim;
   rec_->capture(sim.model, sim.state, has_field ? &field : nullptr,
                 plan_.options.scene.force_network ? &contacts_ : nullptr);
 }
 
+void RunFrames::drawInTheRunsRange(std::ostream& log) {
+  const int frames = rec_->framesWritten();
+  double lo = run_lo_, hi = run_hi_;
+  if (!(hi > lo)) {  // every value alike: a range around it
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  if (render::isDiverging(plan_.options.scene.map)) {  // symmetric about zero, as autoRange makes it
+    const double m = std::max(std::abs(lo), std::abs(hi));
+    lo = -m;
+    hi = m;
+  }
+  char range[64];
+  // Every digit, so that --range LO:HI with these numbers draws the same frames again.
+  std::snprintf(range, sizeof range, "%.17g to %.17g", lo, hi);
+  log << "  drawing " << frames << " frames in the run's range " << range << " (the filmed part again)\n";
+  std::unique_ptr<Simulation> pass = std::move(first_);
+  rec_->restart(lo, hi);
+  // The second pass must not measure again: first_ is empty now.
+  while (rec_->framesWritten() < frames && !simulationDone(*pass)) {
+    const std::int64_t n = rec_->stepsToNextFrame(pass->state);
+    if (n > 0) advanceSimulation(*pass, n);
+    capture(*pass);
+  }
+  if (rec_->framesWritten() < frames && pass->state.step >= rec_->nextFrameStep()) capture(*pass);
+}
+
 void RunFrames::finish(const std::string& out_dir, std::ostream& log) {
   if (!rec_) return;
+  if (plan_.range_over_run && first_) drawInTheRunsRange(log);
   char film[96];
   std::snprintf(film, sizeof film, " (a %.3g s film at %.3g frames/s)", rec_->framesWritten() / plan_.playback_fps,
                 plan_.playback_fps);

@@ -22,6 +22,10 @@ struct FramePlan {
   bool section = false;   // seed Fig. 11's vertical section
   bool movie = false;     // encode movie.mp4 at the end
   double playback_fps = 25.0;  // the film's frames per second of playback
+  // --range auto-run: the range over every frame of the run. The run measures the frames' values
+  // as it goes, then draws them in a second pass from the filmed part's start (the same steps
+  // through advanceSimulation, so the same states), which takes the filmed part's time again.
+  bool range_over_run = false;
 };
 
 // The film's clock. A film second shows `speed` simulated seconds, or the run's span (the test's
@@ -44,16 +48,21 @@ class RunFrames {
   void start(const Simulation& sim);
   // Steps to the next frame (0 when there is no recorder yet or a frame is due now).
   std::int64_t stepsToNextFrame(const core::State& state) const;
-  // Writes the frame due at this step, if any.
+  // Writes the frame due at this step, if any (with --range auto-run, measures it).
   void capture(const Simulation& sim);
+  // With --range auto-run, draws the frames measured during the run first (drawInTheRunsRange).
   // Says how many frames were written and encodes the movie if asked.
   void finish(const std::string& out_dir, std::ostream& log);
 
  private:
+  void drawInTheRunsRange(std::ostream& log);
+
   FramePlan plan_;
   std::unique_ptr<FrameRecorder> rec_;
   std::vector<core::ContactForce> contacts_;  // the force network's, reused frame to frame
   std::unique_ptr<FilmFrame> film_;
+  std::unique_ptr<Simulation> first_;  // --range auto-run: the filmed part's start, for the second pass
+  double run_lo_ = 0.0, run_hi_ = 0.0;  // the values measured so far (lo > hi: none yet)
   const Simulation* sim_ = nullptr;  // the simulation being captured, for the film's hooks
 };
 
