@@ -1,5 +1,6 @@
 #include "app/headless/run_frames.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -153,7 +154,10 @@ void RunFrames::capture(const Simulation& sim) {
 void RunFrames::drawInTheRunsRange(std::ostream& log) {
   const int frames = rec_->framesWritten();
   double lo = run_lo_, hi = run_hi_;
-  if (!(hi > lo)) {  // every value alike: a range around it
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {  // nothing finite to colour
+    lo = 0.0;
+    hi = 1.0;
+  } else if (!(hi > lo)) {  // every value alike: a range around it
     lo -= 0.5;
     hi += 0.5;
   }
@@ -169,10 +173,17 @@ void RunFrames::drawInTheRunsRange(std::ostream& log) {
   std::unique_ptr<Simulation> pass = std::move(first_);
   rec_->restart(lo, hi);
   // The second pass must not measure again: first_ is empty now.
+  int reported = 0;
   while (rec_->framesWritten() < frames && !simulationDone(*pass)) {
     const std::int64_t n = rec_->stepsToNextFrame(pass->state);
     if (n > 0) advanceSimulation(*pass, n);
     capture(*pass);
+    // A line at every tenth of the frames: the second pass takes the filmed part's time again.
+    if (10 * rec_->framesWritten() >= (reported + 1) * frames) {
+      reported = 10 * rec_->framesWritten() / std::max(1, frames);
+      log << "  drawn " << rec_->framesWritten() << " of " << frames << " frames (t = " << pass->state.time
+          << " s)\n";
+    }
   }
   if (rec_->framesWritten() < frames && pass->state.step >= rec_->nextFrameStep()) capture(*pass);
 }

@@ -66,6 +66,24 @@ std::string runCapture(const std::string& cmd, int& status) {
   return out;
 }
 
+// A window screenshot, loaded as RGB; region() gives the statistics of a rectangle (fractions of
+// the image) against the panels' colour, ImGuiCol_WindowBg of app/gui/window.cpp.
+struct Screenshot {
+  int w = 0, h = 0;
+  unsigned char* px = nullptr;
+  explicit Screenshot(const fs::path& path) {
+    int channels = 0;
+    px = stbi_load(path.string().c_str(), &w, &h, &channels, 3);
+  }
+  ~Screenshot() { stbi_image_free(px); }
+  Screenshot(const Screenshot&) = delete;
+  Screenshot& operator=(const Screenshot&) = delete;
+  Stats region(double fx0, double fy0, double fx1, double fy1) const {
+    static const int kPanelBg[3] = {41, 43, 51};
+    return regionStats(px, w, h, fx0, fy0, fx1, fy1, kPanelBg);
+  }
+};
+
 // GTEST_SKIP returns from the test's body only, so the check is a macro.
 #define QS_SKIP_WITHOUT_XVFB()                                    \
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)    \
@@ -100,30 +118,23 @@ TEST(GuiWindow, OpensStepsAndScreenshotsUnderXvfb) {
   EXPECT_GT(std::stol(m[3]), 0) << out;
 
   // The screenshot: the whole window, not blank, with its panels.
-  int w = 0, h = 0, channels = 0;
-  unsigned char* px = stbi_load(shot.string().c_str(), &w, &h, &channels, 3);
-  ASSERT_NE(px, nullptr) << "no screenshot at " << shot;
-  EXPECT_EQ(w, 1600);
-  EXPECT_EQ(h, 900);
-  const int panel_bg[3] = {41, 43, 51};  // ImGuiCol_WindowBg of app/gui_window.cpp
-  const Stats all = regionStats(px, w, h, 0.0, 0.0, 1.0, 1.0, panel_bg);
-  EXPECT_GT(all.stddev, 10.0) << "blank screenshot";
+  const Screenshot image(shot);
+  ASSERT_NE(image.px, nullptr) << "no screenshot at " << shot;
+  EXPECT_EQ(image.w, 1600);
+  EXPECT_EQ(image.h, 900);
+  EXPECT_GT(image.region(0.0, 0.0, 1.0, 1.0).stddev, 10.0) << "blank screenshot";
   // Control panel (left): mostly the panel colour, with text and widgets on it.
-  const Stats left = regionStats(px, w, h, 0.0, 0.05, 0.18, 0.9, panel_bg);
+  const Stats left = image.region(0.0, 0.05, 0.18, 0.9);
   EXPECT_NEAR(left.mean[2], 70.0, 45.0);
   EXPECT_GT(left.off_bg, 0.03) << "control panel has no widgets";
   EXPECT_GT(left.stddev, 8.0);
   // Plot panel (right): frames, grid, curves and labels.
-  const Stats right = regionStats(px, w, h, 0.72, 0.05, 1.0, 0.9, panel_bg);
+  const Stats right = image.region(0.72, 0.05, 1.0, 0.9);
   EXPECT_GT(right.off_bg, 0.01) << "plot panel is empty";
   EXPECT_GT(right.stddev, 5.0);
-  // 3-D view (middle): the scene, unlike the panels.
-  const Stats view = regionStats(px, w, h, 0.35, 0.2, 0.6, 0.8, panel_bg);
-  EXPECT_GT(view.off_bg, 0.2) << "the 3-D view shows nothing";
-  // Status line (bottom strip): text.
-  const Stats status_line = regionStats(px, w, h, 0.0, 0.965, 0.6, 1.0, panel_bg);
-  EXPECT_GT(status_line.off_bg, 0.02) << "no status line";
-  stbi_image_free(px);
+  // 3-D view (middle): the scene, unlike the panels; status line (bottom strip): text.
+  EXPECT_GT(image.region(0.35, 0.2, 0.6, 0.8).off_bg, 0.2) << "the 3-D view shows nothing";
+  EXPECT_GT(image.region(0.0, 0.965, 0.6, 1.0).off_bg, 0.02) << "no status line";
 }
 
 // The classroom preset, closed by --quit-at once the test has reached 2 ms on its clock (from the
@@ -145,17 +156,13 @@ TEST(GuiWindow, ClassroomPresetQuitsAtATestTime) {
   EXPECT_GE(std::stod(m[1]), 0.002) << out;
   EXPECT_LT(std::stod(m[1]), 0.1) << out;  // it closed near the time asked for
 
-  int w = 0, h = 0, channels = 0;
-  unsigned char* px = stbi_load(shot.string().c_str(), &w, &h, &channels, 3);
-  ASSERT_NE(px, nullptr) << "no screenshot at " << shot;
-  const int panel_bg[3] = {41, 43, 51};
+  const Screenshot image(shot);
+  ASSERT_NE(image.px, nullptr) << "no screenshot at " << shot;
   // The buttons' strip (ImGui's blue buttons) under the time line at the view's top left.
-  const Stats strip = regionStats(px, w, h, 0.01, 0.08, 0.25, 0.13, panel_bg);
+  const Stats strip = image.region(0.01, 0.08, 0.25, 0.13);
   EXPECT_GT(strip.mean[2], strip.mean[0] + 15.0) << "no Play/Pause strip";
   // The four plots on the right.
-  const Stats right = regionStats(px, w, h, 0.64, 0.05, 1.0, 0.9, panel_bg);
-  EXPECT_GT(right.off_bg, 0.01) << "plot panel is empty";
-  stbi_image_free(px);
+  EXPECT_GT(image.region(0.64, 0.05, 1.0, 0.9).off_bg, 0.01) << "plot panel is empty";
 }
 
 // A recording of the whole window from the first frame (--record window, as Ctrl+R and the
