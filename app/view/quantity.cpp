@@ -48,9 +48,10 @@ std::string quantityNames() {
 
 namespace {
 
-// The effective stress the skeleton carries before the test loads it (Pa; 0: none): cyclic
-// torsion's vertical stress, the oedometer's step once its water has drained, and the grains'
-// weight in water on the base in seepage and sand boiling.
+// The effective stress the skeleton carries before the test loads it, which is also the excess
+// pressure the water comes to carry when the test does what it shows (Pa; 0: none): cyclic
+// torsion's vertical stress, the oedometer's step, and the grains' weight in water on the base
+// in seepage and sand boiling (the excess pressure that floats them).
 double referenceEffectiveStress(const Scenario& s) {
   switch (s.procedure) {
     case Procedure::kCyclicTorsion: return s.vertical_stress;
@@ -73,17 +74,8 @@ bool defaultRange(const QuantityInfo& q, const Scenario& s, double& lo, double& 
       return true;
     }
     case QuantityInfo::Range::kVerticalStress: {
-      // The stress the water comes to carry when the test does what it shows: cyclic torsion's
-      // vertical stress, the oedometer's step, and for seepage and sand boiling the grains' weight
-      // in water on the base (the excess pressure that floats them).
-      double scale = 0.0;
-      switch (s.procedure) {
-        case Procedure::kCyclicTorsion: scale = s.vertical_stress; break;
-        case Procedure::kConsolidation: scale = s.load_stress; break;
-        case Procedure::kSeepage:
-        case Procedure::kSandBoiling: scale = estimatedBaseEffectiveStress(s); break;
-        default: return false;
-      }
+      // The water comes to carry what the skeleton carried: +- that stress.
+      const double scale = referenceEffectiveStress(s);
       if (!(scale > 0.0)) return false;
       lo = -scale;
       hi = scale;
