@@ -41,6 +41,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/core/contact_force.cpp
                             ${CMAKE_SOURCE_DIR}/core/pore_volume.cpp
                             PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
+include(cmake/dist.cmake)
 include(cmake/app.cmake)
 if(QS_WITH_RENDER)
   include(cmake/render.cmake)

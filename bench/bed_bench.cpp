@@ -4,6 +4,8 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
+#include <vector>
 
 #include "bench/lammps_data.h"
 #include "core/contact_law.h"
@@ -12,6 +14,12 @@
 #include "core/particles.h"
 #include "core/pore_water.h"
 #include "core/step.h"
+#ifdef QS_WITH_MPI
+#include <mpi.h>
+
+#include "dist/mpi_session.h"
+#include "dist/subdomain.h"
+#endif
 
 namespace qs::app {
 
@@ -66,12 +74,97 @@ void addBedWater(core::Model& model, core::State& state, core::Workspace& ws) {
   core::initFluid(model, state, ws);
 }
 
+#ifdef QS_WITH_MPI
+// The bench under mpirun: the bed cut into one slab per rank (dist/subdomain.h), each rank on
+// its --threads. Rank 0 prints; the rate is the slowest rank's (every step waits for it), the
+// hash the whole state's, which is the one process's for the same steps.
+int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::State& state,
+                      core::Workspace& ws, std::ostream& out) {
+  if (opt.near == "compare") throw std::invalid_argument("bench --near compare runs on one rank");
+  const int rank = dist::worldRank(), ranks = dist::worldSize();
+  if (opt.fluid) addBedWater(model, state, ws);
+  dist::Subdomain sub(MPI_COMM_WORLD, model, state);
+  sub.workspace().near_list = opt.near == "always"  ? core::Workspace::NearList::kAlways
+                              : opt.near == "never" ? core::Workspace::NearList::kNever
+                                                    : core::Workspace::NearList::kTuned;
+  char buf[256];
+  const std::size_t n = sub.total();
+  if (rank == 0) {
+    std::snprintf(buf, sizeof buf,
+                  "bed %s: %zu spheres, dt %.3g s, %d ranks x %d threads, slabs across %c\n",
+                  opt.bed.c_str(), n, model.dt, ranks, core::threadCount(model),
+                  "xyz"[sub.slabs().axis]);
+    out << buf;
+  }
+  using Clock = std::chrono::steady_clock;
+  sub.evaluateForces();
+  sub.advance(opt.warmup);
+  sub.workspace().stage_seconds.fill(0.0);
+  const auto rebuilds0 = sub.workspace().n_rebuilds;
+  const auto bytes0 = sub.bytesSent();
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto t0 = Clock::now();
+  sub.advance(opt.steps);
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  // Per rank: owned, ghosts, bytes sent per step.
+  const double mine[3] = {static_cast<double>(sub.owned()), static_cast<double>(sub.ghosts()),
+                          static_cast<double>(sub.bytesSent() - bytes0) / opt.steps};
+  std::vector<double> all(3 * static_cast<std::size_t>(ranks));
+  MPI_Gather(mine, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  std::array<double, core::kStageCount> slowest{};
+  MPI_Reduce(sub.workspace().stage_seconds.data(), slowest.data(), core::kStageCount, MPI_DOUBLE,
+             MPI_MAX, 0, MPI_COMM_WORLD);
+  const std::uint64_t hash = sub.hash();
+  const core::State whole = sub.gather();
+  if (rank != 0) return 0;
+  std::snprintf(buf, sizeof buf, "steps: %lld in %.3f s\nparticle-steps/s: %.4g\n",
+                static_cast<long long>(opt.steps), run_s,
+                static_cast<double>(n) * opt.steps / run_s);
+  out << buf;
+  std::snprintf(buf, sizeof buf, "neighbour rebuilds: %lld\n",
+                static_cast<long long>(sub.workspace().n_rebuilds - rebuilds0));
+  out << buf;
+  for (int r = 0; r < ranks; ++r) {
+    std::snprintf(buf, sizeof buf, "  rank %d: %.0f owned, %.0f ghosts, %.4g bytes sent/step\n", r,
+                  all[3 * r], all[3 * r + 1], all[3 * r + 2]);
+    out << buf;
+  }
+  std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(whole));
+  out << buf;
+  std::snprintf(buf, sizeof buf, "state hash: 0x%016llx\n", static_cast<unsigned long long>(hash));
+  out << buf;
+  if (opt.fluid) {
+    const core::CellGrid& g = model.fluid.grid;
+    std::snprintf(buf, sizeof buf,
+                  "water: %d x %d x %d cells of %.3g mm, balance error %.3g m^3 of %.3g m^3\n",
+                  g.n.x(), g.n.y(), g.n.z(), 1e3 * g.width.x(),
+                  core::waterBalanceError(whole.fluid), core::totalWaterVolume(whole.fluid));
+    out << buf;
+  }
+  out << "stage times (the slowest rank's):\n";
+  for (std::size_t s = 0; s < core::kStageCount; ++s) {
+    if (slowest[s] == 0.0) continue;
+    std::snprintf(buf, sizeof buf, "  %-14s %8.3f s  %5.1f %%\n",
+                  std::string(core::kStageNames[s]).c_str(), slowest[s], 100.0 * slowest[s] / run_s);
+    out << buf;
+  }
+  return 0;
+}
+#endif
+
 }  // namespace
 
 int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   core::Model model;
   core::State state;
   setUpBed(opt.bed, opt.threads, model, state);
+#ifdef QS_WITH_MPI
+  if (dist::worldSize() > 1 || dist::launchedByMpirun()) {
+    core::Workspace ws;
+    return runSharedBedBench(opt, model, state, ws, out);
+  }
+#endif
   core::Workspace ws;
   if (opt.fluid) addBedWater(model, state, ws);
   const double dt_limit = core::stableTimeStep(model.contact, state.radius, state.mass);

@@ -64,6 +64,9 @@ add_library(quicksand_bench STATIC ${QS_BENCH_SOURCES})
 add_library(qs::bench ALIAS quicksand_bench)
 target_include_directories(quicksand_bench PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(quicksand_bench PUBLIC qs::sim)
+if(QS_WITH_MPI)
+  target_link_libraries(quicksand_bench PUBLIC qs::dist)  # the bench under mpirun
+endif()
 
 # ---- study: ensembles and the validation, over child runs of the program ----
 qs_app_library(quicksand_study app/study)
@@ -74,3 +77,6 @@ target_link_libraries(quicksand_study PUBLIC qs::io)
 file(GLOB QS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
 add_executable(quicksand ${QS_CLI_SOURCES})
 target_link_libraries(quicksand PRIVATE qs::study qs::io qs::bench CLI11::CLI11)
+if(QS_WITH_MPI)
+  target_link_libraries(quicksand PRIVATE qs::dist)
+endif()

@@ -29,3 +29,20 @@ if(QS_WITH_RENDER)
   qs_test_binary(gui_tests gui qs::gui qs::headless)  # the window test runs build/quicksand gui under xvfb-run
   add_dependencies(gui_tests quicksand)
 endif()
+# dist/: one binary run under mpirun at 1, 2, 3 and 4 ranks (tests/dist/main.cpp starts MPI);
+# every rank count must give the one-process bits. One OpenMP thread per rank: the ranks share
+# the two cores.
+if(QS_WITH_MPI)
+  file(GLOB QS_DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)
+  add_executable(dist_tests ${QS_DIST_TEST_SOURCES})
+  target_link_libraries(dist_tests PRIVATE qs::dist qs::io GTest::gtest)
+  target_compile_definitions(dist_tests PRIVATE QS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                QS_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  foreach(ranks 1 2 3 4)
+    add_test(NAME Dist.Ranks${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
+                     ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:dist_tests>)
+    set_tests_properties(Dist.Ranks${ranks} PROPERTIES TIMEOUT 900 PROCESSORS 2
+                         ENVIRONMENT "OMP_NUM_THREADS=1")
+  endforeach()
+endif()

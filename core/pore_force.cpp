@@ -203,7 +203,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     // skeleton still carries exactly -grad u V_cell. Serial, in particle order, over the few
     // elements the pore-volume stage listed.
     for (int k = 0; k < kSumChunks; ++k) {
-      const std::size_t at = chunkBegin(n, k);
+      const std::size_t at = sumChunkBegin(ws, n, k);
       for (std::int32_t j = 0; j < fw.n_passing_on[k]; ++j) {
         const std::size_t i = static_cast<std::size_t>(fw.passing_on[at + j]);
         const double f = fw.moved_fraction[at + j];

@@ -579,8 +579,20 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   const FluidModel& fm = model.fluid;
   const CellGrid& g = fm.grid;
   FluidWorkspace& fw = ws.fluid;
-  if (fw.built && fw.grid_n == g.n && fw.grid_origin == g.origin && fw.grid_width == g.width &&
-      fw.centre_rule == fm.centre_rule && fw.pieces.size() == state.size()) {
+  const bool same_grid = fw.built && fw.grid_n == g.n && fw.grid_origin == g.origin &&
+                         fw.grid_width == g.width && fw.centre_rule == fm.centre_rule;
+  if (same_grid && fw.pieces.size() == state.size()) return;
+  const auto sizePerParticle = [&] {
+    fw.pieces.assign(state.size(), SpherePieces{});
+    fw.split_plane.assign(state.size(), Vec3::Zero());
+    fw.split_mask.assign(state.size(), -1);
+    fw.split_order.assign(state.size(), 0);
+    fw.passing_on.assign(state.size(), 0);
+    fw.moved_fraction.assign(state.size(), 0.0);
+  };
+  if (same_grid) {
+    // Other particles (one process's part of a shared run, dealt anew): only their arrays.
+    sizePerParticle();
     return;
   }
   fw = FluidWorkspace{};
@@ -589,12 +601,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.grid_width = g.width;
   fw.centre_rule = fm.centre_rule;
   const int n = g.count();
-  fw.pieces.assign(state.size(), SpherePieces{});
-  fw.split_plane.assign(state.size(), Vec3::Zero());
-  fw.split_mask.assign(state.size(), -1);
-  fw.split_order.assign(state.size(), 0);
-  fw.passing_on.assign(state.size(), 0);
-  fw.moved_fraction.assign(state.size(), 0.0);
+  sizePerParticle();
   fw.chunk_content.assign(static_cast<std::size_t>(kSumChunks) * n, Eigen::Vector4d::Zero());
   fw.chunk_face_area.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
   fw.face_solid_area.assign(n, Vec3::Zero());

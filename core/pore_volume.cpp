@@ -146,12 +146,13 @@ void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& 
 // scales alike, with the element's drag share; moved_fraction keeps dv/V for it). Serial, in
 // particle order, over the elements the chunks listed (only boundary elements do anything).
 void addMovedBoundaryVolume(const Model& model, const OpenFaces& open, State& state,
-                            FluidWorkspace& fw) {
+                            Workspace& ws) {
+  FluidWorkspace& fw = ws.fluid;
   const BoundaryModel& b = model.boundary;
   const bool advect = model.fluid.grain_advection;
   std::vector<double>& pv = state.fluid.pore_volume;
   for (int k = 0; k < kSumChunks; ++k) {
-    const std::size_t at = chunkBegin(state.size(), k);
+    const std::size_t at = sumChunkBegin(ws, state.size(), k);
     const std::int32_t* listed = fw.passing_on.data() + at;
     for (std::int32_t j = 0; j < fw.n_passing_on[k]; ++j) {
       const std::size_t i = static_cast<std::size_t>(listed[j]);
@@ -217,7 +218,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
     // has its last chunks taken by the other (BlockDealer: a chunk's result does not depend on
     // which thread computes it).
     chunks.run([&](int k) {
-      const std::size_t begin = chunkBegin(n, k), end = chunkBegin(n, k + 1);
+      const std::size_t begin = sumChunkBegin(ws, n, k), end = sumChunkBegin(ws, n, k + 1);
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
       std::array<std::int32_t, 9> start{};
@@ -363,7 +364,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
                        fw.face_solid_area.data() + c0);
     }
   }
-  if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, open, state, fw);
+  if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, open, state, ws);
 }
 
 }  // namespace qs::core

@@ -21,6 +21,7 @@ enum class Stage : std::size_t {
   kPorePressure,  // water content, excess pore pressure, Darcy flow
   kFluidForces,   // pressure-gradient, drag and buoyancy forces on the elements
   kBoundaries,    // gravity, prescribed forces and motions (plates, cell pressure)
+  kExchange,      // a run shared among processes: copies of the neighbours' elements (dist/)
   kCount
 };
 
@@ -28,6 +29,6 @@ inline constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::kCoun
 
 inline constexpr std::array<std::string_view, kStageCount> kStageNames = {
     "integrate", "neighbours", "contacts", "pore-volume", "pore-pressure", "fluid-forces",
-    "boundaries"};
+    "boundaries", "exchange"};
 
 }  // namespace qs::core

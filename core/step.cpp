@@ -55,7 +55,8 @@ struct PressureTask {
 };
 
 // Every force on every element for the current positions, velocities and springs.
-void forceStages(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
+void forceStages(const Model& model, const Inputs& inputs, State& state, Workspace& ws,
+                 Exchange* exchange) {
   {
     // Candidate pairs: rebuilt only when a particle has moved half the skin.
     StageTimer t(ws, Stage::kNeighbours);
@@ -68,8 +69,11 @@ void forceStages(const Model& model, const Inputs& inputs, State& state, Workspa
   const bool beside = water && threadCount(model) > 1;
   const auto pore_volumes = [&] {
     // Exact pore volume of every cell from the sphere-box intersections.
-    StageTimer t(ws, Stage::kPoreVolume);
-    computePoreVolumes(model, state, ws);
+    {
+      StageTimer t(ws, Stage::kPoreVolume);
+      computePoreVolumes(model, state, ws);
+    }
+    if (exchange != nullptr) exchange->afterPoreVolumes(model, state, ws);
   };
   if (!beside) {
     // Contact forces and moments (overwrite State::force/torque).
@@ -110,18 +114,21 @@ void forceStages(const Model& model, const Inputs& inputs, State& state, Workspa
 }
 
 // One step with its passes folded (step() below times it for the near list's tuner).
-void stepFolded(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
+void stepFolded(const Model& model, const Inputs& inputs, State& state, Workspace& ws,
+                Exchange* exchange) {
   {
     // The drift also packs what the pair pass reads and checks the skin (integrate.h).
     StageTimer t(ws, Stage::kIntegrate);
     kickDrift(model, inputs, state, ws);
   }
+  // (It times its own parts: the messages as kExchange, a rebuild as kNeighbours.)
+  if (exchange != nullptr) exchange->afterDrift(model, state, ws);
   // Where the model allows, the last force stage ends each element's step in its own pass
   // (gravity, second half kick: finishElements), so the elements are not read twice more.
   ws.handoff.finish_elements = canFinishElementwise(model);
   ws.handoff.elements_finished = false;
   ws.handoff.inputs = inputs;
-  forceStages(model, inputs, state, ws);
+  forceStages(model, inputs, state, ws, exchange);
   ws.handoff.finish_elements = false;
   if (ws.handoff.elements_finished) {
     ws.handoff.elements_finished = false;
@@ -137,10 +144,15 @@ void stepFolded(const Model& model, const Inputs& inputs, State& state, Workspac
 }  // namespace
 
 void step(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
+  step(model, inputs, state, ws, nullptr);
+}
+
+void step(const Model& model, const Inputs& inputs, State& state, Workspace& ws,
+          Exchange* exchange) {
   using enum Workspace::NearList;
   ws.near_on = ws.near_list == kAlways || (ws.near_list == kTuned && ws.near_tuner.wanted());
   const auto t0 = std::chrono::steady_clock::now();
-  stepFolded(model, inputs, state, ws);
+  stepFolded(model, inputs, state, ws, exchange);
   if (ws.near_list == kTuned) {
     ws.near_tuner.record(
         ws.near_on, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -167,10 +179,11 @@ void stepByStage(const Model& model, const Inputs& inputs, State& state, Workspa
   kick(model, state, inputs);  // the second half kick
 }
 
-void evaluateForces(const Model& model, State& state, Workspace& ws, const Inputs& inputs) {
+void evaluateForces(const Model& model, State& state, Workspace& ws, const Inputs& inputs,
+                    Exchange* exchange) {
   ws.handoff = StepHandOff{};  // no drift ran for these positions
   ws.handoff.inputs = inputs;
-  forceStages(model, inputs, state, ws);
+  forceStages(model, inputs, state, ws, exchange);
   ws.handoff.elements_finished = false;
 }
 

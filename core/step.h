@@ -11,12 +11,31 @@
 
 namespace qs::core {
 
+// A run shared among processes (dist/subdomain.h): each holds the elements of its subdomain and
+// copies of the elements of the others within reach of its own. The step hands over to it where
+// one process's elements need another's; without one (nullptr) the process holds every element.
+class Exchange {
+ public:
+  virtual ~Exchange() = default;
+  // After the drift, before the force stages: bring the copies to their new positions and
+  // velocities, decide for every process alike whether the candidate list is rebuilt, and if so
+  // rebuild it (the elements a process holds change with it). Leaves StepHandOff::skin_checked
+  // set with skin_exceeded clear, and partners_packed true only where every record is current.
+  virtual void afterDrift(const Model& model, State& state, Workspace& ws) = 0;
+  // After the pore volumes, before the pressure: each process's sums are exact only for the
+  // cells it owns (it holds every sphere overlapping them); make every cell's the owner's.
+  virtual void afterPoreVolumes(const Model& model, State& state, Workspace& ws) = 0;
+};
+
 // Advances the state by model.dt under the step's inputs (inputs.h: the loads the procedure sets
 // before each step). Reads the model and the inputs, writes the state and the workspace. The
 // passes over the elements are folded into one another (the drift packs the pair pass's records
 // and checks the skin; the last force stage ends each element's step where it can; with water on
 // two threads the pore-pressure stage runs beside the contacts): the same bits as stepByStage.
 void step(const Model& model, const Inputs& inputs, State& state, Workspace& ws);
+// The same for one process's part of a shared run.
+void step(const Model& model, const Inputs& inputs, State& state, Workspace& ws,
+          Exchange* exchange);
 // The same with no inputs (a default Inputs: no prescribed loads).
 void step(const Model& model, State& state, Workspace& ws);
 // n steps.
@@ -31,6 +50,7 @@ void stepByStage(const Model& model, const Inputs& inputs, State& state, Workspa
 // Evaluates the forces of the current state without moving anything (used once when a run
 // starts from a state whose forces were never computed, e.g. a freshly generated packing).
 // Updates the tangential springs like a step's force stage does.
-void evaluateForces(const Model& model, State& state, Workspace& ws, const Inputs& inputs = Inputs{});
+void evaluateForces(const Model& model, State& state, Workspace& ws, const Inputs& inputs = Inputs{},
+                    Exchange* exchange = nullptr);
 
 }  // namespace qs::core

@@ -135,9 +135,20 @@ struct Workspace {
   StepHandOff handoff;  // what this step's stages hand each other (step.cpp)
 
   FluidWorkspace fluid;
+  // The particle chunks of the per-cell sums (pore_workspace.h) are fixed ranges of particle
+  // numbers. One process of a run shared among processes (dist/) holds a part of the particles,
+  // numbered apart from their global numbers: it gives the first of its particles in each
+  // global chunk here (kSumChunks + 1 entries), so its sums run chunk by chunk as one process's
+  // do. Empty: chunk k starts at chunkBegin(n, k).
+  std::vector<std::size_t> sum_chunk_start;
 
   std::array<double, kStageCount> stage_seconds{};  // wall time per stage since reset, s
   std::int64_t n_rebuilds = 0;
 };
+
+// First particle of chunk k of the per-cell sums, for n particles.
+inline std::size_t sumChunkBegin(const Workspace& ws, std::size_t n, int k) {
+  return ws.sum_chunk_start.empty() ? chunkBegin(n, k) : ws.sum_chunk_start[k];
+}
 
 }  // namespace qs::core

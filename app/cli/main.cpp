@@ -7,9 +7,24 @@
 #include "app/cli/command.h"
 #include "app/sim/error.h"
 #include "app/cli/version.h"
+#ifdef QS_WITH_MPI
+#include "dist/mpi_session.h"
+#endif
 
 int main(int argc, char** argv) {
   using namespace qs::app;
+#ifdef QS_WITH_MPI
+  // Under mpirun every rank runs this program; only `bench` shares its run among them yet.
+  qs::dist::MpiSession mpi(argc, argv);
+  if (qs::dist::worldSize() > 1 && !(argc > 1 && std::string(argv[1]) == "bench")) {
+    if (qs::dist::worldRank() == 0) {
+      std::cerr << "quicksand: " << (argc > 1 ? argv[1] : "(no subcommand)")
+                << " runs in one process; under mpirun only `quicksand bench --bed FILE` is "
+                   "shared among ranks yet\n";
+    }
+    return kExitBadInput;
+  }
+#endif
   CLI::App cli{"quicksand: 3-D DEM simulation of liquefaction in saturated sand, coupled to a "
                "cell-based pore-water model"};
   cli.set_version_flag("--version", std::string("quicksand ") + kVersion);

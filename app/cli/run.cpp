@@ -75,6 +75,9 @@ void printSummary(const Simulation& sim) {
   for (double t : sim.ws.stage_seconds) total += t;
   std::string stages = "  stage times:";
   for (std::size_t k = 0; k < core::kStageCount; ++k) {
+    if (k == static_cast<std::size_t>(core::Stage::kExchange) && sim.ws.stage_seconds[k] == 0.0) {
+      continue;  // one process: nothing exchanged
+    }
     char buf[80];
     std::snprintf(buf, sizeof buf, " %s %.1f s", std::string(core::kStageNames[k]).c_str(),
                   sim.ws.stage_seconds[k]);

@@ -111,8 +111,12 @@ const std::vector<AppFolder>& appFolders() {
       {"app/headless", {"core/", "app/sim/", "app/io/", "app/view/", "app/headless/", "render/"},
        {"glfw", "imgui"}},
       {"app/gui", {"core/", "app/sim/", "app/io/", "app/view/", "app/gui/", "render/"}, {"osmesa"}},
-      {"bench", {"core/", "app/sim/", "app/io/", "app/view/", "app/headless/", "bench/", "render/"},
+      {"bench",
+       {"core/", "app/sim/", "app/io/", "app/view/", "app/headless/", "bench/", "render/", "dist/"},
        {"glfw", "imgui"}},
+      // A run shared among processes: the engine and MPI, no files, no picture.
+      {"dist", {"core/", "dist/"},
+       {"gl", "glfw", "osmesa", "imgui", "vtk", "toml", "stb", "fstream", "filesystem"}},
       // Several runs side by side: child processes of the program, their files and the plots'
       // manifest; no picture of its own.
       {"app/study", {"core/", "app/sim/", "app/io/", "app/study/"}, {"gl", "glfw", "osmesa", "imgui", "vtk"}},

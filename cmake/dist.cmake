@@ -1,0 +1,18 @@
+# dist/: a run shared among processes over MPI (domain decomposition). Built when Open MPI is
+# installed (scripts/deps installs it); without it the program is one process, as before.
+option(QS_WITH_MPI "Share runs among processes over MPI (needs an MPI library)" ON)
+if(QS_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "quicksand: no MPI found, building one process only")
+    set(QS_WITH_MPI OFF)
+  endif()
+endif()
+if(QS_WITH_MPI)
+  file(GLOB QS_DIST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/dist/*.cpp)
+  add_library(quicksand_dist STATIC ${QS_DIST_SOURCES})
+  add_library(qs::dist ALIAS quicksand_dist)
+  target_include_directories(quicksand_dist PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(quicksand_dist PUBLIC qs::core MPI::MPI_CXX)
+  target_compile_definitions(quicksand_dist PUBLIC QS_WITH_MPI=1)
+endif()

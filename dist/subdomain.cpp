@@ -1,0 +1,536 @@
+#include "dist/subdomain.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "core/measure.h"
+#include "core/neighbour.h"
+#include "core/step.h"
+
+namespace qs::dist {
+
+namespace {
+
+using core::Vec3;
+
+// One element as it travels between ranks: its fixed and changing arrays, its wall springs,
+// and its row of the candidate list (partners by global number, with their springs).
+struct Record {
+  std::uint32_t gid = 0;
+  core::ElementType type = core::ElementType::kInterior;
+  double radius = 0.0, mass = 0.0, inertia = 0.0;
+  Vec3 x, v, w, force, torque, travel, x_ref;
+  std::vector<Vec3> wall_spring;
+  std::vector<std::uint32_t> partner;  // global numbers, ascending
+  std::vector<Vec3> spring;
+};
+
+// Which of a row's pairs travel: the touching ones (a spring to carry into a rebuilt list), or
+// every candidate (the whole list, for gather()).
+enum class Rows { kTouching, kAll };
+
+class Writer {
+ public:
+  explicit Writer(std::vector<char>& out) : out_(out) {}
+  template <class T>
+  void put(const T& v) {
+    const std::size_t at = out_.size();
+    out_.resize(at + sizeof(T));
+    std::memcpy(out_.data() + at, &v, sizeof(T));
+  }
+  void put(const Vec3& v) {
+    for (int a = 0; a < 3; ++a) put(v[a]);
+  }
+
+ private:
+  std::vector<char>& out_;
+};
+
+class Reader {
+ public:
+  Reader(const char* p, const char* end) : p_(p), end_(end) {}
+  bool done() const { return p_ >= end_; }
+  template <class T>
+  T get() {
+    T v;
+    std::memcpy(&v, p_, sizeof(T));
+    p_ += sizeof(T);
+    return v;
+  }
+  Vec3 vec() {
+    Vec3 v;
+    for (int a = 0; a < 3; ++a) v[a] = get<double>();
+    return v;
+  }
+
+ private:
+  const char* p_;
+  const char* end_;
+};
+
+// Element i of a state (numbered gid[] globally) into out.
+void pack(const core::State& s, const std::vector<std::uint32_t>& gid, std::size_t i, Rows rows,
+          std::vector<char>& out) {
+  Writer w(out);
+  const std::size_t n = s.size();
+  const std::size_t n_walls = n > 0 ? s.wall_spring.size() / n : 0;
+  w.put(gid[i]);
+  w.put(static_cast<std::uint8_t>(s.type[i]));
+  w.put(s.radius[i]), w.put(s.mass[i]), w.put(s.inertia[i]);
+  w.put(s.x[i]), w.put(s.v[i]), w.put(s.w[i]);
+  w.put(s.force[i]), w.put(s.torque[i]), w.put(s.travel[i]);
+  const bool listed = core::hasCandidateList(s);
+  w.put(listed ? s.contacts.x_ref[i] : s.x[i]);
+  w.put(static_cast<std::uint32_t>(n_walls));
+  for (std::size_t k = 0; k < n_walls; ++k) w.put(s.wall_spring[k * n + i]);
+  const core::ContactList& cl = s.contacts;
+  std::uint32_t count = 0;
+  if (listed) {
+    for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
+      count += rows == Rows::kAll || cl.spring[p].squaredNorm() != 0.0 ? 1 : 0;
+    }
+  }
+  w.put(count);
+  if (!listed) return;
+  for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
+    if (rows == Rows::kTouching && cl.spring[p].squaredNorm() == 0.0) continue;
+    w.put(gid[cl.partner[p]]);
+    w.put(cl.spring[p]);
+  }
+}
+
+Record unpack(Reader& r) {
+  Record e;
+  e.gid = r.get<std::uint32_t>();
+  e.type = static_cast<core::ElementType>(r.get<std::uint8_t>());
+  e.radius = r.get<double>(), e.mass = r.get<double>(), e.inertia = r.get<double>();
+  e.x = r.vec(), e.v = r.vec(), e.w = r.vec();
+  e.force = r.vec(), e.torque = r.vec(), e.travel = r.vec();
+  e.x_ref = r.vec();
+  const std::uint32_t n_walls = r.get<std::uint32_t>();
+  e.wall_spring.resize(n_walls);
+  for (auto& xi : e.wall_spring) xi = r.vec();
+  const std::uint32_t count = r.get<std::uint32_t>();
+  e.partner.resize(count);
+  e.spring.resize(count);
+  for (std::uint32_t k = 0; k < count; ++k) {
+    e.partner[k] = r.get<std::uint32_t>();
+    e.spring[k] = r.vec();
+  }
+  return e;
+}
+
+// A state of the records (ascending gid), its candidate rows restricted to the partners among
+// them; `listed`: the rows form a candidate list (with x_ref), else the state has none and the
+// rows are only the springs a rebuild carries over. gid receives the records' numbers.
+core::State assemble(const core::State& like, std::vector<Record>& records, bool listed,
+                     std::size_t n_walls, std::vector<std::uint32_t>& gid) {
+  std::sort(records.begin(), records.end(),
+            [](const Record& a, const Record& b) { return a.gid < b.gid; });
+  const std::size_t n = records.size();
+  core::State s;
+  s.time = like.time;
+  s.step = like.step;
+  s.fluid = like.fluid;
+  s.rng = like.rng;
+  gid.resize(n);
+  s.radius.resize(n), s.mass.resize(n), s.inertia.resize(n), s.type.resize(n);
+  s.x.resize(n), s.v.resize(n), s.w.resize(n), s.force.resize(n), s.torque.resize(n);
+  s.travel.resize(n);
+  s.wall_spring.assign(n_walls * n, Vec3::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Record& e = records[i];
+    gid[i] = e.gid;
+    s.radius[i] = e.radius, s.mass[i] = e.mass, s.inertia[i] = e.inertia, s.type[i] = e.type;
+    s.x[i] = e.x, s.v[i] = e.v, s.w[i] = e.w;
+    s.force[i] = e.force, s.torque[i] = e.torque, s.travel[i] = e.travel;
+    for (std::size_t k = 0; k < n_walls && k < e.wall_spring.size(); ++k) {
+      s.wall_spring[k * n + i] = e.wall_spring[k];
+    }
+  }
+  core::ContactList& cl = s.contacts;
+  cl.offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Record& e = records[i];
+    for (std::size_t k = 0; k < e.partner.size(); ++k) {
+      const auto it = std::lower_bound(gid.begin(), gid.end(), e.partner[k]);
+      if (it == gid.end() || *it != e.partner[k]) continue;  // not held here
+      cl.partner.push_back(static_cast<std::uint32_t>(it - gid.begin()));
+      cl.spring.push_back(e.spring[k]);
+    }
+    cl.offset[i + 1] = static_cast<std::uint32_t>(cl.partner.size());
+  }
+  cl.x_ref.resize(n);
+  for (std::size_t i = 0; i < n; ++i) cl.x_ref[i] = listed ? records[i].x_ref : records[i].x;
+  if (!listed) cl.x_ref.clear();  // no list: the first evaluation builds one
+  return s;
+}
+
+// Reads every record of a buffer.
+void unpackAll(const std::vector<char>& buf, std::vector<Record>& out) {
+  Reader r(buf.data(), buf.data() + buf.size());
+  while (!r.done()) out.push_back(unpack(r));
+}
+
+// All-to-all of byte buffers: out[d] to rank d; returns what each rank sent here, concatenated.
+std::vector<char> allToAll(MPI_Comm comm, const std::vector<std::vector<char>>& out,
+                           std::uint64_t& bytes_sent) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  std::vector<int> send_n(size), recv_n(size), send_at(size), recv_at(size);
+  std::vector<char> flat;
+  for (int d = 0; d < size; ++d) {
+    send_at[d] = static_cast<int>(flat.size());
+    send_n[d] = static_cast<int>(out[d].size());
+    flat.insert(flat.end(), out[d].begin(), out[d].end());
+  }
+  MPI_Alltoall(send_n.data(), 1, MPI_INT, recv_n.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (int s = 0; s < size; ++s) recv_at[s] = total, total += recv_n[s];
+  std::vector<char> in(static_cast<std::size_t>(total));
+  MPI_Alltoallv(flat.data(), send_n.data(), send_at.data(), MPI_CHAR, in.data(), recv_n.data(),
+                recv_at.data(), MPI_CHAR, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  bytes_sent += flat.size() - out[rank].size();
+  return in;
+}
+
+// The ranks whose slabs coordinate c is within h of: a run of neighbouring slabs about its
+// owner's (slabs are intervals), across the seam of a periodic axis.
+template <class F>
+void forEachHolder(const Slabs& slabs, double c, double h, F&& f) {
+  const int n = slabs.ranks(), o = slabs.owner(c);
+  f(o);
+  int down = 0;
+  for (int k = 1; k < n; ++k) {
+    const int d = o - k;
+    if (d < 0 && !slabs.periodic) break;
+    const int r = (d % n + n) % n;
+    if (!slabs.within(c, r, h)) break;
+    f(r);
+    down = k;
+  }
+  for (int k = 1; k < n - down; ++k) {
+    const int d = o + k;
+    if (d >= n && !slabs.periodic) break;
+    const int r = d % n;
+    if (!slabs.within(c, r, h)) break;
+    f(r);
+  }
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string Subdomain::unsupported(const core::Model& model) {
+  if (model.boundary.plate_rigid) return "the rigid loading plate is not shared among ranks yet";
+  return "";
+}
+
+Subdomain::Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
+                     const Slabs* slabs)
+    : comm_(comm), model_(model) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+  if (size_ > 1) {
+    const std::string why = unsupported(model);
+    if (!why.empty()) throw std::invalid_argument(why + ": run it on one rank");
+  }
+  n_total_ = whole.size();
+  if (model.fluid.enabled &&
+      whole.fluid.pressure.size() != static_cast<std::size_t>(model.fluid.grid.count())) {
+    throw std::invalid_argument("the water of a shared run must be set up first (core::initFluid)");
+  }
+  water_reference_ = model.boundary.water_boundary_reference;
+  slabs_ = slabs != nullptr ? *slabs : cutSlabs(model_, whole, size_);
+  if (slabs_.ranks() != size_) {
+    throw std::invalid_argument("the slabs are cut for " + std::to_string(slabs_.ranks()) +
+                                " ranks, not " + std::to_string(size_));
+  }
+  halo_ = haloWidth(model_, whole);
+  send_.resize(size_), recv_.resize(size_);
+  send_buf_.resize(size_), recv_buf_.resize(size_);
+  listCells();
+  takePart(whole);
+}
+
+void Subdomain::takePart(const core::State& whole) {
+  // The elements within a halo of this slab, in global order, with the whole list's rows
+  // restricted to them (an owned element's partners are all among them).
+  const std::size_t n = whole.size();
+  const std::size_t n_walls = model_.walls.size();
+  std::vector<std::uint32_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<std::uint32_t>(i);
+  std::vector<Record> records;
+  std::vector<char> buf;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!slabs_.within(whole.x[i][slabs_.axis], rank_, halo_)) continue;
+    buf.clear();
+    pack(whole, all, i, Rows::kAll, buf);
+    Reader r(buf.data(), buf.data() + buf.size());
+    records.push_back(unpack(r));
+  }
+  local_ = assemble(whole, records, core::hasCandidateList(whole), n_walls, gid_);
+  ws_ = core::Workspace{};
+  is_owned_.resize(local_.size());
+  for (std::size_t i = 0; i < local_.size(); ++i) {
+    is_owned_[i] = slabs_.owner(local_.x[i][slabs_.axis]) == rank_ ? 1 : 0;
+  }
+  sortOwnership();
+  numberLocally();
+  listCopies();
+}
+
+void Subdomain::numberLocally() {
+  // The per-cell sums' chunks are ranges of global numbers (core/pore_workspace.h): where each
+  // starts among this part's elements.
+  ws_.sum_chunk_start.resize(core::kSumChunks + 1);
+  for (int k = 0; k <= core::kSumChunks; ++k) {
+    const std::size_t first = core::chunkBegin(n_total_, k);
+    ws_.sum_chunk_start[k] = static_cast<std::size_t>(
+        std::lower_bound(gid_.begin(), gid_.end(), first) - gid_.begin());
+  }
+  if (!water_reference_.empty()) {
+    std::vector<double>& ref = model_.boundary.water_boundary_reference;
+    ref.resize(gid_.size());
+    for (std::size_t i = 0; i < gid_.size(); ++i) ref[i] = water_reference_[gid_[i]];
+  }
+}
+
+void Subdomain::listCells() {
+  cells_.assign(size_, {});
+  if (!model_.fluid.enabled) return;
+  const core::CellGrid& g = model_.fluid.grid;
+  for (int c = 0; c < g.count(); ++c) {
+    const core::Vec3i p = g.cell(c);
+    const double centre = g.origin[slabs_.axis] + (p[slabs_.axis] + 0.5) * g.width[slabs_.axis];
+    cells_[slabs_.owner(centre)].push_back(c);
+  }
+  cell_count_.resize(size_), cell_at_.resize(size_);
+  int total = 0;
+  for (int r = 0; r < size_; ++r) {
+    cell_at_[r] = total;
+    cell_count_[r] = static_cast<int>(cells_[r].size()) * 7;
+    total += cell_count_[r];
+  }
+  cell_in_.resize(static_cast<std::size_t>(total));
+}
+
+void Subdomain::afterPoreVolumes(const core::Model&, core::State& state, core::Workspace& ws) {
+  const auto t0 = std::chrono::steady_clock::now();
+  core::FluidWorkspace& fw = ws.fluid;
+  std::vector<double>& pv = state.fluid.pore_volume;
+  cell_out_.clear();
+  for (std::int32_t c : cells_[rank_]) {
+    cell_out_.push_back(pv[c]);
+    for (int a = 0; a < 3; ++a) cell_out_.push_back(fw.cell_moment[c][a]);
+    for (int a = 0; a < 3; ++a) cell_out_.push_back(fw.face_solid_area[c][a]);
+  }
+  MPI_Allgatherv(cell_out_.data(), static_cast<int>(cell_out_.size()), MPI_DOUBLE, cell_in_.data(),
+                 cell_count_.data(), cell_at_.data(), MPI_DOUBLE, comm_);
+  bytes_sent_ += cell_out_.size() * sizeof(double) * static_cast<std::size_t>(size_ - 1);
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_) continue;
+    const double* p = cell_in_.data() + cell_at_[r];
+    for (std::int32_t c : cells_[r]) {
+      pv[c] = *p++;
+      for (int a = 0; a < 3; ++a) fw.cell_moment[c][a] = *p++;
+      for (int a = 0; a < 3; ++a) fw.face_solid_area[c][a] = *p++;
+    }
+  }
+  ws.stage_seconds[static_cast<std::size_t>(core::Stage::kExchange)] += seconds(t0);
+}
+
+void Subdomain::sortOwnership() {
+  owned_.clear(), ghost_.clear();
+  for (std::size_t i = 0; i < local_.size(); ++i) {
+    (is_owned_[i] ? owned_ : ghost_).push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+void Subdomain::listCopies() {
+  for (auto& l : send_) l.clear();
+  for (auto& l : recv_) l.clear();
+  const int a = slabs_.axis;
+  for (std::uint32_t i : owned_) {
+    forEachHolder(slabs_, local_.x[i][a], halo_, [&](int d) {
+      if (d != rank_) send_[d].push_back(i);
+    });
+  }
+  for (std::uint32_t i : ghost_) recv_[slabs_.owner(local_.x[i][a])].push_back(i);
+}
+
+void Subdomain::sendCopies() {
+  // Per element: x, v, w, travel.
+  constexpr int kPer = 12;
+  requests_.clear();
+  for (int s = 0; s < size_; ++s) {
+    if (recv_[s].empty()) continue;
+    recv_buf_[s].resize(recv_[s].size() * kPer);
+    requests_.emplace_back();
+    MPI_Irecv(recv_buf_[s].data(), static_cast<int>(recv_buf_[s].size()), MPI_DOUBLE, s, 7,
+              comm_, &requests_.back());
+  }
+  for (int d = 0; d < size_; ++d) {
+    if (send_[d].empty()) continue;
+    std::vector<double>& b = send_buf_[d];
+    b.resize(send_[d].size() * kPer);
+    double* p = b.data();
+    for (std::uint32_t i : send_[d]) {
+      for (const Vec3* v : {&local_.x[i], &local_.v[i], &local_.w[i], &local_.travel[i]}) {
+        *p++ = (*v)[0], *p++ = (*v)[1], *p++ = (*v)[2];
+      }
+    }
+    requests_.emplace_back();
+    MPI_Isend(b.data(), static_cast<int>(b.size()), MPI_DOUBLE, d, 7, comm_, &requests_.back());
+    bytes_sent_ += b.size() * sizeof(double);
+  }
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  for (int s = 0; s < size_; ++s) {
+    const double* p = recv_buf_[s].data();
+    for (std::uint32_t i : recv_[s]) {
+      for (Vec3* v : {&local_.x[i], &local_.v[i], &local_.w[i], &local_.travel[i]}) {
+        (*v)[0] = p[0], (*v)[1] = p[1], (*v)[2] = p[2];
+        p += 3;
+      }
+    }
+  }
+}
+
+void Subdomain::deal() {
+  // Every owned element, with the springs of its touching pairs, to every rank now holding it.
+  std::vector<std::vector<char>> out(size_);
+  const int a = slabs_.axis;
+  const std::size_t n = local_.size(), n_walls = model_.walls.size();
+  const double len = slabs_.hi - slabs_.lo;
+  const bool listed = core::hasCandidateList(local_);
+  for (std::uint32_t i : owned_) {
+    const double c = local_.x[i][a];
+    forEachHolder(slabs_, c, halo_,
+                  [&](int d) { pack(local_, gid_, i, Rows::kTouching, out[d]); });
+    if (slabs_.owner(c) == rank_ || !listed) continue;
+    // It changes owner: count it, and whether it carries history (across the seam: it moved
+    // over half a period since the list's build, the wrap).
+    ++moves_;
+    bool springs = false;
+    const core::ContactList& cl = local_.contacts;
+    for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1] && !springs; ++p) {
+      springs = cl.spring[p].squaredNorm() != 0.0;
+    }
+    for (std::size_t k = 0; k < n_walls && !springs; ++k) {
+      springs = local_.wall_spring[k * n + i].squaredNorm() != 0.0;
+    }
+    if (!springs) continue;
+    ++moves_with_springs_;
+    if (slabs_.periodic && std::abs(c - cl.x_ref[i][a]) > 0.5 * len) ++seam_moves_with_springs_;
+  }
+  const std::vector<char> in = allToAll(comm_, out, bytes_sent_);
+  std::vector<Record> records;
+  unpackAll(in, records);
+  local_ = assemble(local_, records, false, n_walls, gid_);
+  is_owned_.resize(local_.size());
+  for (std::size_t i = 0; i < local_.size(); ++i) {
+    is_owned_[i] = slabs_.owner(local_.x[i][a]) == rank_ ? 1 : 0;
+  }
+  sortOwnership();
+  numberLocally();
+  listCopies();
+  ++dealings_;
+}
+
+void Subdomain::afterDrift(const core::Model& model, core::State& state, core::Workspace& ws) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sendCopies();
+  // Whether any owned element has moved half the skin, decided for all ranks at once.
+  int moved = core::hasCandidateList(state) ? 0 : 1;
+  const core::HalfSkin half_skin(model);
+  for (std::uint32_t i : owned_) {
+    if (half_skin.exceeded(state.x[i], state.contacts.x_ref[i])) {
+      moved = 1;
+      break;
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &moved, 1, MPI_INT, MPI_MAX, comm_);
+  if (moved) {
+    deal();
+    ws.stage_seconds[static_cast<std::size_t>(core::Stage::kExchange)] += seconds(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    core::rebuildNeighbours(model, state, ws);
+    ws.stage_seconds[static_cast<std::size_t>(core::Stage::kNeighbours)] += seconds(t1);
+    ws.handoff.partners_packed = false;  // the elements are others now
+    ws.handoff.near_checked = false;
+  } else {
+    // The drift packed the ghosts' records before their copies came: pack them again, and see
+    // whether a copy left the near list's gap (a ghost's drift is not its owner's).
+    if (ws.handoff.partners_packed) {
+      for (std::uint32_t i : ghost_) {
+        core::packPartner(ws.packed_position.data(), ws.packed_motion.data(), i, state.x[i],
+                          state.radius[i], state.v[i], state.mass[i], state.w[i]);
+      }
+    }
+    if (ws.handoff.near_checked && ws.x_near.size() == state.size()) {
+      const core::NearHalfGap near_half(ws.near_gap);
+      for (std::uint32_t i : ghost_) {
+        if (near_half.exceeded(state.x[i], ws.x_near[i])) ws.handoff.near_exceeded = true;
+      }
+    }
+    ws.stage_seconds[static_cast<std::size_t>(core::Stage::kExchange)] += seconds(t0);
+  }
+  ws.handoff.skin_checked = true;
+  ws.handoff.skin_exceeded = false;
+}
+
+void Subdomain::evaluateForces(const core::Inputs& inputs) {
+  int rebuild = core::needsRebuild(model_, local_) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &rebuild, 1, MPI_INT, MPI_MAX, comm_);
+  if (rebuild && core::hasCandidateList(local_)) {
+    deal();
+    core::rebuildNeighbours(model_, local_, ws_);
+  }
+  core::evaluateForces(model_, local_, ws_, inputs, this);
+}
+
+void Subdomain::step(const core::Inputs& inputs) { core::step(model_, inputs, local_, ws_, this); }
+
+void Subdomain::advance(std::int64_t n) {
+  for (std::int64_t k = 0; k < n; ++k) step();
+}
+
+core::State Subdomain::gather() const {
+  // Whether the ranks hold a candidate list (they build theirs at the same steps).
+  int listed = core::hasCandidateList(local_) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &listed, 1, MPI_INT, MPI_MIN, comm_);
+  std::vector<char> mine;
+  for (std::uint32_t i : owned_) pack(local_, gid_, i, Rows::kAll, mine);
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(size_), at(size_);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  int total = 0;
+  for (int s = 0; s < size_; ++s) at[s] = total, total += rank_ == 0 ? counts[s] : 0;
+  std::vector<char> all(rank_ == 0 ? static_cast<std::size_t>(total) : 0);
+  MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), at.data(), MPI_CHAR, 0, comm_);
+  if (rank_ != 0) return core::State{};
+  std::vector<Record> records;
+  unpackAll(all, records);
+  std::vector<std::uint32_t> gid;
+  const std::size_t n_walls = model_.walls.size();
+  core::State whole = assemble(local_, records, listed != 0, n_walls, gid);
+  return whole;
+}
+
+std::uint64_t Subdomain::hash() const {
+  const core::State whole = gather();
+  std::uint64_t h = rank_ == 0 ? core::stateHash(whole) : 0;
+  MPI_Bcast(&h, 1, MPI_UINT64_T, 0, comm_);
+  return h;
+}
+
+}  // namespace qs::dist

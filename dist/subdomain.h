@@ -1,0 +1,134 @@
+// One process's part of a run shared among processes over MPI (domain decomposition). The
+// elements are cut into slabs (slabs.h); each rank owns the elements of its slab and holds
+// copies ("ghosts") of the other ranks' elements within a halo of it, in one core::State sorted
+// by the elements' global numbers, so that the engine's step runs on it unchanged: every sum the
+// engine forms per element runs in ascending partner order, and the ghosts make each owned
+// element's partners the same as in one process, so an owned element's step is the same bits.
+//
+// The step hands over after the drift (core::Exchange): the owners send their elements' new
+// positions and velocities to the ranks holding copies, and every rank learns whether any
+// element has moved half the skin. When one has, the candidate list is rebuilt everywhere at
+// once, and first the elements are dealt again: each owner sends each of its elements, with the
+// tangential springs of its touching pairs (kept in the row of the pair's lower number, so by
+// the owner of that element) and its wall springs, to every rank whose slab it is now within a
+// halo of. The rank whose slab holds its centre owns it until the next rebuild. The springs thus
+// follow an element across a cut and across the periodic seam.
+//
+// The pore water: the grid is not cut. Every rank keeps the whole core::FluidState and solves the
+// pressure on it (the solve is one process's, so its bits are too); each step every rank sums
+// the pore volumes exactly for the cells of its slab (the slabs are cut on cell faces, and it
+// holds every sphere overlapping them: the halo is wider than a diameter), in the same chunks of
+// global element numbers as one process, and sends them to all. The water is thus conserved as
+// in one process, bit for bit.
+//
+// gather() puts the whole run back into one State in global order, the State one process would
+// have (the candidate list included), so a checkpoint from any number of ranks resumes on any
+// other number.
+#pragma once
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/inputs.h"
+#include "core/model.h"
+#include "core/state.h"
+#include "core/step.h"
+#include "core/workspace.h"
+#include "dist/slabs.h"
+
+namespace qs::dist {
+
+class Subdomain final : public core::Exchange {
+ public:
+  // Every rank of comm passes the same model and the same whole state; each keeps its part.
+  // Throws std::invalid_argument for a model not shared among ranks yet (unsupported()).
+  // The slabs are cutSlabs' unless given (the same on every rank).
+  Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
+            const Slabs* slabs = nullptr);
+
+  // "" when the model can run on several ranks, else a sentence saying what stops it.
+  static std::string unsupported(const core::Model& model);
+
+  // core::evaluateForces and core::step on this rank's part.
+  void evaluateForces(const core::Inputs& inputs = core::Inputs{});
+  void step(const core::Inputs& inputs = core::Inputs{});
+  void advance(std::int64_t n);
+
+  // The whole state in global order, on rank 0 (an empty State elsewhere). Collective.
+  core::State gather() const;
+  // core::stateHash of the whole state, the same on every rank. Collective.
+  std::uint64_t hash() const;
+
+  const core::State& local() const { return local_; }
+  core::Workspace& workspace() { return ws_; }
+  const core::Workspace& workspace() const { return ws_; }
+  const Slabs& slabs() const { return slabs_; }
+  std::size_t owned() const { return owned_.size(); }
+  std::size_t ghosts() const { return local_.size() - owned_.size(); }
+  std::size_t total() const { return n_total_; }
+  // Global number of local element i.
+  std::uint32_t globalIndex(std::size_t i) const { return gid_[i]; }
+  bool isOwned(std::size_t i) const { return is_owned_[i] != 0; }
+  int rank() const { return rank_; }
+  int ranks() const { return size_; }
+  MPI_Comm comm() const { return comm_; }
+  // Bytes this rank sent since construction: each step's copies, and the dealings at rebuilds.
+  std::uint64_t bytesSent() const { return bytes_sent_; }
+  // Since construction, on this rank: the dealings (one per rebuild), the owned elements that
+  // went to another owner, those of them that carried springs (a touching pair in their row or
+  // a wall contact), and those that carried springs across the periodic seam.
+  std::int64_t dealings() const { return dealings_; }
+  std::int64_t moves() const { return moves_; }
+  std::int64_t movesWithSprings() const { return moves_with_springs_; }
+  std::int64_t seamMovesWithSprings() const { return seam_moves_with_springs_; }
+
+  // core::Exchange
+  void afterDrift(const core::Model& model, core::State& state, core::Workspace& ws) override;
+  void afterPoreVolumes(const core::Model& model, core::State& state,
+                        core::Workspace& ws) override;
+
+ private:
+  void takePart(const core::State& whole);  // this rank's part of a whole state
+  void deal();                              // the elements dealt anew (at a rebuild)
+  void listCopies();                        // who sends whom which copies, each step
+  void sendCopies();                        // the owners' positions and velocities to the copies
+  void sortOwnership();                     // owned_/ghost_ lists from is_owned_
+  void numberLocally();                     // what the engine indexes by element, for this part
+  void listCells();                         // which rank owns which cells of the water
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  core::Model model_;
+  Slabs slabs_;
+  double halo_ = 0.0;
+  std::size_t n_total_ = 0;
+
+  core::State local_;
+  core::Workspace ws_;
+  std::vector<std::uint32_t> gid_;        // global number per local element, ascending
+  std::vector<std::uint8_t> is_owned_;    // 1: this rank owns it
+  std::vector<std::uint32_t> owned_, ghost_;  // local indices, ascending
+
+  // Each step's copies: to rank d the owned elements send_[d] (ascending), from rank s the
+  // ghosts recv_[s] (ascending): both sides list them from the same positions, in global order.
+  std::vector<std::vector<std::uint32_t>> send_, recv_;
+  std::vector<std::vector<double>> send_buf_, recv_buf_;
+  std::vector<MPI_Request> requests_;
+
+  // The water: every rank keeps the whole grid (core::FluidState) and solves the pressure on
+  // it; the pore volumes it sums exactly are those of the cells in its slab, cells_[r] for rank
+  // r (ascending), sent to all after each step's sums (7 values a cell).
+  std::vector<std::vector<std::int32_t>> cells_;
+  std::vector<double> cell_out_, cell_in_;
+  std::vector<int> cell_count_, cell_at_;
+  // Per element in global order, the model's reference travel of the water's moving boundary;
+  // model_ holds this part's, in local order.
+  std::vector<double> water_reference_;
+
+  std::uint64_t bytes_sent_ = 0;
+  std::int64_t dealings_ = 0, moves_ = 0, moves_with_springs_ = 0, seam_moves_with_springs_ = 0;
+};
+
+}  // namespace qs::dist

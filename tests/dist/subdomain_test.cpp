@@ -1,0 +1,216 @@
+// A run shared among ranks against the same run in one process: the state hash (every position,
+// velocity, force and spring of every element) after the same steps must be the same bits,
+// whatever the number of ranks this binary runs on (cmake/tests.cmake starts it at 1 to 4).
+#include "dist/subdomain.h"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/io/checkpoint.h"
+#include "core/measure.h"
+#include "core/pore_water.h"
+#include "core/step.h"
+#include "tests/core/test_scenes.h"
+
+namespace qs::dist {
+namespace {
+
+int worldRank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int worldSize() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+// The one-process hash after `steps` steps, computed on rank 0 and sent to all.
+std::uint64_t oneProcessHash(test::Scene scene, std::int64_t steps) {
+  std::uint64_t h = 0;
+  if (worldRank() == 0) {
+    core::advance(scene.model, scene.state, scene.ws, steps);
+    h = core::stateHash(scene.state);
+  }
+  MPI_Bcast(&h, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  return h;
+}
+
+std::int64_t sumOverRanks(std::int64_t v, MPI_Comm comm = MPI_COMM_WORLD) {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT64_T, MPI_SUM, comm);
+  return v;
+}
+
+// The determinism pour (tests/core/test_scenes.h): 1 920 grains thrown down and along the
+// periodic x axis into a box with walls, the longest axis x cut into one slab per rank. The
+// grains on the base slide across the cuts and the seam with their wall and pair springs.
+constexpr std::int64_t kPourSteps = 4000;
+test::Scene pourScene() { return test::pour(24, 8, 10, 11, 1); }
+
+TEST(Subdomain, PourIsBitIdenticalToOneProcess) {
+  const std::uint64_t expected = oneProcessHash(pourScene(), kPourSteps);
+  test::Scene scene = pourScene();
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
+  EXPECT_EQ(sub.slabs().axis, 0);
+  EXPECT_EQ(sumOverRanks(static_cast<std::int64_t>(sub.owned())), 1920);
+  sub.advance(kPourSteps);
+  EXPECT_EQ(sumOverRanks(static_cast<std::int64_t>(sub.owned())), 1920);
+  EXPECT_GT(sub.dealings(), 3);  // the list was rebuilt, and the grains dealt, several times
+  const std::uint64_t got = sub.hash();
+  EXPECT_EQ(got, expected) << "on " << worldSize() << " ranks";
+  if (worldSize() > 1) {
+    // History crossed the cuts, and the periodic seam, with the grains that carried it.
+    const std::int64_t moves = sumOverRanks(sub.movesWithSprings());
+    const std::int64_t seam = sumOverRanks(sub.seamMovesWithSprings());
+    if (worldRank() == 0) {
+      std::printf("%d ranks: %lld grains changed owner with springs, %lld across the seam\n",
+                  worldSize(), static_cast<long long>(moves), static_cast<long long>(seam));
+    }
+    EXPECT_GT(moves, 10);
+    EXPECT_GT(seam, 0);
+    EXPECT_GT(sumOverRanks(static_cast<std::int64_t>(sub.ghosts())), 0);
+  }
+}
+
+TEST(Subdomain, GatheredStateIsTheOneProcessState) {
+  // Not only the hash: the gathered state, candidate list and all, is the one process's.
+  constexpr std::int64_t kSteps = 600;
+  test::Scene one = pourScene();
+  core::advance(one.model, one.state, one.ws, kSteps);
+  test::Scene scene = pourScene();
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
+  sub.advance(kSteps);
+  const core::State whole = sub.gather();
+  if (worldRank() != 0) return;
+  ASSERT_EQ(whole.size(), one.state.size());
+  EXPECT_EQ(whole.x, one.state.x);
+  EXPECT_EQ(whole.v, one.state.v);
+  EXPECT_EQ(whole.force, one.state.force);
+  EXPECT_EQ(whole.wall_spring, one.state.wall_spring);
+  EXPECT_EQ(whole.contacts.offset, one.state.contacts.offset);
+  EXPECT_EQ(whole.contacts.partner, one.state.contacts.partner);
+  EXPECT_EQ(whole.contacts.spring, one.state.contacts.spring);
+  EXPECT_EQ(whole.contacts.x_ref, one.state.contacts.x_ref);
+  EXPECT_EQ(whole.step, kSteps);
+}
+
+TEST(Subdomain, RanksWithNoGrainsStepAlong) {
+  // Slabs across the height, all but the lowest above the grains (which fall): every rank but
+  // rank 0 owns nothing the whole run.
+  constexpr std::int64_t kSteps = 1500;
+  const std::uint64_t expected = oneProcessHash(pourScene(), kSteps);
+  test::Scene scene = pourScene();
+  Slabs slabs;
+  slabs.axis = 2;
+  slabs.periodic = false;
+  slabs.lo = scene.model.domain.lo.z();
+  slabs.hi = scene.model.domain.hi.z();
+  const int n = worldSize();
+  slabs.cut.assign(n + 1, slabs.hi);
+  slabs.cut[0] = slabs.lo;
+  double z_top = 0.0;
+  for (const core::Vec3& x : scene.state.x) z_top = std::max(z_top, x.z());
+  for (int k = 1; k < n; ++k) slabs.cut[k] = z_top + 0.5e-3 + (slabs.hi - z_top) * (k - 1) / n;
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state, &slabs);
+  sub.advance(kSteps);
+  if (sub.rank() > 0) {
+    EXPECT_EQ(sub.owned(), 0u);
+  }
+  EXPECT_EQ(sub.hash(), expected) << "on " << n << " ranks";
+}
+
+TEST(Subdomain, CheckpointResumesOnAnyNumberOfRanks) {
+  // Run on every rank, write the gathered state as a file, then resume it on each smaller number
+  // of ranks (and on all of them): every continuation is the one-process run.
+  constexpr std::int64_t kFirst = 900, kThen = 900;
+  const std::uint64_t expected = oneProcessHash(pourScene(), kFirst + kThen);
+  const std::string path = std::string(QS_BINARY_DIR) + "/dist_checkpoint_" +
+                           std::to_string(worldSize()) + ".qs";
+  {
+    test::Scene scene = pourScene();
+    Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
+    sub.advance(kFirst);
+    const core::State whole = sub.gather();
+    if (worldRank() == 0) app::writeSpecimen(whole, path);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const core::Model model = pourScene().model;
+  for (int ranks = worldSize(); ranks >= 1; --ranks) {
+    MPI_Comm part;
+    MPI_Comm_split(MPI_COMM_WORLD, worldRank() < ranks ? 0 : MPI_UNDEFINED, worldRank(), &part);
+    if (part == MPI_COMM_NULL) continue;
+    const core::State whole = app::readSpecimen(path);
+    Subdomain sub(part, model, whole);
+    sub.advance(kThen);
+    EXPECT_EQ(sub.hash(), expected) << "written on " << worldSize() << " ranks, resumed on "
+                                    << ranks;
+    MPI_Comm_free(&part);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (worldRank() == 0) std::remove(path.c_str());
+}
+
+// The pour into water: cells two grid pitches wide, real water's stiffness, a drained top,
+// and water injected into a cell near a cut (as sand boiling injects it), so the pressure
+// field is anything but uniform across the cuts.
+test::Scene wetPourScene() {
+  test::Scene s = pourScene();
+  core::FluidModel& f = s.model.fluid;
+  f.enabled = true;
+  f.grid = core::coveringGrid(s.model.domain, 4.4e-3, s.model.domain.hi.z());
+  f.bulk_modulus = 2.2e8;
+  f.density = 1000.0;
+  f.permeability = core::Vec3::Constant(1.0e-3);
+  f.scheme = core::FluidModel::Scheme::kImplicit;
+  f.faces[5].condition = core::FaceCondition::kDrained;
+  f.sources = {core::windowSource(core::Vec3i(6, 1, 0), 2.0e-7, 0.0, 1.0)};
+  core::initFluid(s.model, s.state, s.ws);
+  core::evaluateForces(s.model, s.state, s.ws);
+  return s;
+}
+
+TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
+  constexpr std::int64_t kSteps = 2000;
+  test::Scene one = wetPourScene();
+  std::uint64_t expected = 0;
+  double balance = 0.0, injected = 0.0;
+  if (worldRank() == 0) {
+    core::advance(one.model, one.state, one.ws, kSteps);
+    expected = core::stateHash(one.state);
+    balance = core::waterBalanceError(one.state.fluid);
+    injected = one.state.fluid.source_inflow;
+  }
+  MPI_Bcast(&expected, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  test::Scene scene = wetPourScene();
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
+  EXPECT_EQ(sub.slabs().axis, 0);
+  for (double c : sub.slabs().cut) {
+    const double faces = c / 4.4e-3;  // on the cells' faces
+    EXPECT_NEAR(faces, std::round(faces), 1e-9);
+  }
+  sub.advance(kSteps);
+  EXPECT_EQ(sub.hash(), expected) << "on " << worldSize() << " ranks";
+  const core::State whole = sub.gather();
+  if (worldRank() == 0) {
+    // The water is conserved as in one process: the same balance, to the bit, with the
+    // source's rate times the time in.
+    EXPECT_NEAR(injected, 2.0e-7 * whole.time, 1e-9 * injected);
+    EXPECT_EQ(core::waterBalanceError(whole.fluid), balance);
+    EXPECT_LT(std::abs(balance), 1e-12 * core::totalWaterVolume(whole.fluid));
+  }
+}
+
+TEST(Subdomain, RefusesWhatIsNotSharedYet) {
+  core::Model model = pourScene().model;
+  EXPECT_EQ(Subdomain::unsupported(model), "");
+  model.boundary.plate_rigid = true;
+  EXPECT_NE(Subdomain::unsupported(model).find("plate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qs::dist
