@@ -46,3 +46,14 @@ if(QS_WITH_MPI)
                          ENVIRONMENT "OMP_NUM_THREADS=1")
   endforeach()
 endif()
+# `quicksand run` under mpirun: the pour (the packing into water), the coupled cyclic test with
+# a checkpoint written on 4 ranks and resumed on 3, 2 and 1, and sand boiling through its
+# injection, each the one-process run's bytes.
+if(QS_WITH_MPI)
+  set(QS_RUN_SHARED ${CMAKE_SOURCE_DIR}/tests/dist/run_shared.sh $<TARGET_FILE:quicksand>)
+  add_test(NAME Dist.RunPacking COMMAND ${QS_RUN_SHARED} packing 0.04 2 4)
+  add_test(NAME Dist.RunCyclicTorsion COMMAND ${QS_RUN_SHARED} demo 0.05 2 3 4 -- 0.06)
+  add_test(NAME Dist.RunSandBoiling COMMAND ${QS_RUN_SHARED} sand-boiling 0.03 2 3)
+  set_tests_properties(Dist.RunPacking Dist.RunCyclicTorsion Dist.RunSandBoiling
+                       PROPERTIES TIMEOUT 900 PROCESSORS 2)
+endif()

@@ -15,15 +15,15 @@ inline bool isFixed(const Model& model, ElementType t) {
 // The rigid loading plate's velocity after a half kick h: its momentum-weighted mean velocity
 // plus h times the total force over the total mass (serial, in element order: deterministic).
 // False when the plate is not rigid or has no elements.
-bool rigidPlateVelocity(const Model& model, const State& state, double h, Vec3& v_plate) {
+bool rigidPlateVelocity(const Model& model, const State& state, double h, Vec3& v_plate,
+                        Exchange* exchange) {
   if (!model.boundary.plate_rigid) return false;
   Vec3 p = Vec3::Zero(), f = Vec3::Zero();
   double m = 0.0;
-  for (std::size_t i = 0; i < state.size(); ++i) {
-    if (state.type[i] != ElementType::kLoadingPlate) continue;
-    p += state.mass[i] * state.v[i];
-    f += state.force[i];
-    m += state.mass[i];
+  if (exchange != nullptr) {
+    exchange->plateSums(state, p, f, m);
+  } else {
+    plateSums(state, p, f, m);
   }
   if (!(m > 0.0)) return false;
   v_plate = (p + h * f) / m;
@@ -63,12 +63,13 @@ inline void halfKick(const Model& model, const Inputs& inputs, State& state, std
 // the pair pass's partner records and whether it has moved half the skin since the candidate
 // list was built (as needsRebuild decides it).
 template <bool kPrepare>
-void driftElements(const Model& model, const Inputs& inputs, State& state, Workspace* ws) {
+void driftElements(const Model& model, const Inputs& inputs, State& state, Workspace* ws,
+                   Exchange* exchange) {
   const double h = 0.5 * model.dt;
   const double dt = model.dt;
   const std::size_t n = state.size();
   Vec3 v_plate = Vec3::Zero();
-  const bool rigid = rigidPlateVelocity(model, state, h, v_plate);
+  const bool rigid = rigidPlateVelocity(model, state, h, v_plate, exchange);
   const bool listed = hasCandidateList(state);
   const std::vector<Vec3>& x_ref = state.contacts.x_ref;
   const HalfSkin half_skin(model);
@@ -134,19 +135,31 @@ void driftElements(const Model& model, const Inputs& inputs, State& state, Works
 
 }  // namespace
 
+void plateSums(const State& state, Vec3& momentum, Vec3& force, double& mass) {
+  momentum = Vec3::Zero(), force = Vec3::Zero();
+  mass = 0.0;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (state.type[i] != ElementType::kLoadingPlate) continue;
+    momentum += state.mass[i] * state.v[i];
+    force += state.force[i];
+    mass += state.mass[i];
+  }
+}
+
 void kickDrift(const Model& model, State& state, const Inputs& inputs) {
-  driftElements<false>(model, inputs, state, nullptr);
+  driftElements<false>(model, inputs, state, nullptr, nullptr);
 }
 
-void kickDrift(const Model& model, const Inputs& inputs, State& state, Workspace& ws) {
-  driftElements<true>(model, inputs, state, &ws);
+void kickDrift(const Model& model, const Inputs& inputs, State& state, Workspace& ws,
+               Exchange* exchange) {
+  driftElements<true>(model, inputs, state, &ws, exchange);
 }
 
-void kick(const Model& model, State& state, const Inputs& inputs) {
+void kick(const Model& model, State& state, const Inputs& inputs, Exchange* exchange) {
   const double h = 0.5 * model.dt;
   const std::size_t n = state.size();
   Vec3 v_plate = Vec3::Zero();
-  const bool rigid = rigidPlateVelocity(model, state, h, v_plate);
+  const bool rigid = rigidPlateVelocity(model, state, h, v_plate, exchange);
 #pragma omp parallel for schedule(static) num_threads(threadCount(model))
   for (std::size_t i = 0; i < n; ++i) {
     if (isFixed(model, state.type[i])) continue;

@@ -3,6 +3,7 @@
 // resumed run continues bit for bit. Elements of a fixed type (the base plate) do not move.
 #pragma once
 
+#include "core/exchange.h"
 #include "core/inputs.h"
 #include "core/model.h"
 #include "core/state.h"
@@ -17,10 +18,17 @@ void kickDrift(const Model& model, State& state, const Inputs& inputs = Inputs{}
 // kickDrift, and in the same pass over the elements what the force stages would read them again
 // for: the pair pass's partner records (Workspace::packed_*) and whether any element has moved
 // half the skin since the candidate list was built (StepHandOff::skin_exceeded, as needsRebuild).
-void kickDrift(const Model& model, const Inputs& inputs, State& state, Workspace& ws);
+// With an exchange, the rigid plate's sums are every process's (Exchange::plateSums).
+void kickDrift(const Model& model, const Inputs& inputs, State& state, Workspace& ws,
+               Exchange* exchange = nullptr);
 
 // v += dt/2 * F/m, w += dt/2 * T/I with this step's forces; step += 1.
-void kick(const Model& model, State& state, const Inputs& inputs = Inputs{});
+void kick(const Model& model, State& state, const Inputs& inputs = Inputs{},
+          Exchange* exchange = nullptr);
+
+// The rigid loading plate's momentum (kg m/s), force (N) and mass (kg): sums over its elements
+// in element order.
+void plateSums(const State& state, Vec3& momentum, Vec3& force, double& mass);
 
 // Adds gravity (scaled per element type) to State::force.
 void addGravity(const Model& model, State& state, const Inputs& inputs = Inputs{});

@@ -119,7 +119,7 @@ void stepFolded(const Model& model, const Inputs& inputs, State& state, Workspac
   {
     // The drift also packs what the pair pass reads and checks the skin (integrate.h).
     StageTimer t(ws, Stage::kIntegrate);
-    kickDrift(model, inputs, state, ws);
+    kickDrift(model, inputs, state, ws, exchange);
   }
   // (It times its own parts: the messages as kExchange, a rebuild as kNeighbours.)
   if (exchange != nullptr) exchange->afterDrift(model, state, ws);
@@ -137,7 +137,7 @@ void stepFolded(const Model& model, const Inputs& inputs, State& state, Workspac
   }
   {
     StageTimer t(ws, Stage::kIntegrate);
-    kick(model, state, inputs);
+    kick(model, state, inputs, exchange);
   }
 }
 

@@ -4,28 +4,13 @@
 
 #include <cstdint>
 
+#include "core/exchange.h"
 #include "core/inputs.h"
 #include "core/model.h"
 #include "core/state.h"
 #include "core/workspace.h"
 
 namespace qs::core {
-
-// A run shared among processes (dist/subdomain.h): each holds the elements of its subdomain and
-// copies of the elements of the others within reach of its own. The step hands over to it where
-// one process's elements need another's; without one (nullptr) the process holds every element.
-class Exchange {
- public:
-  virtual ~Exchange() = default;
-  // After the drift, before the force stages: bring the copies to their new positions and
-  // velocities, decide for every process alike whether the candidate list is rebuilt, and if so
-  // rebuild it (the elements a process holds change with it). Leaves StepHandOff::skin_checked
-  // set with skin_exceeded clear, and partners_packed true only where every record is current.
-  virtual void afterDrift(const Model& model, State& state, Workspace& ws) = 0;
-  // After the pore volumes, before the pressure: each process's sums are exact only for the
-  // cells it owns (it holds every sphere overlapping them); make every cell's the owner's.
-  virtual void afterPoreVolumes(const Model& model, State& state, Workspace& ws) = 0;
-};
 
 // Advances the state by model.dt under the step's inputs (inputs.h: the loads the procedure sets
 // before each step). Reads the model and the inputs, writes the state and the workspace. The

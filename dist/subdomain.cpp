@@ -9,6 +9,7 @@
 
 #include "core/measure.h"
 #include "core/neighbour.h"
+#include "core/pore_water.h"
 #include "core/step.h"
 
 namespace qs::dist {
@@ -27,11 +28,14 @@ struct Record {
   std::vector<Vec3> wall_spring;
   std::vector<std::uint32_t> partner;  // global numbers, ascending
   std::vector<Vec3> spring;
+  std::vector<std::uint8_t> touching;  // Rows::kMeasured: touching at the last evaluation
+  std::vector<Vec3> pair_force;        // and the force on this element from the partner
 };
 
-// Which of a row's pairs travel: the touching ones (a spring to carry into a rebuilt list), or
-// every candidate (the whole list, for gather()).
-enum class Rows { kTouching, kAll };
+// Which of a row's pairs travel: the touching ones (a spring to carry into a rebuilt list),
+// every candidate (the whole list, for gather()), or every candidate with whether it touched and
+// its force at the last evaluation (for the measures: gatherAll()).
+enum class Rows { kTouching, kAll, kMeasured };
 
 class Writer {
  public:
@@ -74,7 +78,7 @@ class Reader {
 
 // Element i of a state (numbered gid[] globally) into out.
 void pack(const core::State& s, const std::vector<std::uint32_t>& gid, std::size_t i, Rows rows,
-          std::vector<char>& out) {
+          std::vector<char>& out, const core::Workspace* ws = nullptr) {
   Writer w(out);
   const std::size_t n = s.size();
   const std::size_t n_walls = n > 0 ? s.wall_spring.size() / n : 0;
@@ -91,15 +95,21 @@ void pack(const core::State& s, const std::vector<std::uint32_t>& gid, std::size
   std::uint32_t count = 0;
   if (listed) {
     for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
-      count += rows == Rows::kAll || cl.spring[p].squaredNorm() != 0.0 ? 1 : 0;
+      count += rows != Rows::kTouching || cl.spring[p].squaredNorm() != 0.0 ? 1 : 0;
     }
   }
   w.put(count);
+  w.put(static_cast<std::uint8_t>(rows == Rows::kMeasured ? 1 : 0));
   if (!listed) return;
+  const bool measured = rows == Rows::kMeasured && ws != nullptr &&
+                        ws->pair_touching.size() == cl.size() && ws->pair.size() == cl.size();
   for (std::uint32_t p = cl.offset[i]; p < cl.offset[i + 1]; ++p) {
     if (rows == Rows::kTouching && cl.spring[p].squaredNorm() == 0.0) continue;
     w.put(gid[cl.partner[p]]);
     w.put(cl.spring[p]);
+    if (rows != Rows::kMeasured) continue;
+    w.put(static_cast<std::uint8_t>(measured ? ws->pair_touching[p] : 0));
+    w.put(measured ? ws->pair[ws->pair_slot[p]].force : Vec3::Zero());
   }
 }
 
@@ -115,11 +125,16 @@ Record unpack(Reader& r) {
   e.wall_spring.resize(n_walls);
   for (auto& xi : e.wall_spring) xi = r.vec();
   const std::uint32_t count = r.get<std::uint32_t>();
+  const bool measured = r.get<std::uint8_t>() != 0;
   e.partner.resize(count);
   e.spring.resize(count);
+  if (measured) e.touching.resize(count), e.pair_force.resize(count);
   for (std::uint32_t k = 0; k < count; ++k) {
     e.partner[k] = r.get<std::uint32_t>();
     e.spring[k] = r.vec();
+    if (!measured) continue;
+    e.touching[k] = r.get<std::uint8_t>();
+    e.pair_force[k] = r.vec();
   }
   return e;
 }
@@ -230,20 +245,11 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::string Subdomain::unsupported(const core::Model& model) {
-  if (model.boundary.plate_rigid) return "the rigid loading plate is not shared among ranks yet";
-  return "";
-}
-
 Subdomain::Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
                      const Slabs* slabs)
     : comm_(comm), model_(model) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
-  if (size_ > 1) {
-    const std::string why = unsupported(model);
-    if (!why.empty()) throw std::invalid_argument(why + ": run it on one rank");
-  }
   n_total_ = whole.size();
   if (model.fluid.enabled &&
       whole.fluid.pressure.size() != static_cast<std::size_t>(model.fluid.grid.count())) {
@@ -347,6 +353,43 @@ void Subdomain::afterPoreVolumes(const core::Model&, core::State& state, core::W
     }
   }
   ws.stage_seconds[static_cast<std::size_t>(core::Stage::kExchange)] += seconds(t0);
+}
+
+void Subdomain::plateSums(const core::State& state, core::Vec3& momentum, core::Vec3& force,
+                          double& mass) {
+  // Every rank's plate elements, summed in global order as one process sums them.
+  constexpr int kPer = 8;
+  plate_out_.clear();
+  for (std::uint32_t i : owned_) {
+    if (state.type[i] != core::ElementType::kLoadingPlate) continue;
+    plate_out_.push_back(static_cast<double>(gid_[i]));
+    plate_out_.push_back(state.mass[i]);
+    for (int a = 0; a < 3; ++a) plate_out_.push_back(state.v[i][a]);
+    for (int a = 0; a < 3; ++a) plate_out_.push_back(state.force[i][a]);
+  }
+  int mine = static_cast<int>(plate_out_.size());
+  plate_count_.resize(size_), plate_at_.resize(size_);
+  MPI_Allgather(&mine, 1, MPI_INT, plate_count_.data(), 1, MPI_INT, comm_);
+  int total = 0;
+  for (int r = 0; r < size_; ++r) plate_at_[r] = total, total += plate_count_[r];
+  plate_in_.resize(static_cast<std::size_t>(total));
+  MPI_Allgatherv(plate_out_.data(), mine, MPI_DOUBLE, plate_in_.data(), plate_count_.data(),
+                 plate_at_.data(), MPI_DOUBLE, comm_);
+  const std::size_t n = plate_in_.size() / kPer;
+  plate_order_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) plate_order_[k] = static_cast<std::uint32_t>(k);
+  std::sort(plate_order_.begin(), plate_order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return plate_in_[kPer * a] < plate_in_[kPer * b];
+  });
+  momentum = core::Vec3::Zero(), force = core::Vec3::Zero();
+  mass = 0.0;
+  for (std::uint32_t k : plate_order_) {
+    const double* e = plate_in_.data() + kPer * k;
+    const double m = e[1];
+    momentum += m * core::Vec3(e[2], e[3], e[4]);
+    force += core::Vec3(e[5], e[6], e[7]);
+    mass += m;
+  }
 }
 
 void Subdomain::sortOwnership() {
@@ -524,6 +567,46 @@ core::State Subdomain::gather() const {
   const std::size_t n_walls = model_.walls.size();
   core::State whole = assemble(local_, records, listed != 0, n_walls, gid);
   return whole;
+}
+
+void Subdomain::gatherAll(const core::Model& model, core::State& whole,
+                          core::Workspace& ws) const {
+  int listed = core::hasCandidateList(local_) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &listed, 1, MPI_INT, MPI_MIN, comm_);
+  std::vector<char> mine;
+  for (std::uint32_t i : owned_) pack(local_, gid_, i, Rows::kMeasured, mine, &ws_);
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(size_), at(size_);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  int total = 0;
+  for (int s = 0; s < size_; ++s) at[s] = total, total += counts[s];
+  std::vector<char> all(static_cast<std::size_t>(total));
+  MPI_Allgatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), at.data(), MPI_CHAR, comm_);
+  std::vector<Record> records;
+  unpackAll(all, records);
+  std::vector<std::uint32_t> gid;
+  whole = assemble(local_, records, listed != 0, model_.walls.size(), gid);
+  // The measures' view of the last evaluation: rows in the same order as the records' (both
+  // ascending in global numbers, every partner present).
+  ws = core::Workspace{};
+  if (listed) {
+    core::indexPairs(whole, ws);
+    std::size_t p = 0;
+    for (const Record& e : records) {
+      for (std::size_t k = 0; k < e.partner.size(); ++k, ++p) {
+        ws.pair_touching[p] = e.touching.empty() ? 0 : e.touching[k];
+        ws.pair[ws.pair_slot[p]].force = e.pair_force.empty() ? Vec3::Zero() : e.pair_force[k];
+      }
+    }
+  }
+  ws.stage_seconds = ws_.stage_seconds;
+  ws.n_rebuilds = ws_.n_rebuilds;
+  if (model.fluid.enabled && !whole.fluid.pressure.empty()) {
+    // The grid's arrays are every rank's alike; the pieces, from the whole state's spheres
+    // (the pore volumes they sum to are the ones the ranks summed, bit for bit).
+    ws.fluid = ws_.fluid;
+    core::computePoreVolumes(model, whole, ws);
+  }
 }
 
 std::uint64_t Subdomain::hash() const {

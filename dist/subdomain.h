@@ -42,14 +42,12 @@ namespace qs::dist {
 
 class Subdomain final : public core::Exchange {
  public:
-  // Every rank of comm passes the same model and the same whole state; each keeps its part.
-  // Throws std::invalid_argument for a model not shared among ranks yet (unsupported()).
+  // Every rank of comm passes the same model and the same whole state (its water set up:
+  // core::initFluid); each keeps its part. Throws std::invalid_argument for slabs cut for
+  // another number of ranks, or water not set up.
   // The slabs are cutSlabs' unless given (the same on every rank).
   Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
             const Slabs* slabs = nullptr);
-
-  // "" when the model can run on several ranks, else a sentence saying what stops it.
-  static std::string unsupported(const core::Model& model);
 
   // core::evaluateForces and core::step on this rank's part.
   void evaluateForces(const core::Inputs& inputs = core::Inputs{});
@@ -58,6 +56,11 @@ class Subdomain final : public core::Exchange {
 
   // The whole state in global order, on rank 0 (an empty State elsewhere). Collective.
   core::State gather() const;
+  // The whole state on every rank, and in ws what the measures (core/stress.h, core/measure.h,
+  // core::excessWaterForce) read of the last force evaluation: the candidate list's reverse
+  // index, which pairs touch and their forces, the spheres' pieces in the cells. `model` is the
+  // whole run's (element-indexed parts in global order). Collective.
+  void gatherAll(const core::Model& model, core::State& whole, core::Workspace& ws) const;
   // core::stateHash of the whole state, the same on every rank. Collective.
   std::uint64_t hash() const;
 
@@ -88,6 +91,8 @@ class Subdomain final : public core::Exchange {
   void afterDrift(const core::Model& model, core::State& state, core::Workspace& ws) override;
   void afterPoreVolumes(const core::Model& model, core::State& state,
                         core::Workspace& ws) override;
+  void plateSums(const core::State& state, core::Vec3& momentum, core::Vec3& force,
+                 double& mass) override;
 
  private:
   void takePart(const core::State& whole);  // this rank's part of a whole state
@@ -126,6 +131,10 @@ class Subdomain final : public core::Exchange {
   // Per element in global order, the model's reference travel of the water's moving boundary;
   // model_ holds this part's, in local order.
   std::vector<double> water_reference_;
+  // The rigid plate's elements from every rank (global number, mass, velocity, force).
+  std::vector<double> plate_out_, plate_in_;
+  std::vector<int> plate_count_, plate_at_;
+  std::vector<std::uint32_t> plate_order_;
 
   std::uint64_t bytes_sent_ = 0;
   std::int64_t dealings_ = 0, moves_ = 0, moves_with_springs_ = 0, seam_moves_with_springs_ = 0;

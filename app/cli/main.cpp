@@ -14,13 +14,14 @@
 int main(int argc, char** argv) {
   using namespace qs::app;
 #ifdef QS_WITH_MPI
-  // Under mpirun every rank runs this program; only `bench` shares its run among them yet.
+  // Under mpirun every rank runs this program; `run` and `bench` share their run among them.
   qs::dist::MpiSession mpi(argc, argv);
-  if (qs::dist::worldSize() > 1 && !(argc > 1 && std::string(argv[1]) == "bench")) {
+  if (qs::dist::worldSize() > 1 &&
+      !(argc > 1 && (std::string(argv[1]) == "bench" || std::string(argv[1]) == "run"))) {
     if (qs::dist::worldRank() == 0) {
       std::cerr << "quicksand: " << (argc > 1 ? argv[1] : "(no subcommand)")
-                << " runs in one process; under mpirun only `quicksand bench --bed FILE` is "
-                   "shared among ranks yet\n";
+                << " runs in one process; under mpirun only `run` and `bench` are shared among "
+                   "ranks\n";
     }
     return kExitBadInput;
   }

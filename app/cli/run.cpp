@@ -18,6 +18,7 @@
 #include "app/cli/command.h"
 #include "app/cli/progress.h"
 #include "app/cli/run_options.h"
+#include "app/cli/shared_run.h"
 #include "app/io/atomic_file.h"
 #include "app/io/checkpoint.h"
 #include "app/io/folder_lock.h"
@@ -37,10 +38,19 @@
 #if QS_WITH_RENDER
 #include "app/headless/run_frames.h"
 #endif
+#ifdef QS_WITH_MPI
+#include "dist/mpi_session.h"
+#endif
 
 namespace qs::app {
 
 namespace {
+
+// A stream that drops what it is given (what the other ranks of a shared run would say).
+std::ostream& nullStream() {
+  static std::ostream sink(nullptr);
+  return sink;
+}
 
 // strip.csv (sand boiling): the displacement of every strip element at each output row.
 class StripFile {
@@ -139,7 +149,27 @@ int runRealisations(const RunOptions& opt) {
   return kExitOk;
 }
 
+// This process's place in a run shared among processes: rank 0 leads (writes the files and
+// shows the progress); one process alone leads.
+struct Place {
+  int rank = 0, ranks = 1;
+  bool lead() const { return rank == 0; }
+};
+Place place() {
+  Place p;
+#ifdef QS_WITH_MPI
+  p.rank = dist::worldRank();
+  p.ranks = dist::worldSize();
+#endif
+  return p;
+}
+
 int runScenario(const RunOptions& opt) {
+  const Place where = place();
+  if (where.ranks > 1) {
+    if (opt.realisations > 0) throw InputError("--realisations: runs side by side, not under mpirun");
+    if (opt.frames) throw InputError("--frames: a shared run writes no frames yet (run it in one process)");
+  }
   if (opt.realisations > 0) return runRealisations(opt);
   if (opt.jobs > 0) throw InputError("--jobs: only with --realisations");
   if (opt.force_network && !opt.frames) throw InputError("--force-network: only with --frames");
@@ -170,14 +200,26 @@ int runScenario(const RunOptions& opt) {
   if (opt.vtk) throw InputError("--vtk: this build has no VTK (QS_WITH_VTK=OFF)");
 #endif
   checkMemoryFits(scenario);
-  const FolderLock lock(dir);
-  // Temporaries of a run killed while writing (write-then-rename): never a file of this run.
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
+  const bool lead = where.lead();
+  std::unique_ptr<FolderLock> lock;
+  if (lead) {
+    lock = std::make_unique<FolderLock>(dir);
+    // Temporaries of a run killed while writing (write-then-rename): never a file of this run.
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(e.path());
+    }
   }
 
   Simulation sim = openSimulation(scenario);
-  writeFileAtomically(dir + "/scenario.toml", resolvedToml(sim.scenario));
+#ifdef QS_WITH_MPI
+  // Under mpirun: the steps shared among the ranks, each owning a slab of the grains.
+  std::unique_ptr<SharedRun> shared;
+  if (where.ranks > 1) {
+    shared = std::make_unique<SharedRun>(MPI_COMM_WORLD);
+    sim.stepper = shared.get();
+  }
+#endif
+  if (lead) writeFileAtomically(dir + "/scenario.toml", resolvedToml(sim.scenario));
   if (opt.resume) {
     readCheckpoint(sim, ckpt);
     if (sim.state.time > scenario.end_time + 0.5 * scenario.dt) {
@@ -186,22 +228,30 @@ int runScenario(const RunOptions& opt) {
     }
     reopenFinishedRun(sim);
   }
-  std::cerr << "quicksand run " << scenario.name << ": " << sim.state.size() << " elements, dt "
-            << scenario.dt << " s, end " << scenario.end_time << " s, output in " << dir << "/"
-            << (opt.resume ? " (resumed at t = " + std::to_string(sim.state.time) + " s)" : "")
-            << "\n";
-  for (const std::string& line : sim.log) std::cerr << "  " << line << "\n";
+  // Rank 0 speaks and writes for all (the others write to a sink).
+  std::ostream& err = lead ? std::cerr : nullStream();
+  err << "quicksand run " << scenario.name << ": " << sim.state.size() << " elements, dt "
+      << scenario.dt << " s, end " << scenario.end_time << " s, output in " << dir << "/"
+      << (opt.resume ? " (resumed at t = " + std::to_string(sim.state.time) + " s)" : "")
+      << (where.ranks > 1 ? ", shared among " + std::to_string(where.ranks) + " ranks" : "")
+      << "\n";
+  for (const std::string& line : sim.log) err << "  " << line << "\n";
   std::size_t logged = sim.log.size();
 
-  HistoryFile history(dir + "/history.csv", sim.history);
-  StripFile strip(dir + "/strip.csv", !opt.resume || !std::filesystem::exists(dir + "/strip.csv"));
+  std::unique_ptr<HistoryFile> history;
+  std::unique_ptr<StripFile> strip;
+  if (lead) {
+    history = std::make_unique<HistoryFile>(dir + "/history.csv", sim.history);
+    strip = std::make_unique<StripFile>(dir + "/strip.csv",
+                                        !opt.resume || !std::filesystem::exists(dir + "/strip.csv"));
+  }
   // VTK frames and films show the test (or the packing scenario), not a packing before a test.
   const auto filmed = [&] {
     return sim.control.phase != Phase::kPacking || scenario.procedure == Procedure::kPacking;
   };
 #if QS_HAVE_VTK
   std::unique_ptr<VtkSeries> vtk;
-  if (opt.vtk) vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
+  if (opt.vtk && lead) vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
   if (vtk && vtk->frames() == 0 && filmed()) vtk->write(sim);
 #endif
 #if QS_WITH_RENDER
@@ -213,22 +263,23 @@ int runScenario(const RunOptions& opt) {
   // replay.qsr holds what the VTK series shows; a run that packs first starts it with the test.
   const std::string replay_path = dir + "/" + kReplayFileName;
   std::unique_ptr<ReplayWriter> replay;
-  if (opt.replay && filmed()) {
+  const bool replaying = opt.replay && lead;  // rank 0 writes it for all
+  if (replaying && filmed()) {
     if (opt.resume) {
       replay = std::make_unique<ReplayWriter>(ReplayWriter::resume(replay_path, sim));
     } else {
       replay = std::make_unique<ReplayWriter>(replay_path, sim);
       replay->write(sim, true);
     }
-  } else {
+  } else if (lead) {
     std::filesystem::remove(replay_path);  // never another run's
   }
   const std::int64_t ckpt_steps = scenario.checkpoint_steps;
   const std::int64_t vtk_steps = stepsIn(scenario.vtk_interval, scenario.dt);
   const std::int64_t out_steps = stepsIn(scenario.output_interval, scenario.dt);
-  if (!opt.resume) strip.write(sim);
+  if (!opt.resume && strip) strip->write(sim);
 
-  Progress progress(std::cerr, scenario.end_time, ::isatty(STDERR_FILENO) != 0);
+  Progress progress(err, scenario.end_time, lead && ::isatty(STDERR_FILENO) != 0);
   std::int64_t steps_run = 0;
   bool checkpointed = opt.resume;  // a checkpoint of this run is on disk
   try {
@@ -248,15 +299,16 @@ int runScenario(const RunOptions& opt) {
       advanceSimulation(sim, n);
       steps_run += n;
       const bool restarted = before == Phase::kPacking && sim.control.phase != Phase::kPacking;
-      if (sim.packed_pending) {
+      if (sim.packed_pending && lead) {
         // The packing just finished: keep the specimen for later runs and its history.
         cachePackedSpecimen(sim);
         writeFileAtomically(dir + "/packing.csv", historyText(sim.packing_history));
       }
-      history.update(sim.history);
-      if (restarted) strip.restart();
-      if (sim.state.step % out_steps == 0 || restarted) strip.write(sim);
-      if (opt.replay && filmed()) {
+      sim.packed_pending = false;
+      if (history) history->update(sim.history);
+      if (strip && restarted) strip->restart();
+      if (strip && (sim.state.step % out_steps == 0 || restarted)) strip->write(sim);
+      if (replaying && filmed()) {
         // Before the checkpoint of the same step, so that a resumed run keeps this record.
         if (restarted || !replay) replay = std::make_unique<ReplayWriter>(replay_path, sim);
         replay->write(sim, restarted || simulationDone(sim));
@@ -272,12 +324,12 @@ int runScenario(const RunOptions& opt) {
 #endif
       if (sim.state.step % ckpt_steps == 0 || simulationDone(sim)) {
         checkDivergence(sim);
-        writeCheckpoint(sim, ckpt);
+        if (lead) writeCheckpoint(sim, ckpt);
         checkpointed = true;
       }
       for (; logged < sim.log.size(); ++logged) {
         progress.finish();
-        std::cerr << "  " << sim.log[logged] << "\n";
+        err << "  " << sim.log[logged] << "\n";
       }
       const bool packing = sim.control.phase == Phase::kPacking && scenario.procedure != Procedure::kPacking;
       progress.setEnd(packing ? scenario.packing_max_time : scenario.end_time, packing);
@@ -285,7 +337,7 @@ int runScenario(const RunOptions& opt) {
     }
   } catch (const DivergedError& e) {
     progress.finish();
-    history.update(sim.history);
+    if (history) history->update(sim.history);
     // What is on disk was written (checked) before the blow-up; a run that blew up before its
     // first checkpoint has none.
     const std::string kept = checkpointed ? "; the last good checkpoint is kept in " + ckpt
@@ -295,7 +347,7 @@ int runScenario(const RunOptions& opt) {
   } catch (const InputError&) {
     // Found when the test begins (cells too fine for the packed height): on a line of its own.
     progress.finish();
-    history.update(sim.history);
+    if (history) history->update(sim.history);
     throw;
   }
   progress.update(sim.state.time, steps_run, phaseCaption(sim), true);
@@ -303,6 +355,7 @@ int runScenario(const RunOptions& opt) {
 #if QS_WITH_RENDER
   if (frames) frames->finish(dir, std::cerr);
 #endif
+  if (!lead) return kExitOk;
   printSummary(sim);
   writeRunSummary(sim, dir);
   return kExitOk;

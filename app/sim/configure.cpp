@@ -252,6 +252,7 @@ void configureModel(Simulation& sim) {
   }
   // A change of the grid invalidates the pore-water scratch; any change the contact law's.
   sim.ws.fluid = core::FluidWorkspace{};
+  ++sim.model_version;  // a shared run deals it anew (Stepper)
 }
 
 }  // namespace qs::app

@@ -338,6 +338,12 @@ void controlBeforeStep(Simulation& sim) {
 // jumps) and counted in the specimen's volume from there.
 void joinSides(Simulation& sim) {
   if (sim.scenario.procedure != Procedure::kCyclicTorsion || !testPhase(sim.control.phase)) return;
+  // A shared run looks at its parts first, and at the whole run only when one joins.
+  if (sim.stepper != nullptr) {
+    const core::TypeRule rule = typeRule(sim);
+    if (!sim.stepper->anyJoinsSides(rule.y_low, rule.y_high)) return;
+  }
+  wholeState(sim);
   static thread_local std::vector<std::uint32_t> joined;
   core::joinSides(sim.state, typeRule(sim), joined);
   if (joined.empty()) return;
@@ -374,7 +380,21 @@ bool cyclesDone(const Simulation& sim, Phase phase) {
 
 }  // namespace
 
+// The procedure's control after a step (below), for one process or the whole of a shared run.
+void controlTheStep(Simulation& sim);
+
 void controlAfterStep(Simulation& sim) {
+  const Phase phase = sim.control.phase;
+  controlTheStep(sim);
+  // A shared run: what the procedure changed (a phase begun, the model, element types) is dealt
+  // to the processes anew.
+  if (sim.stepper != nullptr && (sim.control.phase != phase || sim.model_version != sim.dealt_version)) {
+    wholeState(sim);
+    sim.stepper->deal(sim);
+  }
+}
+
+void controlTheStep(Simulation& sim) {
   joinSides(sim);
   const Scenario& s = sim.scenario;
   Controller& c = sim.control;
@@ -386,6 +406,7 @@ void controlAfterStep(Simulation& sim) {
   const bool ended = testPhase(c.phase) && (cyclesDone(sim, c.phase) || st.step >= stepsOf(s.end_time, s.dt));
   const bool output = st.step % outputSteps(s) == 0 || packing_timed_out || ended;
   if (output) {
+    wholeState(sim);
     divergenceCheck(sim);
     HistoryRow row = latestHistory(sim);
     sim.history.rows.push_back(row);
@@ -413,6 +434,7 @@ void controlAfterStep(Simulation& sim) {
   // Phase ends on step counts (exact, the same for every path through the run).
   if (c.phase == Phase::kConsolidating) {
     if (st.step >= stepsOf(firstPhaseTime(s), s.dt)) {
+      wholeState(sim);
       if (s.procedure != Procedure::kSandBoiling) {
         beginLoading(sim);
       } else {

@@ -113,11 +113,27 @@ void advanceSimulation(Simulation& sim, std::int64_t n) {
     sim.applied = sim.live;
     configureModel(sim);
   }
+  if (sim.stepper != nullptr && sim.model_version != sim.dealt_version) {
+    wholeState(sim);
+    sim.stepper->deal(sim);
+  }
   for (std::int64_t k = 0; k < n && sim.control.phase != Phase::kDone; ++k) {
     controlBeforeStep(sim);
-    core::step(sim.model, sim.inputs, sim.state, sim.ws);
+    if (sim.stepper != nullptr) {
+      sim.stepper->step(sim);
+      sim.whole = false;
+    } else {
+      core::step(sim.model, sim.inputs, sim.state, sim.ws);
+    }
     controlAfterStep(sim);
   }
+  wholeState(sim);  // for the writers
+}
+
+void wholeState(Simulation& sim) {
+  if (sim.whole || sim.stepper == nullptr) return;
+  sim.stepper->gather(sim);
+  sim.whole = true;
 }
 
 void checkDivergence(const Simulation& sim) { divergenceCheck(sim); }

@@ -86,6 +86,28 @@ struct Controller {
 };
 
 
+struct Simulation;
+
+// Where the steps run when the run is shared among processes (app/cli/shared_run.h, over
+// dist/subdomain.h): each process holds a part of the elements and steps it; sim.state is the
+// whole run only when the procedure or a writer reads it (wholeState). Between, sim.state keeps
+// the time and step count, and the element types, masses and radii, which only the procedure
+// changes. Every process runs the same procedure on the same whole state, so all decide alike.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // One core::step of sim.inputs on this process's part; sim.state.time and step follow.
+  virtual void step(Simulation& sim) = 0;
+  // The whole state into sim.state, and into sim.ws what the measures read of a force
+  // evaluation (the touching pairs and their forces, the spheres' pieces in the cells).
+  virtual void gather(Simulation& sim) = 0;
+  // sim.state (whole) or sim.model was changed by the procedure: the elements dealt anew.
+  virtual void deal(Simulation& sim) = 0;
+  // Whether an interior element of any process lies below y_low or above y_high, where
+  // core::joinSides makes it a side element.
+  virtual bool anyJoinsSides(double y_low, double y_high) = 0;
+};
+
 struct Simulation {
   Scenario scenario;       // as resolved (every key has its value)
   core::Model model;       // the current phase's model (the phase switch replaces parts)
@@ -103,7 +125,17 @@ struct Simulation {
   bool packed_pending = false;
   core::State packed;
   History packing_history;
+
+  // A run shared among processes (not owned; null: this process runs it all), whether sim.state
+  // is the whole run now, and configureModel's count (a new model is dealt to the processes).
+  Stepper* stepper = nullptr;
+  bool whole = true;
+  std::int64_t model_version = 0;
+  std::int64_t dealt_version = -1;  // the model_version the stepper last dealt (it sets it)
 };
+
+// Makes sim.state the whole run (Stepper::gather) if it is not.
+void wholeState(Simulation& sim);
 
 // Rebuilds the Model from the scenario, the controller's phase, the live parameters and the
 // element types in the state. A pure function of those, so a resumed run gets the same Model.

@@ -205,12 +205,5 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   }
 }
 
-TEST(Subdomain, RefusesWhatIsNotSharedYet) {
-  core::Model model = pourScene().model;
-  EXPECT_EQ(Subdomain::unsupported(model), "");
-  model.boundary.plate_rigid = true;
-  EXPECT_NE(Subdomain::unsupported(model).find("plate"), std::string::npos);
-}
-
 }  // namespace
 }  // namespace qs::dist

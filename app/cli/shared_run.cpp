@@ -1,0 +1,33 @@
+#include "app/cli/shared_run.h"
+
+#ifdef QS_WITH_MPI
+#include "core/boundary.h"
+
+namespace qs::app {
+
+void SharedRun::step(Simulation& sim) {
+  part_->step(sim.inputs);
+  sim.state.time = part_->local().time;
+  sim.state.step = part_->local().step;
+}
+
+void SharedRun::gather(Simulation& sim) { part_->gatherAll(sim.model, sim.state, sim.ws); }
+
+void SharedRun::deal(Simulation& sim) {
+  part_ = std::make_unique<dist::Subdomain>(comm_, sim.model, sim.state);
+  sim.dealt_version = sim.model_version;
+}
+
+bool SharedRun::anyJoinsSides(double y_low, double y_high) {
+  const core::State& st = part_->local();
+  int any = 0;
+  for (std::size_t i = 0; i < st.size() && !any; ++i) {
+    if (!part_->isOwned(i) || st.type[i] != core::ElementType::kInterior) continue;
+    any = st.x[i].y() < y_low || st.x[i].y() > y_high ? 1 : 0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, comm_);
+  return any != 0;
+}
+
+}  // namespace qs::app
+#endif

@@ -1,0 +1,32 @@
+// The hand-over points of a run shared among processes (dist/subdomain.h), for the step
+// (step.h) and the integrator (integrate.h).
+#pragma once
+
+#include "core/vec.h"
+
+namespace qs::core {
+
+struct Model;
+struct State;
+struct Workspace;
+
+// A run shared among processes (dist/subdomain.h): each holds the elements of its subdomain and
+// copies of the elements of the others within reach of its own. The step hands over to it where
+// one process's elements need another's; without one (nullptr) the process holds every element.
+class Exchange {
+ public:
+  virtual ~Exchange() = default;
+  // After the drift, before the force stages: bring the copies to their new positions and
+  // velocities, decide for every process alike whether the candidate list is rebuilt, and if so
+  // rebuild it (the elements a process holds change with it). Leaves StepHandOff::skin_checked
+  // set with skin_exceeded clear, and partners_packed true only where every record is current.
+  virtual void afterDrift(const Model& model, State& state, Workspace& ws) = 0;
+  // After the pore volumes, before the pressure: each process's sums are exact only for the
+  // cells it owns (it holds every sphere overlapping them); make every cell's the owner's.
+  virtual void afterPoreVolumes(const Model& model, State& state, Workspace& ws) = 0;
+  // The rigid loading plate's momentum, force and mass, summed over its elements in element
+  // order (integrate.cpp: plateSums), over every process's elements.
+  virtual void plateSums(const State& state, Vec3& momentum, Vec3& force, double& mass) = 0;
+};
+
+}  // namespace qs::core

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# `quicksand run` shared among ranks against the same run in one process: every file the run
+# writes that holds its physics (history.csv, checkpoint.qs, strip.csv) must be the same bytes.
+# usage: run_shared.sh QUICKSAND SCENARIO UNTIL RANKS... [-- RESUME_UNTIL]
+#   With "-- T": the last rank count's run is then resumed to T on each rank count below it and
+#   on one process, and each compared with one process run straight to T.
+set -euo pipefail
+qs=$1 scenario=$2 until=$3
+shift 3
+ranks=()
+resume=""
+while [ $# -gt 0 ]; do
+  if [ "$1" = "--" ]; then resume=$2; break; fi
+  ranks+=("$1")
+  shift
+done
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMP_NUM_THREADS=1
+common=(--threads 1 --set "specimen.cache_dir=$work/specimens")
+# The packing ends on its thresholds, not at --until: cut it at UNTIL instead.
+[ "$scenario" = packing ] && common+=(--set "packing.max_time=$until" --set "packing.min_time=$until")
+mpi() { mpirun --allow-run-as-root --oversubscribe -np "$1" "${@:2}"; }
+same() {  # $1 $2: two run folders
+  for f in history.csv checkpoint.qs strip.csv; do
+    [ -f "$1/$f" ] || continue
+    if ! cmp -s "$1/$f" "$2/$f"; then
+      echo "FAIL: $2/$f differs from the one-process run's"
+      exit 1
+    fi
+  done
+}
+"$qs" run "$scenario" --until "$until" "${common[@]}" --out "$work/one" >"$work/one.log" 2>&1
+for n in "${ranks[@]}"; do
+  mpi "$n" "$qs" run "$scenario" --until "$until" "${common[@]}" --out "$work/r$n" >"$work/r$n.log" 2>&1 ||
+    { cat "$work/r$n.log"; exit 1; }
+  same "$work/one" "$work/r$n"
+  echo "$scenario to $until s on $n ranks: the one-process bytes"
+done
+if [ -n "$resume" ]; then
+  "$qs" run "$scenario" --until "$resume" "${common[@]}" --out "$work/one" >"$work/one.log" 2>&1
+  last=${ranks[-1]}
+  for n in $(seq "$last" -1 1); do
+    rm -rf "$work/back$n" && cp -r "$work/r$last" "$work/back$n"
+    if [ "$n" = 1 ]; then
+      "$qs" run "$scenario" --until "$resume" --resume "${common[@]}" --out "$work/back$n" >"$work/back$n.log" 2>&1
+    else
+      mpi "$n" "$qs" run "$scenario" --until "$resume" --resume "${common[@]}" --out "$work/back$n" \
+        >"$work/back$n.log" 2>&1 || { cat "$work/back$n.log"; exit 1; }
+    fi
+    same "$work/one" "$work/back$n"
+    echo "checkpoint of $last ranks resumed to $resume s on $n: the one-process bytes"
+  done
+fi
