@@ -55,16 +55,23 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
+  // Under mpirun the ranks decide bad input and divergence alike (on the same scenario and the
+  // same whole state): rank 0 says it for all. Anything else is said by the rank it befell.
+  int rank = 0;
+#ifdef QS_WITH_MPI
+  rank = qs::dist::worldRank();
+#endif
+  const std::string who = rank == 0 ? "quicksand: " : "quicksand (rank " + std::to_string(rank) + "): ";
   try {
     return action ? action() : kExitOk;
   } catch (const InputError& e) {
-    std::cerr << "quicksand: " << e.what() << "\n";
+    if (rank == 0) std::cerr << who << e.what() << "\n";
     return kExitBadInput;
   } catch (const DivergedError& e) {
-    std::cerr << "quicksand: diverged: " << e.what() << "\n";
+    if (rank == 0) std::cerr << who << "diverged: " << e.what() << "\n";
     return kExitDiverged;
   } catch (const std::exception& e) {
-    std::cerr << "quicksand: " << e.what() << "\n";
+    std::cerr << who << e.what() << "\n";
     return kExitFailure;
   }
 }

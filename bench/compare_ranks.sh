@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# A run shared among ranks against threads and against LAMMPS on the same bed, alternating
+# rounds so machine noise hits all alike: quicksand 1 rank x 2 threads, quicksand 2 ranks x 1
+# thread, LAMMPS 2 ranks, and quicksand 2 ranks with the pore water (the coupled step).
+# usage: bench/compare_ranks.sh [BED] [STEPS] [ROUNDS]   (BED: a data file, or 100k)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+peers="$root/bench/beds"
+bed=${1:-100k}
+if [ "$bed" = 100k ]; then
+  bed="$root/build/bed100k_mu0.5.data"
+  [ -f "$bed" ] || "$root/bench/tile_bed.sh" "$peers/bed10k_mu0.5.data" 5 2 >"$bed"
+fi
+bed=$(readlink -f "$bed")
+steps=${2:-1000}
+rounds=${3:-3}
+warm=200
+qs="$root/build/quicksand"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+atoms=$(awk '/atoms/ {print $1; exit}' "$bed")
+mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
+rate() { awk '/particle-steps/ {print $2}'; }
+lammps() {
+  (cd "$tmp" && "${mpi[@]}" lmp -in "$peers/lammps_bench.in" -var in "$bed" -var nwarm $warm \
+    -var nsteps "$steps" >"$tmp/lmp.log" 2>&1)
+  awk -v n="$atoms" -v s="$steps" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * s / $4}' "$tmp/lmp.log"
+}
+echo "bed: $bed ($atoms spheres, $steps timed steps after $warm, $rounds rounds)"
+printf "%-6s %14s %14s %14s %14s\n" round "1r x 2t" "2r x 1t" "LAMMPS 2r" "2r x 1t water"
+for r in $(seq 1 "$rounds"); do
+  a=$("$qs" bench --bed "$bed" --threads 2 --steps "$steps" --warmup $warm | rate)
+  b=$(OMP_NUM_THREADS=1 "${mpi[@]}" "$qs" bench --bed "$bed" --threads 1 --steps "$steps" --warmup $warm | rate)
+  l=$(lammps)
+  w=$(OMP_NUM_THREADS=1 "${mpi[@]}" "$qs" bench --bed "$bed" --threads 1 --steps "$steps" --warmup $warm --fluid on | rate)
+  printf "%-6s %14s %14s %14s %14s\n" "$r" "$a" "$b" "$l" "$w"
+  echo "$a $b $l $w" >>"$tmp/rows"
+done
+# Medians and ranges of the ratios over the rounds.
+ratio() {  # $1: awk expression of the row's fields; $2: label
+  awk "{print $1}" "$tmp/rows" | sort -g | awk -v label="$2" '
+    {r[NR] = $1}
+    END {m = NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2
+         printf "%s: median %.2f (%.2f-%.2f)\n", label, m, r[1], r[NR]}'
+}
+ratio '$2 / $1' "2 ranks / 1 rank x 2 threads"
+ratio '$2 / $3' "2 ranks / LAMMPS 2 ranks"
+ratio '$4 / $2' "coupled / DEM-only on 2 ranks"

@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""The scaling model of docs/scaling.md: the time of one coupled step of a run shared among P
+ranks, from costs measured on one machine (the constants below, with the commands that gave
+them in docs/scaling.md) and a stated network. Prints the markdown tables of the document.
+
+usage: bench/scaling_model.py
+"""
+import math
+
+# --- measured here (docs/scaling.md, "What was measured"), one core each ------------------
+# quicksand bench --bed build/bed100k_mu0.5.data --threads 1 --steps 300 --warmup 100 (the 10k
+# bed tiled 5 x 2 by bench/tile_bed.sh; the 10k bed alone: 1 / 7.149e6, its data in cache)
+C_DEM = 1.0 / 5.061e6    # s per particle-step, the DEM step (contacts, neighbours, integration)
+# ... --fluid on, on the 100k bed (bench/tile_bed.sh ... 5 2), 300 steps: pore-volume 3.999 s and
+# fluid-forces 1.297 s; pore-pressure 0.902 s at 15.9 CG iterations a step on 13 000 cells
+C_WATER_GRAIN = (3.999 + 1.297) / (1e5 * 300)  # s per particle-step, the water's grain stages
+C_CELL_ITER = 0.902 / (300 * 13000 * 15.9)      # s per cell per CG iteration (all of the stage)
+C_CELL_FIXED = 0.0                              # (folded into C_CELL_ITER)
+ITERS = ((1300, 11.4), (13000, 15.9))           # (cells, CG iterations a step): 10k and 100k beds
+# mpirun -np 2 quicksand bench --bed bench/beds/bed10k_mu0.5.data --threads 1 --steps 2000
+# --warmup 500 (dry): the exchange stage 0.136 s over 2000 steps for 660 ghosts a rank (packing,
+# the message, unpacking, repacking the pair records, and the wait for the other rank); a
+# ghost's own pair work counted as an owned grain's
+C_GHOST = 0.136 / (2000 * 660) + C_DEM          # s per ghost grain per step
+BYTES_GHOST = 12 * 8  # bytes per ghost per step: position, velocity, spin, travel
+BYTES_CELL = 7 * 8    # bytes per cell per step: pore volume, velocity moment, face areas
+GRAINS_PER_CELL = 10.0  # the scenarios' and the bench's cells (two mean diameters wide)
+HALO_D = 1.5          # halo h = 2 r_max + 2 skin, in mean diameters (r_max = 1.3 r, skin 0.2 r)
+PHI = 0.6             # solid fraction of the packing
+DEAL_EVERY = 50       # steps between rebuilds (and so dealings)
+BYTES_DEAL = 200      # bytes per grain near a cut per dealing
+
+# --- assumed network ------------------------------------------------------------------------
+ALPHA = 2.0e-6        # s, latency of a message (InfiniBand-class)
+BETA = 10.0e9         # bytes/s per rank, point to point
+MEM_CELL = 2300       # bytes per cell of the whole grid each rank keeps: the state (12 doubles) and the
+                      # workspace (the 32 chunk partials of the per-cell sums: 1.8 kB; the solver)
+
+
+def iterations(cells):
+    (c0, i0), (c1, i1) = ITERS
+    b = math.log(i1 / i0) / math.log(c1 / c0) if c1 != c0 and i1 != i0 else 0.0
+    return i0 * (cells / c0) ** b
+
+
+def step_time(n, p, plan, length=None):
+    """Seconds per step on p ranks, as (compute, ghosts, messages, water), each the slowest
+    rank's, for n grains of mean diameter d = 1 in a box of square cross-section.
+
+    plan "built": slabs across the length, the water's grid whole on every rank (as built);
+    plan "bricks": p = q^3 bricks, the grid cut as the grains and solved by a distributed CG
+    (two reductions an iteration; not built). length: the box's length in diameters (None: a
+    cube)."""
+    density = PHI / (math.pi / 6.0)                 # grains per d^3
+    volume = n / density
+    side = volume ** (1.0 / 3.0) if length is None else math.sqrt(volume / length)
+    length = side if length is None else length
+    cells = n / GRAINS_PER_CELL
+    log_p = math.log2(p) if p > 1 else 0.0
+    it = iterations(cells)
+    compute = n / p * (C_DEM + C_WATER_GRAIN)
+    if plan == "built":
+        width = length / p
+        halo_volume = 0.0 if p == 1 else min(2.0 * HALO_D, length - width) * side * side
+        neighbours = 2
+    else:
+        q = p ** (1.0 / 3.0)
+        edge = side / q if length == side else (volume / p) ** (1.0 / 3.0)
+        halo_volume = 0.0 if p == 1 else (edge + 2 * HALO_D) ** 3 - edge ** 3
+        neighbours = 26
+    ghosts = halo_volume * density
+    ghost = ghosts * C_GHOST
+    msgs = 0.0
+    if p > 1:
+        # Each step: the copies (a message to each neighbour), the rebuild vote (an allreduce);
+        # every DEAL_EVERY steps a dealing of the grains near the cuts.
+        msgs = neighbours * ALPHA + ghosts * BYTES_GHOST / BETA + 2 * ALPHA * log_p
+        msgs += (neighbours * ALPHA + ghosts * BYTES_DEAL / BETA) / DEAL_EVERY
+    if plan == "built":
+        solve = cells * (it * C_CELL_ITER + C_CELL_FIXED)
+        if p > 1:  # every rank's cells to every rank
+            msgs += ALPHA * log_p + cells * BYTES_CELL / BETA
+    else:
+        solve = cells / p * (it * C_CELL_ITER + C_CELL_FIXED)
+        if p > 1:  # a halo exchange and two allreduces an iteration
+            face_cells = 6 * (cells / p) ** (2.0 / 3.0)
+            msgs += it * (neighbours * ALPHA + face_cells * 8 / BETA + 2 * 2 * ALPHA * log_p)
+    return compute, ghost, msgs, solve
+
+
+RANKS = [1, 4, 16, 64, 256, 1024, 4096]
+
+
+def table_strong(plan):
+    out = ["| grains | " + " | ".join(f"{p}" for p in RANKS) + " |", "|---|" + "---|" * len(RANKS)]
+    for n in [1e4, 1e5, 1e6, 1e7, 1e8]:
+        t1 = sum(step_time(n, 1, plan))
+        row = [f"10^{int(round(math.log10(n)))}"]
+        for p in RANKS:
+            side = (n / (PHI / (math.pi / 6.0))) ** (1.0 / 3.0)
+            thinnest = side / p if plan == "built" else side / p ** (1.0 / 3.0)
+            if thinnest < 2 * HALO_D:  # a part thinner than its halo: more copies than grains
+                row.append("–")
+                continue
+            c, g, m, s = step_time(n, p, plan)
+            t = c + g + m + s
+            mark = "*" if m + s > c + g else ""
+            row.append(f"{t * 1e3:.3g} ({t1 / t / p * 100:.0f} %){mark}")
+        out.append("| " + " | ".join(row) + " |")
+    return "\n".join(out)
+
+
+def table_weak(plan, per_rank=1e5):
+    out = ["| ranks | grains | step, ms | efficiency | grains' work | ghosts | messages | water |",
+           "|---|---|---|---|---|---|---|---|"]
+    # "built": a long specimen, the 10^5-grain cube's cross-section, one cube-long slab a rank;
+    # "bricks": a cube of 10^5 grains a rank.
+    cube = (per_rank / (PHI / (math.pi / 6.0))) ** (1.0 / 3.0)
+    t1 = sum(step_time(per_rank, 1, plan))
+    for p in RANKS:
+        n = per_rank * p
+        c, g, m, s = step_time(n, p, plan, cube * p if plan == "built" else None)
+        t = c + g + m + s
+        out.append(f"| {p} | {n:.3g} | {t * 1e3:.3g} | {t1 / t * 100:.0f} % | {c * 1e3:.3g} | "
+                   f"{g * 1e3:.3g} | {m * 1e3:.3g} | {s * 1e3:.3g} |")
+    return "\n".join(out)
+
+
+def reductions_dominate():
+    """Grains a rank below which the distributed CG's reductions cost more than the rest."""
+    out = []
+    for p in [64, 1024, 4096]:
+        lo, hi = 1.0, 1e8
+        for _ in range(60):
+            mid = math.sqrt(lo * hi)
+            n = mid * p
+            c, g, m, s = step_time(n, p, "bricks")
+            it = iterations(n / GRAINS_PER_CELL)
+            red = it * 2 * 2 * ALPHA * math.log2(p)
+            if red > c + g + s:
+                lo = mid
+            else:
+                hi = mid
+        out.append(f"{p} ranks: below {hi:.3g} grains a rank")
+    return "; ".join(out)
+
+
+def memory_note():
+    out = []
+    for n in [1e6, 1e7, 1e8]:
+        cells = n / GRAINS_PER_CELL
+        out.append(f"{n:.0e} grains: {cells * MEM_CELL / 1e9:.2f} GB of grid on every rank")
+    return "; ".join(out)
+
+
+if __name__ == "__main__":
+    print("Strong scaling, ms a step (efficiency), as built (slabs, the grid whole on every rank):\n")
+    print(table_strong("built"))
+    print("\nStrong scaling, ms a step (efficiency), bricks and a distributed CG (not built):\n")
+    print(table_strong("bricks"))
+    print("\nWeak scaling, 10^5 grains a rank, as built (a specimen growing in length):\n")
+    print(table_weak("built"))
+    print("\nWeak scaling, 10^5 grains a rank, bricks and a distributed CG:\n")
+    print(table_weak("bricks"))
+    print("\nThe CG's reductions dominate: " + reductions_dominate())
+    print("\n" + memory_note())
