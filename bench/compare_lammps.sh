@@ -5,32 +5,8 @@
 #   BED: a data file, or 100k for the 10k pour bed tiled 5 x 2 (made by bench/tile_bed.sh).
 # Needs LAMMPS (apt-get install -y --no-install-recommends lammps openmpi-bin) and build/quicksand.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-peers="$root/bench/beds"
-bed=${1:-$peers/bed10k_mu0.5.data}
-if [ "$bed" = 100k ]; then
-  bed="$root/build/bed100k_mu0.5.data"
-  [ -f "$bed" ] || "$root/bench/tile_bed.sh" "$peers/bed10k_mu0.5.data" 5 2 >"$bed"
-fi
-bed=$(readlink -f "$bed")
-steps=${2:-5000}
-rounds=${3:-3}
-warm=1000
-qs="$root/build/quicksand"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-atoms=$(awk '/atoms/ {print $1; exit}' "$bed")
-
-lammps_rate() {  # $1 = ranks
-  local log="$tmp/lmp.log"
-  if [ "$1" = 1 ]; then
-    (cd "$tmp" && lmp -in "$peers/lammps_bench.in" -var in "$bed" -var nwarm $warm -var nsteps "$steps" >"$log" 2>&1)
-  else
-    (cd "$tmp" && mpirun --allow-run-as-root -np "$1" lmp -in "$peers/lammps_bench.in" -var in "$bed" \
-      -var nwarm $warm -var nsteps "$steps" >"$log" 2>&1)
-  fi
-  awk -v n="$atoms" -v s="$steps" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * s / $4}' "$log"
-}
+. "$(dirname "$0")/bed_setup.sh"  # root, peers, qs, tmp, benchArgs, lammpsRate
+benchArgs "$peers/bed10k_mu0.5.data" 5000 1000 "$@"
 
 qs_rate() {  # $1 = threads
   "$qs" bench --bed "$bed" --threads "$1" --steps "$steps" --warmup $warm | awk '/particle-steps/ {print $2}'
@@ -41,7 +17,7 @@ printf "%-6s %-8s %14s %14s %8s\n" round threads quicksand LAMMPS ratio
 for r in $(seq 1 "$rounds"); do
   for t in 1 2; do
     q=$(qs_rate $t)
-    l=$(lammps_rate $t)
+    l=$(lammpsRate $t)
     ratio=$(awk -v a="$q" -v b="$l" 'BEGIN {printf "%.2f", a / b}')
     printf "%-6s %-8s %14s %14s %8s\n" "$r" "$t" "$q" "$l" "$ratio"
     echo "$t $ratio" >>"$tmp/ratios"

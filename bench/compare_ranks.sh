@@ -4,34 +4,16 @@
 # thread, LAMMPS 2 ranks, and quicksand 2 ranks with the pore water (the coupled step).
 # usage: bench/compare_ranks.sh [BED] [STEPS] [ROUNDS]   (BED: a data file, or 100k)
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-peers="$root/bench/beds"
-bed=${1:-100k}
-if [ "$bed" = 100k ]; then
-  bed="$root/build/bed100k_mu0.5.data"
-  [ -f "$bed" ] || "$root/bench/tile_bed.sh" "$peers/bed10k_mu0.5.data" 5 2 >"$bed"
-fi
-bed=$(readlink -f "$bed")
-steps=${2:-1000}
-rounds=${3:-3}
-warm=200
-qs="$root/build/quicksand"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-atoms=$(awk '/atoms/ {print $1; exit}' "$bed")
+. "$(dirname "$0")/bed_setup.sh"  # root, peers, qs, tmp, benchArgs, lammpsRate
+benchArgs 100k 1000 200 "$@"
 mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
 rate() { awk '/particle-steps/ {print $2}'; }
-lammps() {
-  (cd "$tmp" && "${mpi[@]}" lmp -in "$peers/lammps_bench.in" -var in "$bed" -var nwarm $warm \
-    -var nsteps "$steps" >"$tmp/lmp.log" 2>&1)
-  awk -v n="$atoms" -v s="$steps" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * s / $4}' "$tmp/lmp.log"
-}
 echo "bed: $bed ($atoms spheres, $steps timed steps after $warm, $rounds rounds)"
 printf "%-6s %14s %14s %14s %14s\n" round "1r x 2t" "2r x 1t" "LAMMPS 2r" "2r x 1t water"
 for r in $(seq 1 "$rounds"); do
   a=$("$qs" bench --bed "$bed" --threads 2 --steps "$steps" --warmup $warm | rate)
   b=$(OMP_NUM_THREADS=1 "${mpi[@]}" "$qs" bench --bed "$bed" --threads 1 --steps "$steps" --warmup $warm | rate)
-  l=$(lammps)
+  l=$(lammpsRate 2)
   w=$(OMP_NUM_THREADS=1 "${mpi[@]}" "$qs" bench --bed "$bed" --threads 1 --steps "$steps" --warmup $warm --fluid on | rate)
   printf "%-6s %14s %14s %14s %14s\n" "$r" "$a" "$b" "$l" "$w"
   echo "$a $b $l $w" >>"$tmp/rows"
