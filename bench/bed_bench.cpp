@@ -91,9 +91,9 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
   const std::size_t n = sub.total();
   if (rank == 0) {
     std::snprintf(buf, sizeof buf,
-                  "bed %s: %zu spheres, dt %.3g s, %d ranks x %d threads, slabs across %c\n",
+                  "bed %s: %zu spheres, dt %.3g s, %d ranks x %d threads, bricks %s\n",
                   opt.bed.c_str(), n, model.dt, ranks, core::threadCount(model),
-                  "xyz"[sub.slabs().axis]);
+                  sub.bricks().shape().c_str());
     out << buf;
   }
   using Clock = std::chrono::steady_clock;

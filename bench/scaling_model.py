@@ -47,10 +47,10 @@ def step_time(n, p, plan, length=None):
     """Seconds per step on p ranks, as (compute, ghosts, messages, water), each the slowest
     rank's, for n grains of mean diameter d = 1 in a box of square cross-section.
 
-    plan "built": slabs across the length, the water's grid whole on every rank (as built);
-    plan "bricks": p = q^3 bricks, the grid cut as the grains and solved by a distributed CG
-    (two reductions an iteration; not built). length: the box's length in diameters (None: a
-    cube)."""
+    plan "built": the water's grid whole on every rank (as built); plan "bricks": the grid cut
+    as the grains and solved by a distributed CG (two reductions an iteration; not built).
+    Either way the grains in slabs or bricks, whichever holds fewer copies (as built).
+    length: the box's length in diameters (None: a cube)."""
     density = PHI / (math.pi / 6.0)                 # grains per d^3
     volume = n / density
     side = volume ** (1.0 / 3.0) if length is None else math.sqrt(volume / length)
@@ -59,15 +59,15 @@ def step_time(n, p, plan, length=None):
     log_p = math.log2(p) if p > 1 else 0.0
     it = iterations(cells)
     compute = n / p * (C_DEM + C_WATER_GRAIN)
-    if plan == "built":
-        width = length / p
-        halo_volume = 0.0 if p == 1 else min(2.0 * HALO_D, length - width) * side * side
-        neighbours = 2
+    # The parts (dist/bricks.h, cutBricks): slabs across the length or q^3 bricks, whichever
+    # holds fewer copies.
+    if p == 1:
+        halo_volume, neighbours = 0.0, 0
     else:
-        q = p ** (1.0 / 3.0)
-        edge = side / q if length == side else (volume / p) ** (1.0 / 3.0)
-        halo_volume = 0.0 if p == 1 else (edge + 2 * HALO_D) ** 3 - edge ** 3
-        neighbours = 26
+        edge = (volume / p) ** (1.0 / 3.0)
+        slabs = 2.0 * HALO_D * side * side if length / p >= 2 * HALO_D else math.inf
+        bricks = (edge + 2 * HALO_D) ** 3 - edge ** 3
+        halo_volume, neighbours = (slabs, 2) if slabs <= bricks else (bricks, 26)
     ghosts = halo_volume * density
     ghost = ghosts * C_GHOST
     msgs = 0.0
@@ -98,8 +98,7 @@ def table_strong(plan):
         row = [f"10^{int(round(math.log10(n)))}"]
         for p in RANKS:
             side = (n / (PHI / (math.pi / 6.0))) ** (1.0 / 3.0)
-            thinnest = side / p if plan == "built" else side / p ** (1.0 / 3.0)
-            if thinnest < 2 * HALO_D:  # a part thinner than its halo: more copies than grains
+            if side / p ** (1.0 / 3.0) < 2 * HALO_D:  # bricks thinner than two halos
                 row.append("–")
                 continue
             c, g, m, s = step_time(n, p, plan)
@@ -113,8 +112,8 @@ def table_strong(plan):
 def table_weak(plan, per_rank=1e5):
     out = ["| ranks | grains | step, ms | efficiency | grains' work | ghosts | messages | water |",
            "|---|---|---|---|---|---|---|---|"]
-    # "built": a long specimen, the 10^5-grain cube's cross-section, one cube-long slab a rank;
-    # "bricks": a cube of 10^5 grains a rank.
+    # "built": a long specimen, the 10^5-grain cube's cross-section, one cube-long slab a rank
+    # (the grid whole on every rank grows with it); "bricks": a cube of 10^5 grains a rank.
     cube = (per_rank / (PHI / (math.pi / 6.0))) ** (1.0 / 3.0)
     t1 = sum(step_time(per_rank, 1, plan))
     for p in RANKS:
@@ -154,13 +153,13 @@ def memory_note():
 
 
 if __name__ == "__main__":
-    print("Strong scaling, ms a step (efficiency), as built (slabs, the grid whole on every rank):\n")
+    print("Strong scaling, ms a step (efficiency), as built (slabs or bricks, the grid whole on every rank):\n")
     print(table_strong("built"))
-    print("\nStrong scaling, ms a step (efficiency), bricks and a distributed CG (not built):\n")
+    print("\nStrong scaling, ms a step (efficiency), with a distributed CG (not built):\n")
     print(table_strong("bricks"))
     print("\nWeak scaling, 10^5 grains a rank, as built (a specimen growing in length):\n")
     print(table_weak("built"))
-    print("\nWeak scaling, 10^5 grains a rank, bricks and a distributed CG:\n")
+    print("\nWeak scaling, 10^5 grains a rank (a cube each), with a distributed CG:\n")
     print(table_weak("bricks"))
     print("\nThe CG's reductions dominate: " + reductions_dominate())
     print("\n" + memory_note())

@@ -215,30 +215,6 @@ std::vector<char> allToAll(MPI_Comm comm, const std::vector<std::vector<char>>& 
   return in;
 }
 
-// The ranks whose slabs coordinate c is within h of: a run of neighbouring slabs about its
-// owner's (slabs are intervals), across the seam of a periodic axis.
-template <class F>
-void forEachHolder(const Slabs& slabs, double c, double h, F&& f) {
-  const int n = slabs.ranks(), o = slabs.owner(c);
-  f(o);
-  int down = 0;
-  for (int k = 1; k < n; ++k) {
-    const int d = o - k;
-    if (d < 0 && !slabs.periodic) break;
-    const int r = (d % n + n) % n;
-    if (!slabs.within(c, r, h)) break;
-    f(r);
-    down = k;
-  }
-  for (int k = 1; k < n - down; ++k) {
-    const int d = o + k;
-    if (d >= n && !slabs.periodic) break;
-    const int r = d % n;
-    if (!slabs.within(c, r, h)) break;
-    f(r);
-  }
-}
-
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -246,7 +222,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 Subdomain::Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
-                     const Slabs* slabs)
+                     const Bricks* bricks)
     : comm_(comm), model_(model) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
@@ -256,9 +232,9 @@ Subdomain::Subdomain(MPI_Comm comm, const core::Model& model, const core::State&
     throw std::invalid_argument("the water of a shared run must be set up first (core::initFluid)");
   }
   water_reference_ = model.boundary.water_boundary_reference;
-  slabs_ = slabs != nullptr ? *slabs : cutSlabs(model_, whole, size_);
-  if (slabs_.ranks() != size_) {
-    throw std::invalid_argument("the slabs are cut for " + std::to_string(slabs_.ranks()) +
+  bricks_ = bricks != nullptr ? *bricks : cutBricks(model_, whole, size_);
+  if (bricks_.ranks() != size_) {
+    throw std::invalid_argument("the bricks are cut for " + std::to_string(bricks_.ranks()) +
                                 " ranks, not " + std::to_string(size_));
   }
   halo_ = haloWidth(model_, whole);
@@ -269,7 +245,7 @@ Subdomain::Subdomain(MPI_Comm comm, const core::Model& model, const core::State&
 }
 
 void Subdomain::takePart(const core::State& whole) {
-  // The elements within a halo of this slab, in global order, with the whole list's rows
+  // The elements within a halo of this brick, in global order, with the whole list's rows
   // restricted to them (an owned element's partners are all among them).
   const std::size_t n = whole.size();
   const std::size_t n_walls = model_.walls.size();
@@ -278,7 +254,7 @@ void Subdomain::takePart(const core::State& whole) {
   std::vector<Record> records;
   std::vector<char> buf;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!slabs_.within(whole.x[i][slabs_.axis], rank_, halo_)) continue;
+    if (!bricks_.within(whole.x[i], rank_, halo_)) continue;
     buf.clear();
     pack(whole, all, i, Rows::kAll, buf);
     Reader r(buf.data(), buf.data() + buf.size());
@@ -288,7 +264,7 @@ void Subdomain::takePart(const core::State& whole) {
   ws_ = core::Workspace{};
   is_owned_.resize(local_.size());
   for (std::size_t i = 0; i < local_.size(); ++i) {
-    is_owned_[i] = slabs_.owner(local_.x[i][slabs_.axis]) == rank_ ? 1 : 0;
+    is_owned_[i] = bricks_.owner(local_.x[i]) == rank_ ? 1 : 0;
   }
   sortOwnership();
   numberLocally();
@@ -317,8 +293,7 @@ void Subdomain::listCells() {
   const core::CellGrid& g = model_.fluid.grid;
   for (int c = 0; c < g.count(); ++c) {
     const core::Vec3i p = g.cell(c);
-    const double centre = g.origin[slabs_.axis] + (p[slabs_.axis] + 0.5) * g.width[slabs_.axis];
-    cells_[slabs_.owner(centre)].push_back(c);
+    cells_[bricks_.owner(g.centre(p.x(), p.y(), p.z()))].push_back(c);
   }
   cell_count_.resize(size_), cell_at_.resize(size_);
   int total = 0;
@@ -402,13 +377,12 @@ void Subdomain::sortOwnership() {
 void Subdomain::listCopies() {
   for (auto& l : send_) l.clear();
   for (auto& l : recv_) l.clear();
-  const int a = slabs_.axis;
   for (std::uint32_t i : owned_) {
-    forEachHolder(slabs_, local_.x[i][a], halo_, [&](int d) {
+    bricks_.forEachHolder(local_.x[i], halo_, [&](int d) {
       if (d != rank_) send_[d].push_back(i);
     });
   }
-  for (std::uint32_t i : ghost_) recv_[slabs_.owner(local_.x[i][a])].push_back(i);
+  for (std::uint32_t i : ghost_) recv_[bricks_.owner(local_.x[i])].push_back(i);
 }
 
 void Subdomain::sendCopies() {
@@ -451,17 +425,14 @@ void Subdomain::sendCopies() {
 void Subdomain::deal() {
   // Every owned element, with the springs of its touching pairs, to every rank now holding it.
   std::vector<std::vector<char>> out(size_);
-  const int a = slabs_.axis;
   const std::size_t n = local_.size(), n_walls = model_.walls.size();
-  const double len = slabs_.hi - slabs_.lo;
   const bool listed = core::hasCandidateList(local_);
   for (std::uint32_t i : owned_) {
-    const double c = local_.x[i][a];
-    forEachHolder(slabs_, c, halo_,
-                  [&](int d) { pack(local_, gid_, i, Rows::kTouching, out[d]); });
-    if (slabs_.owner(c) == rank_ || !listed) continue;
+    const Vec3& x = local_.x[i];
+    bricks_.forEachHolder(x, halo_, [&](int d) { pack(local_, gid_, i, Rows::kTouching, out[d]); });
+    if (bricks_.owner(x) == rank_ || !listed) continue;
     // It changes owner: count it, and whether it carries history (across the seam: it moved
-    // over half a period since the list's build, the wrap).
+    // over half a period along a periodic axis since the list's build, the wrap).
     ++moves_;
     bool springs = false;
     const core::ContactList& cl = local_.contacts;
@@ -473,7 +444,13 @@ void Subdomain::deal() {
     }
     if (!springs) continue;
     ++moves_with_springs_;
-    if (slabs_.periodic && std::abs(c - cl.x_ref[i][a]) > 0.5 * len) ++seam_moves_with_springs_;
+    for (int a = 0; a < 3; ++a) {
+      const AxisCuts& ax = bricks_.axis[a];
+      if (ax.periodic && ax.parts() > 1 && std::abs(x[a] - cl.x_ref[i][a]) > 0.5 * (ax.hi - ax.lo)) {
+        ++seam_moves_with_springs_;
+        break;
+      }
+    }
   }
   const std::vector<char> in = allToAll(comm_, out, bytes_sent_);
   std::vector<Record> records;
@@ -481,7 +458,7 @@ void Subdomain::deal() {
   local_ = assemble(local_, records, false, n_walls, gid_);
   is_owned_.resize(local_.size());
   for (std::size_t i = 0; i < local_.size(); ++i) {
-    is_owned_[i] = slabs_.owner(local_.x[i][a]) == rank_ ? 1 : 0;
+    is_owned_[i] = bricks_.owner(local_.x[i]) == rank_ ? 1 : 0;
   }
   sortOwnership();
   numberLocally();

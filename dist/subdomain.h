@@ -1,6 +1,7 @@
 // One process's part of a run shared among processes over MPI (domain decomposition). The
-// elements are cut into slabs (slabs.h); each rank owns the elements of its slab and holds
-// copies ("ghosts") of the other ranks' elements within a halo of it, in one core::State sorted
+// elements are cut into bricks (bricks.h: slabs, or a grid of cuts); each rank owns the
+// elements of its brick and holds copies ("ghosts") of the other ranks' elements within a halo
+// of it, in one core::State sorted
 // by the elements' global numbers, so that the engine's step runs on it unchanged: every sum the
 // engine forms per element runs in ascending partner order, and the ghosts make each owned
 // element's partners the same as in one process, so an owned element's step is the same bits.
@@ -10,13 +11,13 @@
 // element has moved half the skin. When one has, the candidate list is rebuilt everywhere at
 // once, and first the elements are dealt again: each owner sends each of its elements, with the
 // tangential springs of its touching pairs (kept in the row of the pair's lower number, so by
-// the owner of that element) and its wall springs, to every rank whose slab it is now within a
-// halo of. The rank whose slab holds its centre owns it until the next rebuild. The springs thus
+// the owner of that element) and its wall springs, to every rank whose brick it is now within a
+// halo of. The rank whose brick holds its centre owns it until the next rebuild. The springs thus
 // follow an element across a cut and across the periodic seam.
 //
 // The pore water: the grid is not cut. Every rank keeps the whole core::FluidState and solves the
 // pressure on it (the solve is one process's, so its bits are too); each step every rank sums
-// the pore volumes exactly for the cells of its slab (the slabs are cut on cell faces, and it
+// the pore volumes exactly for the cells of its brick (the bricks are cut on cell faces, and it
 // holds every sphere overlapping them: the halo is wider than a diameter), in the same chunks of
 // global element numbers as one process, and sends them to all. The water is thus conserved as
 // in one process, bit for bit.
@@ -36,18 +37,18 @@
 #include "core/state.h"
 #include "core/step.h"
 #include "core/workspace.h"
-#include "dist/slabs.h"
+#include "dist/bricks.h"
 
 namespace qs::dist {
 
 class Subdomain final : public core::Exchange {
  public:
   // Every rank of comm passes the same model and the same whole state (its water set up:
-  // core::initFluid); each keeps its part. Throws std::invalid_argument for slabs cut for
+  // core::initFluid); each keeps its part. Throws std::invalid_argument for bricks cut for
   // another number of ranks, or water not set up.
-  // The slabs are cutSlabs' unless given (the same on every rank).
+  // The bricks are cutBricks' unless given (the same on every rank).
   Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
-            const Slabs* slabs = nullptr);
+            const Bricks* bricks = nullptr);
 
   // core::evaluateForces and core::step on this rank's part.
   void evaluateForces(const core::Inputs& inputs = core::Inputs{});
@@ -67,7 +68,7 @@ class Subdomain final : public core::Exchange {
   const core::State& local() const { return local_; }
   core::Workspace& workspace() { return ws_; }
   const core::Workspace& workspace() const { return ws_; }
-  const Slabs& slabs() const { return slabs_; }
+  const Bricks& bricks() const { return bricks_; }
   std::size_t owned() const { return owned_.size(); }
   std::size_t ghosts() const { return local_.size() - owned_.size(); }
   std::size_t total() const { return n_total_; }
@@ -106,7 +107,7 @@ class Subdomain final : public core::Exchange {
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
   core::Model model_;
-  Slabs slabs_;
+  Bricks bricks_;
   double halo_ = 0.0;
   std::size_t n_total_ = 0;
 
@@ -123,7 +124,7 @@ class Subdomain final : public core::Exchange {
   std::vector<MPI_Request> requests_;
 
   // The water: every rank keeps the whole grid (core::FluidState) and solves the pressure on
-  // it; the pore volumes it sums exactly are those of the cells in its slab, cells_[r] for rank
+  // it; the pore volumes it sums exactly are those of the cells in its brick, cells_[r] for rank
   // r (ascending), sent to all after each step's sums (7 values a cell).
   std::vector<std::vector<std::int32_t>> cells_;
   std::vector<double> cell_out_, cell_in_;

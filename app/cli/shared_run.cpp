@@ -1,6 +1,8 @@
 #include "app/cli/shared_run.h"
 
 #ifdef QS_WITH_MPI
+#include <iostream>
+
 #include "core/boundary.h"
 
 namespace qs::app {
@@ -14,8 +16,13 @@ void SharedRun::step(Simulation& sim) {
 void SharedRun::gather(Simulation& sim) { part_->gatherAll(sim.model, sim.state, sim.ws); }
 
 void SharedRun::deal(Simulation& sim) {
+  const bool first = part_ == nullptr;
   part_ = std::make_unique<dist::Subdomain>(comm_, sim.model, sim.state);
   sim.dealt_version = sim.model_version;
+  if (first && part_->rank() == 0) {
+    std::cerr << "  the grains dealt to " << part_->ranks() << " ranks in bricks "
+              << part_->bricks().shape() << "\n";
+  }
 }
 
 bool SharedRun::anyJoinsSides(double y_low, double y_high) {

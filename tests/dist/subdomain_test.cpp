@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "app/io/checkpoint.h"
 #include "core/measure.h"
@@ -56,7 +58,7 @@ TEST(Subdomain, PourIsBitIdenticalToOneProcess) {
   const std::uint64_t expected = oneProcessHash(pourScene(), kPourSteps);
   test::Scene scene = pourScene();
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
-  EXPECT_EQ(sub.slabs().axis, 0);
+  EXPECT_EQ(sub.bricks().shape(), std::to_string(worldSize()) + " x 1 x 1");  // slabs across x
   EXPECT_EQ(sumOverRanks(static_cast<std::int64_t>(sub.owned())), 1920);
   sub.advance(kPourSteps);
   EXPECT_EQ(sumOverRanks(static_cast<std::int64_t>(sub.owned())), 1920);
@@ -105,18 +107,13 @@ TEST(Subdomain, RanksWithNoGrainsStepAlong) {
   constexpr std::int64_t kSteps = 1500;
   const std::uint64_t expected = oneProcessHash(pourScene(), kSteps);
   test::Scene scene = pourScene();
-  Slabs slabs;
-  slabs.axis = 2;
-  slabs.periodic = false;
-  slabs.lo = scene.model.domain.lo.z();
-  slabs.hi = scene.model.domain.hi.z();
   const int n = worldSize();
-  slabs.cut.assign(n + 1, slabs.hi);
-  slabs.cut[0] = slabs.lo;
+  Bricks bricks = cutSlabs(scene.model, scene.state, 2, n);
+  AxisCuts& z = bricks.axis[2];
   double z_top = 0.0;
   for (const core::Vec3& x : scene.state.x) z_top = std::max(z_top, x.z());
-  for (int k = 1; k < n; ++k) slabs.cut[k] = z_top + 0.5e-3 + (slabs.hi - z_top) * (k - 1) / n;
-  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state, &slabs);
+  for (int k = 1; k < n; ++k) z.cut[k] = z_top + 0.5e-3 + (z.hi - z_top) * (k - 1) / n;
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state, &bricks);
   sub.advance(kSteps);
   if (sub.rank() > 0) {
     EXPECT_EQ(sub.owned(), 0u);
@@ -188,8 +185,8 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   MPI_Bcast(&expected, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
   test::Scene scene = wetPourScene();
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
-  EXPECT_EQ(sub.slabs().axis, 0);
-  for (double c : sub.slabs().cut) {
+  EXPECT_EQ(sub.bricks().shape(), std::to_string(worldSize()) + " x 1 x 1");
+  for (double c : sub.bricks().axis[0].cut) {
     const double faces = c / 4.4e-3;  // on the cells' faces
     EXPECT_NEAR(faces, std::round(faces), 1e-9);
   }
@@ -203,6 +200,77 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
     EXPECT_EQ(core::waterBalanceError(whole.fluid), balance);
     EXPECT_LT(std::abs(balance), 1e-12 * core::totalWaterVolume(whole.fluid));
   }
+}
+
+// Nine grains in water about the corner where four cells meet in x and y, the middle one on
+// it, falling onto a base: periodic in x, walls in y. On 4 ranks the bricks are 2 x 2 with their
+// cuts through that corner, so the middle grain's volume goes to cells of four ranks.
+test::Scene cornerScene() {
+  constexpr double kCell = 4.4e-3;
+  test::Scene s;
+  core::Model& m = s.model;
+  m.n_threads = 1;
+  m.domain.lo = core::Vec3::Zero();
+  m.domain.hi = core::Vec3(4 * kCell, 4 * kCell, 2 * kCell);
+  m.domain.periodic = {true, false, false};
+  m.contact.stiffness = core::StiffnessRule::kWave;
+  m.contact.damping = core::DampingRule::kCriticalFraction;
+  m.contact.damping_normal = 0.2;
+  m.contact.damping_tangential = 0.2;
+  m.contact.friction = 0.5;
+  m.contact.wall_friction = 0.4;
+  core::Wall base, left, right;
+  base.normal = core::Vec3::UnitZ();
+  left.normal = core::Vec3::UnitY();
+  right.point = core::Vec3(0.0, m.domain.hi.y(), 0.0);
+  right.normal = -core::Vec3::UnitY();
+  m.walls = {base, left, right};
+  core::Rng rng(5);
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      const core::Vec3 x(2 * kCell + i * 2.3e-3, 2 * kCell + j * 2.3e-3, 1.0e-3 + 0.2e-3 * (i + j + 2));
+      core::addParticle(s.state, x, 1.0e-3, test::kQuartzDensity);
+      for (int a = 0; a < 3; ++a) s.state.v.back()[a] = core::uniform(rng, -0.05, 0.05);
+    }
+  }
+  m.dt = 0.25 * core::stableTimeStep(m.contact, s.state.radius, s.state.mass);
+  core::FluidModel& f = m.fluid;
+  f.enabled = true;
+  f.grid = core::coveringGrid(m.domain, kCell, m.domain.hi.z());
+  f.bulk_modulus = 2.2e8;
+  f.permeability = core::Vec3::Constant(1.0e-4);
+  f.faces[5].condition = core::FaceCondition::kDrained;
+  core::prepareState(s.state, m.walls.size());
+  core::initFluid(m, s.state, s.ws);
+  core::evaluateForces(m, s.state, s.ws);
+  return s;
+}
+
+TEST(Subdomain, SphereAtACornerGivesItsPiecesToCellsOfFourRanks) {
+  constexpr std::int64_t kSteps = 800;
+  const std::uint64_t expected = oneProcessHash(cornerScene(), kSteps);
+  test::Scene scene = cornerScene();
+  const int n = worldSize();
+  const Bricks bricks = n == 4 ? cutGrid(scene.model, scene.state, core::Vec3i(2, 2, 1))
+                               : cutBricks(scene.model, scene.state, n);
+  if (n == 4) {
+    // The middle grain (number 4) straddles both cuts: its cells belong to four ranks.
+    const core::CellGrid& g = scene.model.fluid.grid;
+    EXPECT_EQ(bricks.axis[0].cut[1], 2 * 4.4e-3);
+    EXPECT_EQ(bricks.axis[1].cut[1], 2 * 4.4e-3);
+    const core::SpherePieces& sp = scene.ws.fluid.pieces[4];
+    std::vector<int> owners;
+    core::forEachPiece(sp, [&](int k) {
+      const core::Vec3i c = g.cell(sp.cell[k]);
+      owners.push_back(bricks.owner(g.centre(c.x(), c.y(), c.z())));
+    });
+    std::sort(owners.begin(), owners.end());
+    owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
+    EXPECT_EQ(owners, (std::vector<int>{0, 1, 2, 3}));
+  }
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state, &bricks);
+  sub.advance(kSteps);
+  EXPECT_EQ(sub.hash(), expected) << "on " << n << " ranks, bricks " << bricks.shape();
 }
 
 }  // namespace
