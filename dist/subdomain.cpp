@@ -262,6 +262,10 @@ void Subdomain::takePart(const core::State& whole) {
   }
   local_ = assemble(whole, records, core::hasCandidateList(whole), n_walls, gid_);
   ws_ = core::Workspace{};
+  settle();
+}
+
+void Subdomain::settle() {
   is_owned_.resize(local_.size());
   for (std::size_t i = 0; i < local_.size(); ++i) {
     is_owned_[i] = bricks_.owner(local_.x[i]) == rank_ ? 1 : 0;
@@ -456,13 +460,7 @@ void Subdomain::deal() {
   std::vector<Record> records;
   unpackAll(in, records);
   local_ = assemble(local_, records, false, n_walls, gid_);
-  is_owned_.resize(local_.size());
-  for (std::size_t i = 0; i < local_.size(); ++i) {
-    is_owned_[i] = bricks_.owner(local_.x[i]) == rank_ ? 1 : 0;
-  }
-  sortOwnership();
-  numberLocally();
-  listCopies();
+  settle();
   ++dealings_;
 }
 

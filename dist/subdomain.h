@@ -70,6 +70,7 @@ class Subdomain final : public core::Exchange {
   const core::Workspace& workspace() const { return ws_; }
   const Bricks& bricks() const { return bricks_; }
   std::size_t owned() const { return owned_.size(); }
+  const std::vector<std::uint32_t>& ownedIndices() const { return owned_; }  // local, ascending
   std::size_t ghosts() const { return local_.size() - owned_.size(); }
   std::size_t total() const { return n_total_; }
   // Global number of local element i.
@@ -100,6 +101,7 @@ class Subdomain final : public core::Exchange {
   void deal();                              // the elements dealt anew (at a rebuild)
   void listCopies();                        // who sends whom which copies, each step
   void sendCopies();                        // the owners' positions and velocities to the copies
+  void settle();                            // a new part: who owns what, numbers, copies
   void sortOwnership();                     // owned_/ghost_ lists from is_owned_
   void numberLocally();                     // what the engine indexes by element, for this part
   void listCells();                         // which rank owns which cells of the water

@@ -251,8 +251,23 @@ int runScenario(const RunOptions& opt) {
   };
 #if QS_HAVE_VTK
   std::unique_ptr<VtkSeries> vtk;
-  if (opt.vtk && lead) vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
-  if (vtk && vtk->frames() == 0 && filmed()) vtk->write(sim);
+  if (opt.vtk && (lead || where.ranks > 1)) {
+    vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
+  }
+  // One frame: in one process the whole state; shared, a piece from every rank, then the frame.
+  const auto writeVtk = [&] {
+#ifdef QS_WITH_MPI
+    if (shared) {
+      const dist::Subdomain& part = shared->part(sim);
+      vtk->writePiece(sim, VtkPiece{&part.local(), part.ownedIndices(), where.rank, where.ranks});
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (lead) vtk->publishPieces(sim, where.ranks);
+      return;
+    }
+#endif
+    vtk->write(sim);
+  };
+  if (vtk && vtk->frames() == 0 && filmed()) writeVtk();
 #endif
 #if QS_WITH_RENDER
   if (frames) {
@@ -314,7 +329,7 @@ int runScenario(const RunOptions& opt) {
         replay->write(sim, restarted || simulationDone(sim));
       }
 #if QS_HAVE_VTK
-      if (vtk && filmed() && (sim.state.step % vtk_steps == 0 || restarted)) vtk->write(sim);
+      if (vtk && filmed() && (sim.state.step % vtk_steps == 0 || restarted)) writeVtk();
 #endif
 #if QS_WITH_RENDER
       if (frames) {

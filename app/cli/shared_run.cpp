@@ -25,6 +25,14 @@ void SharedRun::deal(Simulation& sim) {
   }
 }
 
+const dist::Subdomain& SharedRun::part(Simulation& sim) {
+  if (part_ == nullptr || sim.dealt_version != sim.model_version) {
+    wholeState(sim);
+    deal(sim);
+  }
+  return *part_;
+}
+
 bool SharedRun::anyJoinsSides(double y_low, double y_high) {
   const core::State& st = part_->local();
   int any = 0;

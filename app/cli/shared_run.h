@@ -22,7 +22,8 @@ class SharedRun final : public Stepper {
   void deal(Simulation& sim) override;
   bool anyJoinsSides(double y_low, double y_high) override;
 
-  const dist::Subdomain* part() const { return part_.get(); }
+  // This rank's part, dealt from sim.state (whole) if no step has dealt it yet.
+  const dist::Subdomain& part(Simulation& sim);
 
  private:
   MPI_Comm comm_;

@@ -51,17 +51,22 @@ void finishWrite(Writer* w, const std::string& path) {
   std::filesystem::rename(tmp, path);
 }
 
-bool haveCells(const Simulation& sim) {
-  const int n = sim.model.fluid.grid.count();
-  return sim.model.fluid.enabled && static_cast<int>(sim.state.fluid.pressure.size()) == n &&
-         static_cast<int>(sim.state.fluid.pore_volume.size()) == n;
+bool haveCells(const core::Model& model, const core::State& state) {
+  const int n = model.fluid.grid.count();
+  return model.fluid.enabled && static_cast<int>(state.fluid.pressure.size()) == n &&
+         static_cast<int>(state.fluid.pore_volume.size()) == n;
 }
+bool haveCells(const Simulation& sim) { return haveCells(sim.model, sim.state); }
 
 }  // namespace
 
 void writeParticlesVtp(const Simulation& sim, const std::string& path) {
-  const core::State& st = sim.state;
-  const vtkIdType n = static_cast<vtkIdType>(st.size());
+  writeParticlesVtp(sim.model, sim.state, nullptr, path);
+}
+
+void writeParticlesVtp(const core::Model& model, const core::State& st,
+                       const std::vector<std::uint32_t>* only, const std::string& path) {
+  const vtkIdType n = static_cast<vtkIdType>(only != nullptr ? only->size() : st.size());
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(n);
@@ -74,23 +79,24 @@ void writeParticlesVtp(const Simulation& sim, const std::string& path) {
   type->SetNumberOfTuples(n);
   auto pressure = scalarArray("cell_pressure", n);
   auto void_ratio = scalarArray("cell_void_ratio", n);
-  const bool cells = haveCells(sim);
-  const core::CellGrid& g = sim.model.fluid.grid;
-  for (vtkIdType i = 0; i < n; ++i) {
-    pts->SetPoint(i, st.x[i].data());
-    verts->InsertNextCell(1, &i);
-    radius->SetValue(i, st.radius[i]);
-    velocity->SetTuple(i, st.v[i].data());
-    displacement->SetTuple(i, st.travel[i].data());
-    type->SetValue(i, static_cast<unsigned char>(st.type[i]));
+  const bool cells = haveCells(model, st);
+  const core::CellGrid& g = model.fluid.grid;
+  for (vtkIdType k = 0; k < n; ++k) {
+    const std::size_t i = only != nullptr ? (*only)[static_cast<std::size_t>(k)] : static_cast<std::size_t>(k);
+    pts->SetPoint(k, st.x[i].data());
+    verts->InsertNextCell(1, &k);
+    radius->SetValue(k, st.radius[i]);
+    velocity->SetTuple(k, st.v[i].data());
+    displacement->SetTuple(k, st.travel[i].data());
+    type->SetValue(k, static_cast<unsigned char>(st.type[i]));
     double u = 0.0, e = 0.0;
     if (cells) {
       const int c = g.index(g.cellOf(st.x[i]));
       u = st.fluid.pressure[c];
-      e = core::cellVoidRatio(sim.model.fluid, st.fluid, c);
+      e = core::cellVoidRatio(model.fluid, st.fluid, c);
     }
-    pressure->SetValue(i, u);
-    void_ratio->SetValue(i, e);
+    pressure->SetValue(k, u);
+    void_ratio->SetValue(k, e);
   }
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(pts);
@@ -185,6 +191,53 @@ void VtkSeries::write(const Simulation& sim) {
   writeCellsVti(sim, dir_ + "/" + name);
   cell_files_.push_back(name);
   times_.push_back(sim.state.time);
+  writeCollections();
+}
+
+void writeParticlesPvtp(const std::string& path, const std::vector<std::string>& pieces) {
+  // The arrays as writeParticlesVtp writes them.
+  std::string s =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PPolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <PPolyData GhostLevel=\"0\">\n"
+      "    <PPointData Scalars=\"cell_pressure\">\n"
+      "      <PDataArray type=\"Float64\" Name=\"radius\"/>\n"
+      "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+      "      <PDataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\"/>\n"
+      "      <PDataArray type=\"UInt8\" Name=\"type\"/>\n"
+      "      <PDataArray type=\"Float64\" Name=\"cell_pressure\"/>\n"
+      "      <PDataArray type=\"Float64\" Name=\"cell_void_ratio\"/>\n"
+      "    </PPointData>\n"
+      "    <PPoints>\n"
+      "      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n"
+      "    </PPoints>\n";
+  for (const std::string& p : pieces) s += "    <Piece Source=\"" + p + "\"/>\n";
+  s += "  </PPolyData>\n</VTKFile>\n";
+  writeFileAtomically(path, s);
+}
+
+void VtkSeries::writePiece(const Simulation& sim, const VtkPiece& piece) {
+  char name[64];
+  const int k = frames();
+  std::snprintf(name, sizeof name, "vtk/particles_%05d_r%d.vtp", k, piece.rank);
+  writeParticlesVtp(sim.model, *piece.state, &piece.owned, dir_ + "/" + name);
+  times_.push_back(sim.state.time);
+  std::snprintf(name, sizeof name, "vtk/particles_%05d.pvtp", k);
+  particle_files_.push_back(name);
+  std::snprintf(name, sizeof name, "vtk/cells_%05d.vti", k);
+  cell_files_.push_back(name);
+}
+
+void VtkSeries::publishPieces(const Simulation& sim, int ranks) {
+  char name[64];
+  const int k = frames() - 1;
+  std::vector<std::string> pieces;
+  for (int r = 0; r < ranks; ++r) {
+    std::snprintf(name, sizeof name, "particles_%05d_r%d.vtp", k, r);
+    pieces.push_back(name);
+  }
+  writeParticlesPvtp(dir_ + "/" + particle_files_.back(), pieces);
+  writeCellsVti(sim, dir_ + "/" + cell_files_.back());
   writeCollections();
 }
 

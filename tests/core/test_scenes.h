@@ -115,13 +115,13 @@ inline Scene sphereOnIncline(const core::ContactLaw& law, double dt, double r, d
 // seeded with `seed`, into a box periodic in x with walls at y = 0, y = L_y and a base at z = 0
 // just under the lowest layer. The law is the wave rule with damping and friction, the step a
 // quarter of the stable step.
-inline Scene pour(int n_x, int n_y, int n_z, std::uint64_t seed, int n_threads) {
-  constexpr double kSpacing = 2.2e-3;  // grid pitch, m (> 2 * r_max: no initial overlap)
-  Scene s;
-  core::Model& model = s.model;
+// The pour's box: [0, hi], periodic in x, walls at y = 0, y = hi.y and a base at z = 0, the wave
+// rule with damping and friction (the step is left to the scene).
+inline core::Model pourBox(const core::Vec3& hi, int n_threads) {
+  core::Model model;
   model.n_threads = n_threads;
   model.domain.lo = core::Vec3::Zero();
-  model.domain.hi = core::Vec3(n_x * kSpacing, n_y * kSpacing, (n_z + 4) * kSpacing);
+  model.domain.hi = hi;
   model.domain.periodic = {true, false, false};
   model.contact.stiffness = core::StiffnessRule::kWave;
   model.contact.damping = core::DampingRule::kCriticalFraction;
@@ -134,9 +134,17 @@ inline Scene pour(int n_x, int n_y, int n_z, std::uint64_t seed, int n_threads) 
   core::Wall left;
   left.normal = core::Vec3::UnitY();
   core::Wall right;
-  right.point = core::Vec3(0.0, model.domain.hi.y(), 0.0);
+  right.point = core::Vec3(0.0, hi.y(), 0.0);
   right.normal = -core::Vec3::UnitY();
   model.walls = {base, left, right};
+  return model;
+}
+
+inline Scene pour(int n_x, int n_y, int n_z, std::uint64_t seed, int n_threads) {
+  constexpr double kSpacing = 2.2e-3;  // grid pitch, m (> 2 * r_max: no initial overlap)
+  Scene s;
+  s.model = pourBox(core::Vec3(n_x * kSpacing, n_y * kSpacing, (n_z + 4) * kSpacing), n_threads);
+  core::Model& model = s.model;
 
   core::Rng rng(seed);
   core::RadiusDistribution dist;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `quicksand run` shared among ranks against the same run in one process: every file the run
-# writes that holds its physics (history.csv, checkpoint.qs, strip.csv) must be the same bytes.
+# writes that holds its physics (history.csv, checkpoint.qs, strip.csv, the cells' VTK frames)
+# must be the same bytes, and each particle frame's pieces (one a rank) hold every element.
 # usage: run_shared.sh QUICKSAND SCENARIO UNTIL RANKS... [-- RESUME_UNTIL]
 #   With "-- T": the last rank count's run is then resumed to T on each rank count below it and
 #   on one process, and each compared with one process run straight to T.
@@ -17,15 +18,31 @@ done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1
-common=(--threads 1 --set "specimen.cache_dir=$work/specimens")
+common=(--threads 1 --vtk --set "specimen.cache_dir=$work/specimens")
 # The packing ends on its thresholds, not at --until: cut it at UNTIL instead.
 [ "$scenario" = packing ] && common+=(--set "packing.max_time=$until" --set "packing.min_time=$until")
 mpi() { mpirun --allow-run-as-root --oversubscribe -np "$1" "${@:2}"; }
-same() {  # $1 $2: two run folders
-  for f in history.csv checkpoint.qs strip.csv; do
+points() { grep -a -h -o 'NumberOfPoints="[0-9]*"' "$@" | tr -dc '0-9\n' | awk '{s += $1} END {print s + 0}'; }
+same() {  # $1 $2: the one-process run's folder and a shared run's
+  for f in history.csv checkpoint.qs strip.csv $(cd "$1" && ls vtk/cells_*.vti 2>/dev/null); do
     [ -f "$1/$f" ] || continue
     if ! cmp -s "$1/$f" "$2/$f"; then
       echo "FAIL: $2/$f differs from the one-process run's"
+      exit 1
+    fi
+  done
+  for v in "$1"/vtk/particles_*.vtp; do
+    [ -f "$v" ] || continue
+    k=$(basename "$v" .vtp)
+    if [ -f "$2/vtk/$k.vtp" ]; then
+      got=$(points "$2/vtk/$k.vtp")  # written after a resume in one process
+    elif [ -f "$2/vtk/$k.pvtp" ]; then
+      got=$(points "$2"/vtk/"$k"_r*.vtp)
+    else
+      got=none
+    fi
+    if [ "$got" != "$(points "$v")" ]; then
+      echo "FAIL: $2/vtk/$k holds $got elements, not the $(points "$v") of $v"
       exit 1
     fi
   done

@@ -208,23 +208,8 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
 test::Scene cornerScene() {
   constexpr double kCell = 4.4e-3;
   test::Scene s;
+  s.model = test::pourBox(core::Vec3(4 * kCell, 4 * kCell, 2 * kCell), 1);
   core::Model& m = s.model;
-  m.n_threads = 1;
-  m.domain.lo = core::Vec3::Zero();
-  m.domain.hi = core::Vec3(4 * kCell, 4 * kCell, 2 * kCell);
-  m.domain.periodic = {true, false, false};
-  m.contact.stiffness = core::StiffnessRule::kWave;
-  m.contact.damping = core::DampingRule::kCriticalFraction;
-  m.contact.damping_normal = 0.2;
-  m.contact.damping_tangential = 0.2;
-  m.contact.friction = 0.5;
-  m.contact.wall_friction = 0.4;
-  core::Wall base, left, right;
-  base.normal = core::Vec3::UnitZ();
-  left.normal = core::Vec3::UnitY();
-  right.point = core::Vec3(0.0, m.domain.hi.y(), 0.0);
-  right.normal = -core::Vec3::UnitY();
-  m.walls = {base, left, right};
   core::Rng rng(5);
   for (int i = -1; i <= 1; ++i) {
     for (int j = -1; j <= 1; ++j) {
