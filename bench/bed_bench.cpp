@@ -74,6 +74,26 @@ void addBedWater(core::Model& model, core::State& state, core::Workspace& ws) {
   core::initFluid(model, state, ws);
 }
 
+// The near list's way for --near (tuned, always, never).
+core::Workspace::NearList nearListOf(const std::string& near) {
+  return near == "always"  ? core::Workspace::NearList::kAlways
+         : near == "never" ? core::Workspace::NearList::kNever
+                           : core::Workspace::NearList::kTuned;
+}
+
+// The stage times of a timed run of run_s seconds, under a heading.
+void printStageTimes(std::ostream& out, const char* heading,
+                     const std::array<double, core::kStageCount>& seconds, double run_s) {
+  out << heading << "\n";
+  char buf[128];
+  for (std::size_t s = 0; s < core::kStageCount; ++s) {
+    if (seconds[s] == 0.0) continue;
+    std::snprintf(buf, sizeof buf, "  %-14s %8.3f s  %5.1f %%\n",
+                  std::string(core::kStageNames[s]).c_str(), seconds[s], 100.0 * seconds[s] / run_s);
+    out << buf;
+  }
+}
+
 #ifdef QS_WITH_MPI
 // The bench under mpirun: the bed cut into one slab per rank (dist/subdomain.h), each rank on
 // its --threads. Rank 0 prints; the rate is the slowest rank's (every step waits for it), the
@@ -84,9 +104,7 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
   const int rank = dist::worldRank(), ranks = dist::worldSize();
   if (opt.fluid) addBedWater(model, state, ws);
   dist::Subdomain sub(MPI_COMM_WORLD, model, state);
-  sub.workspace().near_list = opt.near == "always"  ? core::Workspace::NearList::kAlways
-                              : opt.near == "never" ? core::Workspace::NearList::kNever
-                                                    : core::Workspace::NearList::kTuned;
+  sub.workspace().near_list = nearListOf(opt.near);
   char buf[256];
   const std::size_t n = sub.total();
   if (rank == 0) {
@@ -142,13 +160,7 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
                   core::waterBalanceError(whole.fluid), core::totalWaterVolume(whole.fluid));
     out << buf;
   }
-  out << "stage times (the slowest rank's):\n";
-  for (std::size_t s = 0; s < core::kStageCount; ++s) {
-    if (slowest[s] == 0.0) continue;
-    std::snprintf(buf, sizeof buf, "  %-14s %8.3f s  %5.1f %%\n",
-                  std::string(core::kStageNames[s]).c_str(), slowest[s], 100.0 * slowest[s] / run_s);
-    out << buf;
-  }
+  printStageTimes(out, "stage times (the slowest rank's):", slowest, run_s);
   return 0;
 }
 #endif
@@ -213,9 +225,7 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
                   without, with, with / without);
     out << buf;
   } else {
-    ws.near_list = opt.near == "always"  ? core::Workspace::NearList::kAlways
-                   : opt.near == "never" ? core::Workspace::NearList::kNever
-                                         : core::Workspace::NearList::kTuned;
+    ws.near_list = nearListOf(opt.near);
     t0 = Clock::now();
     core::advance(model, state, ws, opt.steps);
     run_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -253,14 +263,7 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
                   core::waterBalanceError(state.fluid), core::totalWaterVolume(state.fluid));
     out << buf;
   }
-  out << "stage times:\n";
-  for (std::size_t s = 0; s < core::kStageCount; ++s) {
-    if (ws.stage_seconds[s] == 0.0) continue;
-    std::snprintf(buf, sizeof buf, "  %-14s %8.3f s  %5.1f %%\n",
-                  std::string(core::kStageNames[s]).c_str(), ws.stage_seconds[s],
-                  100.0 * ws.stage_seconds[s] / run_s);
-    out << buf;
-  }
+  printStageTimes(out, "stage times:", ws.stage_seconds, run_s);
   return 0;
 }
 

@@ -179,9 +179,11 @@ core::State assemble(const core::State& like, std::vector<Record>& records, bool
     }
     cl.offset[i + 1] = static_cast<std::uint32_t>(cl.partner.size());
   }
-  cl.x_ref.resize(n);
-  for (std::size_t i = 0; i < n; ++i) cl.x_ref[i] = listed ? records[i].x_ref : records[i].x;
-  if (!listed) cl.x_ref.clear();  // no list: the first evaluation builds one
+  // Without a list (the rows only carry springs over) no x_ref: the next evaluation builds one.
+  if (listed) {
+    cl.x_ref.resize(n);
+    for (std::size_t i = 0; i < n; ++i) cl.x_ref[i] = records[i].x_ref;
+  }
   return s;
 }
 
@@ -213,6 +215,44 @@ std::vector<char> allToAll(MPI_Comm comm, const std::vector<std::vector<char>>& 
   MPI_Comm_rank(comm, &rank);
   bytes_sent += flat.size() - out[rank].size();
   return in;
+}
+
+// Every rank's owned elements, with their whole rows (and with `measured` the last evaluation's
+// pair data), on rank 0 or (everywhere) on every rank; `listed`: whether the ranks hold a
+// candidate list (they build theirs at the same steps). Collective.
+std::vector<Record> collectOwned(MPI_Comm comm, const core::State& local, const core::Workspace& ws,
+                                 const std::vector<std::uint32_t>& gid,
+                                 const std::vector<std::uint32_t>& owned, bool measured,
+                                 bool everywhere, bool& listed) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  int list = core::hasCandidateList(local) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &list, 1, MPI_INT, MPI_MIN, comm);
+  listed = list != 0;
+  std::vector<char> mine;
+  for (std::uint32_t i : owned) {
+    pack(local, gid, i, measured ? Rows::kMeasured : Rows::kAll, mine, &ws);
+  }
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(size), at(size);
+  if (everywhere) {
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  } else {
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  }
+  const bool here = everywhere || rank == 0;
+  int total = 0;
+  for (int s = 0; s < size; ++s) at[s] = total, total += here ? counts[s] : 0;
+  std::vector<char> all(static_cast<std::size_t>(total));
+  if (everywhere) {
+    MPI_Allgatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), at.data(), MPI_CHAR, comm);
+  } else {
+    MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), at.data(), MPI_CHAR, 0, comm);
+  }
+  std::vector<Record> records;
+  if (here) unpackAll(all, records);
+  return records;
 }
 
 double seconds(std::chrono::steady_clock::time_point t0) {
@@ -523,44 +563,21 @@ void Subdomain::advance(std::int64_t n) {
 }
 
 core::State Subdomain::gather() const {
-  // Whether the ranks hold a candidate list (they build theirs at the same steps).
-  int listed = core::hasCandidateList(local_) ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &listed, 1, MPI_INT, MPI_MIN, comm_);
-  std::vector<char> mine;
-  for (std::uint32_t i : owned_) pack(local_, gid_, i, Rows::kAll, mine);
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(size_), at(size_);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-  int total = 0;
-  for (int s = 0; s < size_; ++s) at[s] = total, total += rank_ == 0 ? counts[s] : 0;
-  std::vector<char> all(rank_ == 0 ? static_cast<std::size_t>(total) : 0);
-  MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), at.data(), MPI_CHAR, 0, comm_);
+  bool listed = false;
+  std::vector<Record> records =
+      collectOwned(comm_, local_, ws_, gid_, owned_, false, false, listed);
   if (rank_ != 0) return core::State{};
-  std::vector<Record> records;
-  unpackAll(all, records);
   std::vector<std::uint32_t> gid;
-  const std::size_t n_walls = model_.walls.size();
-  core::State whole = assemble(local_, records, listed != 0, n_walls, gid);
-  return whole;
+  return assemble(local_, records, listed, model_.walls.size(), gid);
 }
 
 void Subdomain::gatherAll(const core::Model& model, core::State& whole,
                           core::Workspace& ws) const {
-  int listed = core::hasCandidateList(local_) ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &listed, 1, MPI_INT, MPI_MIN, comm_);
-  std::vector<char> mine;
-  for (std::uint32_t i : owned_) pack(local_, gid_, i, Rows::kMeasured, mine, &ws_);
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(size_), at(size_);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
-  int total = 0;
-  for (int s = 0; s < size_; ++s) at[s] = total, total += counts[s];
-  std::vector<char> all(static_cast<std::size_t>(total));
-  MPI_Allgatherv(mine.data(), n, MPI_CHAR, all.data(), counts.data(), at.data(), MPI_CHAR, comm_);
-  std::vector<Record> records;
-  unpackAll(all, records);
+  bool listed = false;
+  std::vector<Record> records =
+      collectOwned(comm_, local_, ws_, gid_, owned_, true, true, listed);
   std::vector<std::uint32_t> gid;
-  whole = assemble(local_, records, listed != 0, model_.walls.size(), gid);
+  whole = assemble(local_, records, listed, model_.walls.size(), gid);
   // The measures' view of the last evaluation: rows in the same order as the records' (both
   // ascending in global numbers, every partner present).
   ws = core::Workspace{};

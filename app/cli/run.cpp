@@ -212,7 +212,7 @@ int runScenario(const RunOptions& opt) {
 
   Simulation sim = openSimulation(scenario);
 #ifdef QS_WITH_MPI
-  // Under mpirun: the steps shared among the ranks, each owning a slab of the grains.
+  // Under mpirun: the steps shared among the ranks, each owning a brick of the grains.
   std::unique_ptr<SharedRun> shared;
   if (where.ranks > 1) {
     shared = std::make_unique<SharedRun>(MPI_COMM_WORLD);
@@ -251,9 +251,7 @@ int runScenario(const RunOptions& opt) {
   };
 #if QS_HAVE_VTK
   std::unique_ptr<VtkSeries> vtk;
-  if (opt.vtk && (lead || where.ranks > 1)) {
-    vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
-  }
+  if (opt.vtk) vtk = std::make_unique<VtkSeries>(dir, opt.resume ? sim.state.time : -1.0);
   // One frame: in one process the whole state; shared, a piece from every rank, then the frame.
   const auto writeVtk = [&] {
 #ifdef QS_WITH_MPI
