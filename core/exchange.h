@@ -2,6 +2,9 @@
 // (step.h) and the integrator (integrate.h).
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "core/vec.h"
 
 namespace qs::core {
@@ -9,6 +12,9 @@ namespace qs::core {
 struct Model;
 struct State;
 struct Workspace;
+struct FluidWorkspace;
+struct FluidState;
+class ExactSum;
 
 // A run shared among processes (dist/subdomain.h): each holds the elements of its subdomain and
 // copies of the elements of the others within reach of its own. The step hands over to it where
@@ -27,6 +33,19 @@ class Exchange {
   // The rigid loading plate's momentum, force and mass, summed over its elements in element
   // order (integrate.cpp: plateSums), over every process's elements.
   virtual void plateSums(const State& state, Vec3& momentum, Vec3& force, double& mass) = 0;
+
+  // The implicit pressure solve shared (pore_pressure.cpp: solvePressure). Each process solves
+  // the cells of its tiles of cells (fw.tiles), in the solve's order (solveOrder); every tile is
+  // one process's.
+  virtual const std::vector<std::int32_t>& solveTiles(const FluidWorkspace& fw) = 0;
+  // v at the cells of colour `colour`'s tiles next to another process's tiles (through a face),
+  // to it and from it: after each colour of each sweep.
+  virtual void shareSolveBorder(double* v, int colour) = 0;
+  // Every process's s added to s, and the largest m; the same on every process.
+  virtual void sumSolve(ExactSum& s, double& m) = 0;
+  // Every cell's water, pressure and face flows from the process that solved it (after the
+  // step's flows).
+  virtual void shareWater(FluidState& fs) = 0;
 };
 
 }  // namespace qs::core

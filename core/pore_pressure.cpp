@@ -54,6 +54,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/exact_sum.h"
+#include "core/exchange.h"
 #include "core/parallel.h"
 #include "core/pore_water.h"
 
@@ -215,85 +217,92 @@ void addInflows(const FluidModel& fm, const FluidWorkspace& fw, FluidState& fs, 
   }
 }
 
-// Sum of per-chunk partial sums, in chunk order (pore_workspace.h).
-inline double chunkSum(const std::array<double, kSumChunks>& part) {
-  double s = 0.0;
-  for (double v : part) s += v;
-  return s;
-}
-
-inline int rowChunkBegin(int n, int k) {
-  return static_cast<int>(chunkBegin(static_cast<std::size_t>(n), k));
+// Calls f(c) for each cell of tile t, in the solve's order.
+template <class F>
+inline void forTileCells(const FluidWorkspace& fw, std::int32_t t, F&& f) {
+  for (int k = fw.tile_row_at[t]; k < fw.tile_row_at[t + 1]; ++k) {
+    const TileRow& row = fw.tile_rows[k];
+    for (int c = row.first; c < row.first + row.length; ++c) f(c);
+  }
 }
 
 // SSOR relaxation of the preconditioner (1: symmetric Gauss-Seidel). Measured on the 10k bench
 // bed: 14.8 iterations a step at 1, 13.0 at 1.2, 12.2 at 1.4 to 1.5, 13.0 at 1.6.
 constexpr double kSsorOmega = 1.4;
 
-// The two triangular solves of the preconditioner, over the cells in index order: line after line
-// along x (pore_workspace.h), and in a line first the terms from the neighbour lines (done
-// already, so the line's cells take them independently), then the chain along x. With A = D + L +
-// L^T (L the part below the diagonal, -h T off the diagonal) and T = D/omega + L:
-//   forward,  y = T^-1 s:    y_c = (s_c + sum_{d < c} hT_cd y_d) omega/D_c,
-//   backward, w = T^-T v:    w_c = (v_c + sum_{d > c} hT_cd w_d) omega/D_c.
+// The two triangular solves of the preconditioner over one tile, its cells in the solve's order
+// (pore_workspace.h: by tiles of cells): row after row, and in a row first the terms from the
+// neighbour rows (done already, so the row's cells take them independently), then the chain
+// along x. With A = D + L + L^T (L the part before the diagonal in the solve's order, -h T off
+// the diagonal) and T = D/omega + L:
+//   forward,  y = T^-1 s:    y_c = (s_c + sum_{d earlier} hT_cd y_d) omega/D_c,
+//   backward, w = T^-T v:    w_c = (v_c + sum_{d later} hT_cd w_d) omega/D_c.
 // In the chain the coupling to the previous cell is taken over D_c/omega beforehand
 // (chain_lower, chain_upper), so that each cell waits for its predecessor by one product and one
-// sum only. Cells (n_x - 1) and 0 of a line are neighbours across a periodic x.
+// sum only. The row's ends couple to the neighbour tiles along x, or, where a tile spans a
+// periodic x, to each other.
 //
 // With the iteration's terms (kIteration), forwardSolve takes s = p + (D - 2 D/omega) w, also
-// gives q = A w = p + (D - D/omega) w + L w (as T^T w = p), and returns p.(w + y); without, it
-// takes s = p and returns 0.
+// gives q = A w = p + (D - D/omega) w + L w (as T^T w = p), and returns p.(w + y) over the
+// tile; without, it takes s = p and returns 0.
 template <bool kIteration>
-double forwardSolve(const FluidWorkspace& fw, const double* p, const double* w, double* y,
-                    double* q) {
-  const int nx = fw.grid_n.x();
-  const int n_lines = static_cast<int>(fw.line_neighbour[0].size());
+double forwardSolve(const FluidWorkspace& fw, int tile, const double* p, const double* w,
+                    double* y, double* q) {
   const double* d_all = fw.diagonal.data();
   const double* dt_all = fw.factor_diagonal.data();
   double pq = 0.0;
-  for (int line = 0; line < n_lines; ++line) {
-    const int b0 = line * nx;
+  for (int r = fw.tile_row_at[tile]; r < fw.tile_row_at[tile + 1]; ++r) {
+    const TileRow& row = fw.tile_rows[r];
+    const int b0 = row.first, n = row.length;
     double* yl = y + b0;
     double* ql = q + b0;
     const double* pl = p + b0;
     const double* wl = w + b0;
     const double* d = d_all + b0;
     const double* dt = dt_all + b0;
-    for (int i = 0; i < nx; ++i) {
-      if constexpr (kIteration) {
-        yl[i] = pl[i] + (d[i] - 2.0 * dt[i]) * wl[i];
-        ql[i] = 0.0;  // sum_{d < c} hT_cd w_d
-      } else {
-        yl[i] = pl[i];
-      }
-    }
+    // The earlier neighbour rows: their couplings and values (a row is short, a tile's side:
+    // one pass over it for all of them).
+    std::array<const double*, 4> t{}, yo{}, wo{};
+    int sides = 0;
     for (int k = 0; k < 4; ++k) {
-      const int other = fw.line_neighbour[k][line];
-      if (other < 0 || other > line) continue;
-      const double* t = fw.coupling[2 + k].data() + b0;
-      const double* yo = y + other * nx;
-      for (int i = 0; i < nx; ++i) yl[i] += t[i] * yo[i];
-      if constexpr (kIteration) {
-        const double* wo = w + other * nx;
-        for (int i = 0; i < nx; ++i) ql[i] += t[i] * wo[i];
+      if (row.side[k] != TileRow::kEarlier) continue;
+      const int o = fw.neighbour[2 + k][b0];
+      t[sides] = fw.coupling[2 + k].data() + b0;
+      yo[sides] = y + o;
+      wo[sides] = w + o;
+      ++sides;
+    }
+    for (int i = 0; i < n; ++i) {
+      double s = kIteration ? pl[i] + (d[i] - 2.0 * dt[i]) * wl[i] : pl[i];
+      double qa = 0.0;  // sum_{d earlier} hT_cd w_d
+      for (int j = 0; j < sides; ++j) {
+        s += t[j][i] * yo[j][i];
+        if constexpr (kIteration) qa += t[j][i] * wo[j][i];
       }
+      yl[i] = s;
+      if constexpr (kIteration) ql[i] = qa;
     }
     const double* idt = fw.inv_factor_diagonal.data() + b0;
     const double* cl = fw.chain_lower.data() + b0;
     const double* cu = fw.chain_upper.data() + b0;
-    yl[0] *= idt[0];
-    for (int i = 1; i < nx - 1; ++i) yl[i] = yl[i] * idt[i] + cl[i] * yl[i - 1];
-    if (nx > 1) {
-      const int i = nx - 1;  // its + neighbour across a periodic x is cell 0
-      yl[i] = (yl[i] * idt[i] + cu[i] * yl[0]) + cl[i] * yl[i - 1];
+    const int lo = fw.neighbour[0][b0], hi = fw.neighbour[1][b0 + n - 1];
+    const bool lo_in = row.x_lo == TileRow::kEarlier, hi_in = row.x_hi == TileRow::kEarlier;
+    yl[0] = yl[0] * idt[0] + (lo_in ? cl[0] * y[lo] : 0.0);
+    for (int i = 1; i < n - 1; ++i) yl[i] = yl[i] * idt[i] + cl[i] * yl[i - 1];
+    if (n > 1) {
+      const int i = n - 1;  // its + neighbour may be the row's first cell (a periodic x)
+      yl[i] = (yl[i] * idt[i] + (hi_in ? cu[i] * y[hi] : 0.0)) + cl[i] * yl[i - 1];
+    } else if (hi_in) {
+      yl[0] += cu[0] * y[hi];
     }
     if constexpr (kIteration) {
       const double* tl = fw.coupling[0].data() + b0;
       const double* tu = fw.coupling[1].data() + b0;
-      for (int i = 1; i < nx; ++i) ql[i] += tl[i] * wl[i - 1];
-      if (nx > 1) ql[nx - 1] += tu[nx - 1] * wl[0];
-      for (int i = 0; i < nx; ++i) {
-        ql[i] = pl[i] + (d[i] - dt[i]) * wl[i] - ql[i];
+      if (lo_in) ql[0] += tl[0] * w[lo];
+      if (hi_in) ql[n - 1] += tu[n - 1] * w[hi];
+      for (int i = 0; i < n; ++i) {
+        const double chain = i > 0 ? tl[i] * wl[i - 1] : 0.0;
+        ql[i] = pl[i] + (d[i] - dt[i]) * wl[i] - (ql[i] + chain);
         pq += pl[i] * (wl[i] + yl[i]);
       }
     }
@@ -301,51 +310,102 @@ double forwardSolve(const FluidWorkspace& fw, const double* p, const double* w, 
   return pq;
 }
 
-// w = T^-T v, v = p updated in place first: p_c = (D_c/omega) rho_c + beta p_c, or without the
-// last p on the first iteration (not even as 0 p: what the workspace held must not matter).
-void backwardSolve(const FluidWorkspace& fw, const double* rho, bool first, double beta, double* p,
-                   double* w) {
-  const int nx = fw.grid_n.x();
-  const int n_lines = static_cast<int>(fw.line_neighbour[0].size());
-  for (int line = n_lines - 1; line >= 0; --line) {
-    const int b0 = line * nx;
+// w = T^-T v over a tile, v = p updated in place first: p_c = (D_c/omega) rho_c + beta p_c, or
+// without the last p on the first iteration (not even as 0 p: what the workspace held must not
+// matter).
+void backwardSolve(const FluidWorkspace& fw, int tile, const double* rho, bool first, double beta,
+                   double* p, double* w) {
+  for (int r = fw.tile_row_at[tile + 1] - 1; r >= fw.tile_row_at[tile]; --r) {
+    const TileRow& row = fw.tile_rows[r];
+    const int b0 = row.first, n = row.length;
     double* wl = w + b0;
     double* pl = p + b0;
     const double* dt = fw.factor_diagonal.data() + b0;
     const double* rl = rho + b0;
-    for (int i = 0; i < nx; ++i) {
-      pl[i] = first ? dt[i] * rl[i] : dt[i] * rl[i] + beta * pl[i];
-      wl[i] = pl[i];
-    }
+    std::array<const double*, 4> t{}, wo{};
+    int sides = 0;
     for (int k = 0; k < 4; ++k) {
-      const int other = fw.line_neighbour[k][line];
-      if (other <= line) continue;
-      const double* t = fw.coupling[2 + k].data() + b0;
-      const double* wo = w + other * nx;
-      for (int i = 0; i < nx; ++i) wl[i] += t[i] * wo[i];
+      if (row.side[k] != TileRow::kLater) continue;
+      t[sides] = fw.coupling[2 + k].data() + b0;
+      wo[sides] = w + fw.neighbour[2 + k][b0];
+      ++sides;
+    }
+    for (int i = 0; i < n; ++i) {
+      const double pi = first ? dt[i] * rl[i] : dt[i] * rl[i] + beta * pl[i];
+      pl[i] = pi;
+      double s = pi;
+      for (int j = 0; j < sides; ++j) s += t[j][i] * wo[j][i];
+      wl[i] = s;
     }
     const double* idt = fw.inv_factor_diagonal.data() + b0;
     const double* cl = fw.chain_lower.data() + b0;
     const double* cu = fw.chain_upper.data() + b0;
-    if (nx == 1) {
-      wl[0] *= idt[0];
+    const int lo = fw.neighbour[0][b0], hi = fw.neighbour[1][b0 + n - 1];
+    const bool lo_in = row.x_lo == TileRow::kLater, hi_in = row.x_hi == TileRow::kLater;
+    if (n == 1) {
+      wl[0] = wl[0] * idt[0] + (lo_in ? cl[0] * w[lo] : 0.0) + (hi_in ? cu[0] * w[hi] : 0.0);
       continue;
     }
-    wl[nx - 1] *= idt[nx - 1];
-    for (int i = nx - 2; i > 0; --i) wl[i] = wl[i] * idt[i] + cu[i] * wl[i + 1];
-    wl[0] = (wl[0] * idt[0] + cl[0] * wl[nx - 1]) + cu[0] * wl[1];  // - neighbour across periodic x
+    wl[n - 1] = wl[n - 1] * idt[n - 1] + (hi_in ? cu[n - 1] * w[hi] : 0.0);
+    for (int i = n - 2; i > 0; --i) wl[i] = wl[i] * idt[i] + cu[i] * wl[i + 1];
+    // Its - neighbour may be the row's last cell (a periodic x).
+    wl[0] = (wl[0] * idt[0] + (lo_in ? cl[0] * w[lo] : 0.0)) + cu[0] * wl[1];
+  }
+}
+
+// The sum over every tile of the processes sharing the solve (one process: its own), exactly
+// (exact_sum.h), and the largest mismatch m: the same on every process, whichever solved what.
+double sumTiles(const std::vector<std::int32_t>& tiles, const std::vector<double>& part,
+                double& m, Exchange* exchange) {
+  ExactSum s;
+  for (std::int32_t t : tiles) s.add(part[t]);
+  if (exchange != nullptr) exchange->sumSolve(s, m);
+  return s.value();
+}
+
+// Runs f(t) for each tile t of `tiles` (in the solve's order) colour by colour, forward or
+// backward; after each colour a shared solve sends the colour's border values of v.
+template <class F>
+void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, bool backward,
+              Exchange* exchange, double* v, F&& f) {
+  const int n = static_cast<int>(tiles.size());
+  if (exchange == nullptr) {
+    if (backward) {
+      for (int k = n - 1; k >= 0; --k) f(tiles[k]);
+    } else {
+      for (int k = 0; k < n; ++k) f(tiles[k]);
+    }
+    return;
+  }
+  int k = backward ? n - 1 : 0;
+  for (int j = 0; j < fw.n_colours; ++j) {
+    const int colour = backward ? fw.n_colours - 1 - j : j;
+    for (; backward ? k >= 0 : k < n; backward ? --k : ++k) {
+      if (fw.tile_colour[tiles[k]] != colour) break;
+      f(tiles[k]);
+    }
+    exchange->shareSolveBorder(v, colour);
   }
 }
 
 // Conjugate gradients for A u = b from the last pressure, in fw.solution; returns the iterations.
-// Serial: an iteration is a few microseconds of work, less than what the barriers between two
-// threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance, r the residual b - A u.
+// Serial within a process: an iteration is a few microseconds of work, less than what the
+// barriers between two threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance, r the
+// residual b - A u.
 //
 // Preconditioner: symmetric successive over-relaxation (SSOR), M = T (D/omega)^-1 T^T with
-// T = D/omega + L (about 12 iterations a step for the 10k bench bed, against 15 with symmetric
-// Gauss-Seidel and 39 with Jacobi). (A coarse correction on the layers of cells cut that to 12.5
-// but let a settled column keep rocking: the test of it did not come to rest; incomplete
-// Cholesky took 14, modified incomplete Cholesky 13 to 18.)
+// T = D/omega + L, the cells in the solve's order: by tiles of cells, the tiles red and black
+// (pore_workspace.h). A tile's sweep needs only the tiles of the other colours, so processes
+// solving different tiles (Exchange::solveTiles) go colour by colour and compute what one
+// process does; the dot products are per tile, added exactly. Iterations a step over the first
+// 300 steps of the bench beds (10k: 10 x 10 x 13 cells; 100k: 50 x 20 x 13): in plain index
+// order 13.3 and 16.4; by tiles of 8, red and black, 14.0 and 17.5; by tiles of 8 in eight
+// colours (per axis the index mod 2) 13.3 and 16.7, but with four times the messages; by tiles
+// of 4 in eight colours 13.5 and 18.1, the stage 1.5 times as long (shorter chains); the tiles
+// solved alone (block Jacobi) 21.9 and 28.8. (In index order, against 15 with symmetric
+// Gauss-Seidel and 39 with Jacobi on the 10k bed; a coarse correction on the layers of cells cut
+// that to 12.5 but let a settled column keep rocking: the test of it did not come to rest;
+// incomplete Cholesky took 14, modified incomplete Cholesky 13 to 18.)
 //
 // Eisenstat's trick (Eisenstat 1981, SIAM J. Sci. Stat. Comput. 2:1) saves the product with A:
 // CG runs on T^-1 A T^-T (scaled by D/omega), and since A = T + T^T + (D - 2 D/omega),
@@ -354,8 +414,9 @@ void backwardSolve(const FluidWorkspace& fw, const double* rho, bool first, doub
 // preconditioned CG: with rho = T^-1 r, the direction in u is w, r.M^-1 r = sum (D/omega) rho^2,
 // and A w = p + (D - D/omega) w + L w comes from the forward solve; the residual r is updated
 // with it as in plain CG, and the tolerance is checked on r.
-int solvePressure(const FluidModel& fm, FluidWorkspace& fw) {
-  const int n = static_cast<int>(fw.rhs.size());
+int solvePressure(const FluidModel& fm, FluidWorkspace& fw, Exchange* exchange) {
+  const std::vector<std::int32_t>& tiles =
+      exchange != nullptr ? exchange->solveTiles(fw) : fw.all_tiles;
   const double* b = fw.rhs.data();
   const double* d = fw.diagonal.data();
   const double* dt = fw.factor_diagonal.data();
@@ -368,50 +429,79 @@ int solvePressure(const FluidModel& fm, FluidWorkspace& fw) {
   double* w = fw.back_solved.data();
   double* y = fw.forward_solved.data();
   double m = 0.0;  // max mismatch of the residual
-  for (int c = 0; c < n; ++c) {
-    double ax = d[c] * x[c];
-    for (int k = 0; k < 6; ++k) ax -= fw.coupling[k][c] * x[fw.neighbour[k][c]];
-    r[c] = b[c] - ax;
-    m = std::max(m, std::fabs(r[c]) * scale[c]);
+  for (std::int32_t t : tiles) {
+    forTileCells(fw, t, [&](int c) {
+      double ax = d[c] * x[c];
+      for (int k = 0; k < 6; ++k) ax -= fw.coupling[k][c] * x[fw.neighbour[k][c]];
+      r[c] = b[c] - ax;
+      m = std::max(m, std::fabs(r[c]) * scale[c]);
+    });
   }
-  forwardSolve<false>(fw, r, nullptr, rho, nullptr);
-  double rr = 0.0;  // r.M^-1 r
-  for (int c = 0; c < n; ++c) rr += dt[c] * rho[c] * rho[c];
+  byColour(fw, tiles, false, exchange, rho, [&](std::int32_t t) {
+    forwardSolve<false>(fw, t, r, nullptr, rho, nullptr);
+    double rr_t = 0.0;
+    for (int k = fw.tile_row_at[t]; k < fw.tile_row_at[t + 1]; ++k) {
+      const int c0 = fw.tile_rows[k].first, c1 = c0 + fw.tile_rows[k].length;
+      for (int c = c0; c < c1; ++c) rr_t += dt[c] * rho[c] * rho[c];
+    }
+    fw.tile_rr[t] = rr_t;
+  });
+  double rr = sumTiles(tiles, fw.tile_rr, m, exchange);  // r.M^-1 r
   double rr_last = 0.0;
   for (int it = 0;; ++it) {
     if (!(m > fm.solver_tolerance) || it >= fm.solver_max_iterations) return it;
-    backwardSolve(fw, rho, it == 0, it == 0 ? 0.0 : rr / rr_last, p, w);
-    const double pq = forwardSolve<true>(fw, p, w, y, q);
+    const double beta = it == 0 ? 0.0 : rr / rr_last;
+    byColour(fw, tiles, true, exchange, w,
+             [&](std::int32_t t) { backwardSolve(fw, t, rho, it == 0, beta, p, w); });
+    byColour(fw, tiles, false, exchange, y,
+             [&](std::int32_t t) { fw.tile_pq[t] = forwardSolve<true>(fw, t, p, w, y, q); });
+    double no_max = 0.0;
+    const double pq = sumTiles(tiles, fw.tile_pq, no_max, exchange);
     if (!(pq > 0.0)) return it;
     const double alpha = rr / pq;
     rr_last = rr;
-    rr = 0.0;
     m = 0.0;
-    for (int c = 0; c < n; ++c) {
-      x[c] += alpha * w[c];
-      rho[c] -= alpha * (w[c] + y[c]);
-      r[c] -= alpha * q[c];
-      m = std::max(m, std::fabs(r[c]) * scale[c]);
-      rr += dt[c] * rho[c] * rho[c];
+    // (Rows by hand, the sums in locals of the loop: kept in registers.)
+    for (std::int32_t t : tiles) {
+      double rr_t = 0.0, m_t = 0.0;
+      for (int k = fw.tile_row_at[t]; k < fw.tile_row_at[t + 1]; ++k) {
+        const int c0 = fw.tile_rows[k].first, c1 = c0 + fw.tile_rows[k].length;
+        for (int c = c0; c < c1; ++c) {
+          x[c] += alpha * w[c];
+          rho[c] -= alpha * (w[c] + y[c]);
+          r[c] -= alpha * q[c];
+          m_t = std::max(m_t, std::fabs(r[c]) * scale[c]);
+          rr_t += dt[c] * rho[c] * rho[c];
+        }
+      }
+      m = std::max(m, m_t);
+      fw.tile_rr[t] = rr_t;
     }
+    rr = sumTiles(tiles, fw.tile_rr, m, exchange);
   }
 }
 
 // One backward-Euler step in one parallel region: the matrix and right-hand side row by row, the
-// solve (serial), then the flows and the new pressures cell by cell. Rows write their own slots;
-// the one sum over cells (boundary inflow) is taken per fixed chunk of rows and the chunks added
-// in order, so nothing depends on the thread count.
+// solve (serial), then the flows and the new pressures cell by cell, tile by tile of the solve
+// (a shared run: this process's tiles, and then every cell's results from the process that
+// solved it). Rows write their own slots; the one sum over cells (boundary inflow) is taken per
+// tile and the tiles' added exactly, so nothing depends on the thread or process count.
 void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, FluidState& fs,
-                  double t0, double t1, double* inflow) {
+                  double t0, double t1, double* inflow, Exchange* exchange) {
   const double h = t1 - t0;
   const CellGrid& g = fm.grid;
   const int n = g.count();
+  // A shared solve's messages go from the main thread only (MPI_THREAD_FUNNELED), which a
+  // team's `single` need not be.
+  if (exchange != nullptr) n_threads = 1;
   std::array<double, 6> u_face{};
   for (int f = 0; f < 6; ++f) u_face[f] = facePressure(fm.faces[f], t1);
   unsigned open = 0;  // bit f: region face f drained or prescribed
   for (int f = 0; f < 6; ++f) open |= (boundedFaceOpen(fm, f) ? 1u : 0u) << f;
   const double* x = fw.solution.data();
-  std::array<double, kSumChunks> part_inflow{};
+  const std::vector<std::int32_t>& tiles =
+      exchange != nullptr ? exchange->solveTiles(fw) : fw.all_tiles;
+  const int n_tiles = static_cast<int>(tiles.size());
   int iterations = 0;
 
   const bool advect = fm.grain_advection;
@@ -426,7 +516,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
     // Matrix and right-hand side, row by row. A face's h T is computed alike in both its cells'
     // rows (the same operations on the same numbers), so the matrix is symmetric bit for bit.
 #pragma omp for schedule(static)
-    for (int c = 0; c < n; ++c) {
+    for (int k = 0; k < n_tiles; ++k) forTileCells(fw, tiles[k], [&](int c) {
       double diag = fs.pore_volume[c] / fm.bulk_modulus;
       double rhs = fs.water_volume[c] - fs.pore_volume[c];
       const unsigned on = fw.on_region_face[c] & open;
@@ -453,13 +543,18 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
       fw.chain_upper[c] = fw.coupling[1][c] * idt;
       fw.mismatch_scale[c] = fm.bulk_modulus / fs.pore_volume[c];
       fw.rhs[c] = rhs;
-      fw.solution[c] = fs.pressure[c];
-    }
+    });
 #pragma omp single
     {
       collectInflows(fm, fw, t0, t1);
       for (const FluidWorkspace::CellInflow& in : fw.inflows) fw.rhs[in.cell] += in.volume;
-      iterations = solvePressure(fm, fw);
+      // From the last pressures, every cell's (the border's read by the residual).
+      fw.solution = Eigen::Map<const Eigen::VectorXd>(fs.pressure.data(), n);
+      iterations = solvePressure(fm, fw, exchange);
+      // The flows read the solution beside this process's tiles.
+      for (int k = 0; exchange != nullptr && k < fw.n_colours; ++k) {
+        exchange->shareSolveBorder(fw.solution.data(), k);
+      }
     }
 
     // The flows from the solution and the new pressures, cell by cell. A face's volume is
@@ -468,9 +563,9 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
     // sums its faces' volumes first and adds them to W once: one rounding of W a step, not one
     // per face.
 #pragma omp for schedule(static)
-    for (int k = 0; k < kSumChunks; ++k) {
+    for (int k = 0; k < n_tiles; ++k) {
       double in_k = 0.0;
-      for (int c = rowChunkBegin(n, k); c < rowChunkBegin(n, k + 1); ++c) {
+      forTileCells(fw, tiles[k], [&](int c) {
         double net = 0.0;                   // into c, m^3
         std::array<double, 3> up{}, low{};  // through the + and - faces, m^3
         for (int dir = 0; dir < 6; ++dir) {
@@ -505,12 +600,14 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
           fs.face_flow[a][c] = up[a] / h;
           fs.low_face_flow[a][c] = low[a] / h;
         }
-      }
-      part_inflow[k] = in_k;
+      });
+      fw.tile_inflow[tiles[k]] = in_k;
     }
 #pragma omp single
     {
-      *inflow += chunkSum(part_inflow);
+      double no_max = 0.0;
+      *inflow += sumTiles(tiles, fw.tile_inflow, no_max, exchange);
+      if (exchange != nullptr) exchange->shareWater(fs);
       addInflows(fm, fw, fs, h);
       for (const FluidWorkspace::CellInflow& in : fw.inflows) {
         const int c = in.cell;
@@ -574,6 +671,120 @@ void explicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, doub
 }
 
 }  // namespace
+
+std::vector<CellBox> pressureTiles(const CellGrid& g) {
+  std::array<int, 3> count{};
+  for (int a = 0; a < 3; ++a) count[a] = (g.n[a] + kTileEdge - 1) / kTileEdge;
+  std::vector<CellBox> tiles;
+  for (int k = 0; k < count[2]; ++k) {
+    for (int j = 0; j < count[1]; ++j) {
+      for (int i = 0; i < count[0]; ++i) {
+        CellBox b;
+        b.lo = Vec3i(i, j, k) * kTileEdge;
+        b.hi = (b.lo + Vec3i::Constant(kTileEdge)).cwiseMin(g.n);
+        tiles.push_back(b);
+      }
+    }
+  }
+  return tiles;
+}
+
+std::vector<int> pressureTileColours(const CellGrid& g) {
+  const std::vector<CellBox> tiles = pressureTiles(g);
+  // Red and black by the parity of the tile's indices, except across a periodic axis with an odd
+  // number of tiles, where the last meets the first: per axis a, bit a of `last` marks that
+  // tile, which leaves the parity's sum and takes colours of its own, 2 last + parity.
+  std::vector<int> colour(tiles.size());
+  std::array<bool, 16> present{};
+  for (std::size_t t = 0; t < tiles.size(); ++t) {
+    int sum = 0, last = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int i = tiles[t].lo[a] / kTileEdge;
+      const int count = (g.n[a] + kTileEdge - 1) / kTileEdge;
+      if (g.periodic[a] && count > 1 && count % 2 == 1 && i == count - 1) {
+        last |= 1 << a;
+      } else {
+        sum += i;
+      }
+    }
+    colour[t] = 2 * last + sum % 2;
+    present[colour[t]] = true;
+  }
+  std::array<int, 16> number{};
+  for (int c = 0, k = 0; c < 16; ++c) number[c] = present[c] ? k++ : -1;
+  for (int& c : colour) c = number[c];
+  return colour;
+}
+
+namespace {
+
+// The tiles' rows (pore_workspace.h: TileRow) and the solve's order, from the stencil's
+// neighbours (fw.neighbour, fw.face_of: a periodic axis wraps).
+void listTileRows(const CellGrid& g, FluidWorkspace& fw) {
+  fw.tiles = pressureTiles(g);
+  fw.tile_colour.clear();
+  for (int c : pressureTileColours(g)) fw.tile_colour.push_back(c);
+  fw.n_colours = 0;
+  for (int c : fw.tile_colour) fw.n_colours = std::max(fw.n_colours, c + 1);
+  const auto n_tiles = static_cast<std::int32_t>(fw.tiles.size());
+  std::vector<std::int32_t> tile_of(g.count());
+  for (std::int32_t t = 0; t < n_tiles; ++t) {
+    const CellBox& b = fw.tiles[t];
+    for (int z = b.lo.z(); z < b.hi.z(); ++z) {
+      for (int y = b.lo.y(); y < b.hi.y(); ++y) {
+        for (int x = b.lo.x(); x < b.hi.x(); ++x) tile_of[g.index(Vec3i(x, y, z))] = t;
+      }
+    }
+  }
+  // Where neighbour o of cell c (direction k) comes in the solve's order: colour, tile, then
+  // the tile's cells z, y, x (positions relative to the box; a periodic wrap within a tile
+  // compares by them too).
+  const auto kind = [&](int c, int k) {
+    if (fw.face_of[k][c] < 0) return TileRow::kNone;
+    const int o = fw.neighbour[k][c];
+    const int tc = tile_of[c], to = tile_of[o];
+    if (tc != to) {
+      return fw.tile_colour[to] < fw.tile_colour[tc] ? TileRow::kEarlier : TileRow::kLater;
+    }
+    const Vec3i pc = g.cell(c), po = g.cell(o);
+    const auto key = [](const Vec3i& p) { return std::array<int, 3>{p.z(), p.y(), p.x()}; };
+    return key(po) < key(pc) ? TileRow::kEarlier : TileRow::kLater;
+  };
+  fw.tile_rows.clear();
+  fw.tile_row_at.assign(1, 0);
+  for (std::int32_t t = 0; t < n_tiles; ++t) {
+    const CellBox& b = fw.tiles[t];
+    for (int z = b.lo.z(); z < b.hi.z(); ++z) {
+      for (int y = b.lo.y(); y < b.hi.y(); ++y) {
+        TileRow row;
+        row.first = g.index(Vec3i(b.lo.x(), y, z));
+        row.length = b.hi.x() - b.lo.x();
+        for (int k = 0; k < 4; ++k) row.side[k] = kind(row.first, 2 + k);
+        row.x_lo = kind(row.first, 0);
+        row.x_hi = kind(row.first + row.length - 1, 1);
+        fw.tile_rows.push_back(row);
+      }
+    }
+    fw.tile_row_at.push_back(static_cast<std::int32_t>(fw.tile_rows.size()));
+  }
+  fw.all_tiles = solveOrder(fw.tile_colour, nullptr);
+  fw.tile_pq.assign(n_tiles, 0.0);
+  fw.tile_rr.assign(n_tiles, 0.0);
+  fw.tile_inflow.assign(n_tiles, 0.0);
+}
+
+}  // namespace
+
+std::vector<std::int32_t> solveOrder(const std::vector<std::int32_t>& colour,
+                                     const std::vector<std::uint8_t>* mine) {
+  std::vector<std::int32_t> order;
+  for (std::size_t t = 0; t < colour.size(); ++t) {
+    if (mine == nullptr || (*mine)[t] != 0) order.push_back(static_cast<std::int32_t>(t));
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int32_t a, std::int32_t b) { return colour[a] < colour[b]; });
+  return order;
+}
 
 void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws) {
   const FluidModel& fm = model.fluid;
@@ -643,14 +854,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
       fw.face_of[2 * a][cf.d] = f;
     }
   }
-  const int n_lines = g.n.y() * g.n.z();
-  for (int k = 0; k < 4; ++k) {
-    fw.line_neighbour[k].assign(n_lines, -1);
-    for (int line = 0; line < n_lines; ++line) {
-      const int c = line * g.n.x();
-      if (fw.face_of[2 + k][c] >= 0) fw.line_neighbour[k][line] = fw.neighbour[2 + k][c] / g.n.x();
-    }
-  }
+  listTileRows(g, fw);
   // Drained faces: the face pressure acts half a cell from the centre.
   fw.boundary_conductance.assign(6 * static_cast<std::size_t>(n), 0.0);
   fw.on_region_face.assign(n, 0);
@@ -676,7 +880,8 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws) {
   updatePorePressure(model, state, ws, threadCount(model));
 }
 
-void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_threads) {
+void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_threads,
+                        Exchange* exchange) {
   const FluidModel& fm = model.fluid;
   FluidState& fs = state.fluid;
   FluidWorkspace& fw = ws.fluid;
@@ -695,7 +900,7 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_t
     fs.time = t1;
     if (fm.scheme == FluidModel::Scheme::kImplicit) {
       // Writes every face flow, and derives the pressures itself.
-      implicitStep(fm, n_threads, fw, fs, t0, t1, &fs.boundary_inflow);
+      implicitStep(fm, n_threads, fw, fs, t0, t1, &fs.boundary_inflow, exchange);
     } else {
       for (int a = 0; a < 3; ++a) {
         std::fill(fs.face_flow[a].begin(), fs.face_flow[a].end(), 0.0);

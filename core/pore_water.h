@@ -3,6 +3,10 @@
 // docs/pore_water.md for the formulation.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
+#include "core/exchange.h"
 #include "core/model.h"
 #include "core/state.h"
 #include "core/workspace.h"
@@ -21,8 +25,19 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws);
 // pressure from the water content and the current pore volume (pore_pressure.cpp derives it).
 // Writes pressure, water_volume, face_flow, low_face_flow, the cumulative inflows and time.
 void updatePorePressure(const Model& model, State& state, Workspace& ws);
-// The same on n_threads threads (the same bits for any count).
-void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_threads);
+// The same on n_threads threads (the same bits for any count); a run shared among processes
+// shares the implicit pressure solve through `exchange` (exchange.h).
+void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_threads,
+                        Exchange* exchange = nullptr);
+
+// The implicit pressure solve's tiles of cells (pore_workspace.h: kTileEdge), in index order:
+// x fastest, then y, then z; their colours (0 to the number present less one; neighbour tiles
+// differ); and the solve's order of the tiles (those with mine[t] set, all without): by
+// colour, then index.
+std::vector<CellBox> pressureTiles(const CellGrid& grid);
+std::vector<int> pressureTileColours(const CellGrid& grid);
+std::vector<std::int32_t> solveOrder(const std::vector<std::int32_t>& colour,
+                                     const std::vector<std::uint8_t>* mine);
 
 // Seed point 3, eq. 2. Adds to State::force the water's force on every element: the excess
 // pressure gradient carried by the skeleton, -grad u V_i/(1 - n) (gradient-force plus drag), and

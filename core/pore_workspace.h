@@ -137,6 +137,32 @@ inline void forEachCutFace(const SpherePieces& sp, F&& f) {
   }
 }
 
+// The pressure solve's preconditioner orders the cells by tiles (pore_pressure.cpp): boxes of
+// kTileEdge cells a side from the grid's origin (the last along an axis shorter), red and black
+// so that neighbour tiles differ (by the parity of the tile's indices; the last of an odd number
+// across a periodic axis, which meets the first, takes colours of its own); the order is colour,
+// then tile, then the tile's cells z, y, x. Tiles of one colour are independent in its sweeps,
+// so processes solving different tiles compute what one process does (a shared run's bricks are
+// cut on tile faces: dist/bricks.h). Changing it changes the bits of every implicit fluid run.
+constexpr int kTileEdge = 8;
+
+// Cells [lo, hi) along each axis.
+struct CellBox {
+  Vec3i lo = Vec3i::Zero(), hi = Vec3i::Zero();
+};
+
+// A row of a tile: its cells along x, and where its neighbours come in the solve's order. Per
+// direction -y, +y, -z, +z the neighbour row's kind, and for the -x neighbour of the row's
+// first cell and the +x neighbour of its last (within the row, -x is earlier and +x later):
+// kNone (no face), kEarlier or kLater.
+struct TileRow {
+  enum Kind : std::int8_t { kNone, kEarlier, kLater };
+  std::int32_t first = 0;  // its first cell
+  std::int32_t length = 0;
+  std::array<Kind, 4> side{};
+  Kind x_lo = kNone, x_hi = kNone;
+};
+
 // One internal face between cells c and d = c's + neighbour along `axis`.
 struct CellFace {
   std::int32_t c = 0, d = 0;
@@ -175,21 +201,30 @@ struct FluidWorkspace {
 
   // Backward-Euler pressure matrix, per cell: the diagonal, and per direction k (2a: -a, 2a + 1:
   // +a) the neighbour (the cell itself where there is none), the internal face to it (-1: none)
-  // and minus the off-diagonal value, the face's h T (0: none). The cells come in lines along x
-  // (line j + n_y l holds cells (0..n_x - 1, j, l)); per line, its neighbour line across -y, +y,
-  // -z, +z (-1: none).
+  // and minus the off-diagonal value, the face's h T (0: none).
   std::array<std::vector<std::int32_t>, 6> neighbour;
   std::array<std::vector<std::int32_t>, 6> face_of;
-  std::array<std::vector<std::int32_t>, 4> line_neighbour;
+  // The solve's tiles (pressureTiles), their colours (0 .. n_colours - 1, those present
+  // numbered in order) and their rows: tile t's rows are tile_rows[tile_row_at[t]] to
+  // tile_rows[tile_row_at[t + 1] - 1], in the tile's order (z, then y; its cells along x).
+  std::vector<CellBox> tiles;
+  std::vector<std::int32_t> tile_colour;
+  int n_colours = 0;
+  std::vector<TileRow> tile_rows;
+  std::vector<std::int32_t> tile_row_at;
+  std::vector<std::int32_t> all_tiles;  // every tile in the solve's order: what one process solves
   std::array<Eigen::VectorXd, 6> coupling;  // m^3/Pa
   Eigen::VectorXd diagonal;                 // m^3/Pa
   std::vector<std::uint8_t> on_region_face;  // per cell: bit f set if it touches region face f
   // Conjugate gradients (pore_pressure.cpp, solvePressure): the SSOR factor diagonal D/omega, its
-  // inverse, the x-neighbour couplings over it, and the iteration vectors.
+  // inverse, the x-neighbour couplings over it, and the iteration vectors; per tile, its part of
+  // this iteration's two dot products.
   Eigen::VectorXd factor_diagonal, inv_factor_diagonal, chain_lower, chain_upper;
   Eigen::VectorXd rhs, solution, residual, solved_residual, direction, product, back_solved,
       forward_solved;
   Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3
+  std::vector<double> tile_pq, tile_rr;
+  std::vector<double> tile_inflow;  // per tile: this step's boundary inflow, m^3
 
   // This step's water delivered straight into cells by the sources and the inflow faces, in
   // that order: cell, volume (m^3) and whether it came through a face (boundary inflow) or from a

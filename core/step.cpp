@@ -34,11 +34,14 @@ class StageTimer {
   std::chrono::steady_clock::time_point t0_;
 };
 
-// The pore-pressure stage as a side task of the contacts (computeContactForces), on one thread.
+// The pore-pressure stage as a side task of the contacts (computeContactForces), on one thread:
+// the team's first, the process's main thread, so a shared solve's messages (Exchange) go from
+// the thread MPI was started on.
 struct PressureTask {
   const Model* model;
   State* state;
   Workspace* ws;
+  Exchange* exchange;
   double seconds = 0.0;       // its wall time
   std::exception_ptr error;   // what it threw (an exception may not leave the parallel region)
 
@@ -46,7 +49,7 @@ struct PressureTask {
     auto& task = *static_cast<PressureTask*>(context);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      updatePorePressure(*task.model, *task.state, *task.ws, 1);
+      updatePorePressure(*task.model, *task.state, *task.ws, 1, task.exchange);
     } catch (...) {
       task.error = std::current_exception();
     }
@@ -85,7 +88,7 @@ void forceStages(const Model& model, const Inputs& inputs, State& state, Workspa
     // writes, and neither result depends on the threads, so the bits are those of one after the
     // other. The contacts' timer keeps the stage's wall time less the pressure stage's.
     pore_volumes();
-    PressureTask task{&model, &state, &ws, 0.0, nullptr};
+    PressureTask task{&model, &state, &ws, exchange, 0.0, nullptr};
     {
       StageTimer t(ws, Stage::kContacts);
       computeContactForces(model, state, ws, &PressureTask::run, &task);
@@ -98,7 +101,7 @@ void forceStages(const Model& model, const Inputs& inputs, State& state, Workspa
     pore_volumes();
     // Excess pore pressure from water content and pore volume; Darcy flow between cells.
     StageTimer t(ws, Stage::kPorePressure);
-    updatePorePressure(model, state, ws);
+    updatePorePressure(model, state, ws, threadCount(model), exchange);
   }
   if (water) {
     // Pressure-gradient force, drag and buoyancy on every element.

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include "core/pore_workspace.h"
+
 namespace qs::dist {
 
 int AxisCuts::owner(double c) const {
@@ -57,7 +59,7 @@ core::Vec3 extentOf(const core::Model& model, const core::State& state) {
   return extent;
 }
 
-// Axis a cut into `parts` of equal element counts, the planes on cell faces with water.
+// Axis a cut into `parts` of equal element counts, the planes on tile faces with water.
 AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int parts) {
   AxisCuts s;
   const core::Domain& dom = model.domain;
@@ -76,14 +78,18 @@ AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int 
     double plane = n > 0 ? c[n * static_cast<std::size_t>(k) / static_cast<std::size_t>(parts)]
                          : s.lo + (s.hi - s.lo) * k / parts;
     if (model.fluid.enabled) {
-      // On the nearest cell face inside the grid; on a bounded axis not on the grid's ends (its
-      // end cells reach out to infinity, so the end parts, which own every element beyond the
-      // grid, must own them).
-      const double t = std::round((plane - g.origin[a]) / g.width[a]);
-      const double faces = static_cast<double>(g.n[a]);
-      const double first = s.periodic ? 0.0 : std::min(1.0, faces);
-      const double last = s.periodic ? faces : std::max(faces - 1.0, first);
-      plane = g.origin[a] + std::clamp(t, first, last) * g.width[a];
+      // On the nearest face of the pressure solve's tiles of cells (core::kTileEdge cells
+      // apart) inside the grid; on a bounded axis not on the grid's ends (its end cells reach
+      // out to infinity, so the end parts, which own every element beyond the grid, must own
+      // them).
+      const double edge = core::kTileEdge * g.width[a];
+      const double t = std::round((plane - g.origin[a]) / edge);
+      const double tiles = std::ceil(static_cast<double>(g.n[a]) / core::kTileEdge);
+      const double first = s.periodic ? 0.0 : std::min(1.0, tiles);
+      const double last = s.periodic ? tiles : std::max(tiles - 1.0, first);
+      const double face = std::min(std::clamp(t, first, last) * core::kTileEdge,
+                                   static_cast<double>(g.n[a]));
+      plane = g.origin[a] + face * g.width[a];
     }
     s.cut[static_cast<std::size_t>(k)] = std::clamp(plane, s.cut[k - 1], s.hi);
   }
@@ -109,11 +115,21 @@ Bricks cutBricks(const core::Model& model, const core::State& state, int ranks) 
   const double h = haloWidth(model, state);
   // The grid of parts (p_x p_y p_z = ranks) whose cut planes have the least area (the copies a
   // rank holds go with it), among those whose parts are two halos thick; if none is, the one
-  // with the thickest thinnest part. On a tie, the fewer axes cut (slabs first).
+  // with the thickest thinnest part. On a tie, the fewer axes cut (slabs first). With water,
+  // first those with a tile of the pressure solve for each part along each axis cut (the planes
+  // go on tile faces: with fewer, some parts would be empty).
+  const core::CellGrid& g = model.fluid.grid;
+  const auto fits = [&](const core::Vec3i& p) {
+    if (!model.fluid.enabled) return true;
+    for (int a = 0; a < 3; ++a) {
+      if (p[a] > 1 && (g.n[a] + core::kTileEdge - 1) / core::kTileEdge < p[a]) return false;
+    }
+    return true;
+  };
   core::Vec3i best = core::Vec3i::Zero();
   double best_area = std::numeric_limits<double>::infinity(), best_thin = -1.0;
   int best_axes = 4;
-  bool best_thick = false;
+  bool best_thick = false, best_fits = false;
   for (int px = 1; px <= ranks; ++px) {
     if (ranks % px != 0) continue;
     for (int py = 1; py <= ranks / px; ++py) {
@@ -134,8 +150,12 @@ Bricks cutBricks(const core::Model& model, const core::State& state, int ranks) 
       const double scale = 1e-9 * (best_area < std::numeric_limits<double>::infinity() ? best_area : 0.0);
       const bool better_area = area < best_area - scale ||
                                (area <= best_area + scale && axes < best_axes);
-      if ((thick && (!best_thick || better_area)) || (!thick && !best_thick && thin > best_thin)) {
+      const bool fit = fits(p);
+      const bool better =
+          (thick && (!best_thick || better_area)) || (!thick && !best_thick && thin > best_thin);
+      if ((fit && !best_fits) || (fit == best_fits && better)) {
         best = p, best_area = area, best_thin = thin, best_thick = thick, best_axes = axes;
+        best_fits = fit;
       }
     }
   }

@@ -1,12 +1,14 @@
 #include "dist/subdomain.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
+#include "core/exact_sum.h"
 #include "core/measure.h"
 #include "core/neighbour.h"
 #include "core/pore_water.h"
@@ -255,6 +257,14 @@ std::vector<Record> collectOwned(MPI_Comm comm, const core::State& local, const 
   return records;
 }
 
+// Message tags: each step's copies, the pressure solve's border values.
+constexpr int kCopyTag = 7;
+constexpr int kSolveTag = 8;
+// Values a cell: its pore-volume sums (pore volume, velocity moment, face solid areas), and its
+// water after the step (water, pressure, the face flows out of its + and into its - faces).
+constexpr int kCellSums = 7;
+constexpr int kCellWater = 8;
+
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -282,6 +292,20 @@ Subdomain::Subdomain(MPI_Comm comm, const core::Model& model, const core::State&
   send_buf_.resize(size_), recv_buf_.resize(size_);
   listCells();
   takePart(whole);
+}
+
+Subdomain::~Subdomain() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (solve_op_ != MPI_OP_NULL && finalized == 0) MPI_Op_free(&solve_op_);
+}
+
+// The pressure solve's messages are timed as the exchange, not as the pressure stage that
+// calls them.
+void Subdomain::countSolveMessages(std::chrono::steady_clock::time_point t0) {
+  const double s = seconds(t0);
+  ws_.stage_seconds[static_cast<std::size_t>(core::Stage::kExchange)] += s;
+  ws_.stage_seconds[static_cast<std::size_t>(core::Stage::kPorePressure)] -= s;
 }
 
 void Subdomain::takePart(const core::State& whole) {
@@ -333,20 +357,173 @@ void Subdomain::numberLocally() {
 
 void Subdomain::listCells() {
   cells_.assign(size_, {});
+  solve_tiles_.clear();
+  border_send_.clear();
+  border_recv_.clear();
   if (!model_.fluid.enabled) return;
   const core::CellGrid& g = model_.fluid.grid;
-  for (int c = 0; c < g.count(); ++c) {
-    const core::Vec3i p = g.cell(c);
-    cells_[bricks_.owner(g.centre(p.x(), p.y(), p.z()))].push_back(c);
+  const auto ownerOf = [&](const core::Vec3i& p) {
+    return bricks_.owner(g.centre(p.x(), p.y(), p.z()));
+  };
+  // The solve's tiles: each wholly in one brick (the bricks are cut on tile faces).
+  const std::vector<core::CellBox> tiles = core::pressureTiles(g);
+  std::vector<std::int32_t> colour;
+  for (int c : core::pressureTileColours(g)) colour.push_back(c);
+  const int n_colours = colour.empty() ? 0 : *std::max_element(colour.begin(), colour.end()) + 1;
+  std::vector<int> cell_rank(g.count()), cell_colour(g.count());
+  std::vector<std::uint8_t> mine(tiles.size(), 0);
+  for (std::size_t t = 0; t < tiles.size(); ++t) {
+    const core::CellBox& b = tiles[t];
+    const int r = ownerOf(b.lo);
+    for (int z = b.lo.z(); z < b.hi.z(); ++z) {
+      for (int y = b.lo.y(); y < b.hi.y(); ++y) {
+        for (int x = b.lo.x(); x < b.hi.x(); ++x) {
+          const core::Vec3i p(x, y, z);
+          if (ownerOf(p) != r) {
+            throw std::invalid_argument("the bricks cut a tile of the pressure solve (cut them on "
+                                        "tile faces: dist::cutGrid)");
+          }
+          cell_rank[g.index(p)] = r;
+          cell_colour[g.index(p)] = colour[t];
+        }
+      }
+    }
+    mine[t] = r == rank_ ? 1 : 0;
   }
+  solve_tiles_ = core::solveOrder(colour, &mine);
+  for (int c = 0; c < g.count(); ++c) cells_[cell_rank[c]].push_back(c);
   cell_count_.resize(size_), cell_at_.resize(size_);
+  water_count_.resize(size_), water_at_.resize(size_);
   int total = 0;
   for (int r = 0; r < size_; ++r) {
-    cell_at_[r] = total;
-    cell_count_[r] = static_cast<int>(cells_[r].size()) * 7;
-    total += cell_count_[r];
+    const int n = static_cast<int>(cells_[r].size());
+    cell_at_[r] = total * kCellSums;
+    cell_count_[r] = n * kCellSums;
+    water_at_[r] = total * kCellWater;
+    water_count_[r] = n * kCellWater;
+    total += n;
   }
-  cell_in_.resize(static_cast<std::size_t>(total));
+  cell_in_.resize(static_cast<std::size_t>(total) * kCellSums);
+  water_in_.resize(static_cast<std::size_t>(total) * kCellWater);
+  // The solve's borders, per colour: the cells of this rank's tiles of that colour next to
+  // another rank's tiles through a face (sent), and theirs next to this rank's (received); both
+  // sides list them alike, ascending.
+  border_send_.assign(n_colours, std::vector<std::vector<std::int32_t>>(size_));
+  border_recv_.assign(n_colours, std::vector<std::vector<std::int32_t>>(size_));
+  const int faces[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  std::vector<int> last_send(size_, -1), last_recv(size_, -1);
+  for (int c = 0; c < g.count(); ++c) {
+    const core::Vec3i p = g.cell(c);
+    const int owner = cell_rank[c];
+    for (const auto& f : faces) {
+      core::Vec3i q = p + core::Vec3i(f[0], f[1], f[2]);
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        if (q[a] >= 0 && q[a] < g.n[a]) continue;
+        if (!g.periodic[a] || g.n[a] < 2) inside = false;
+        q[a] = (q[a] + g.n[a]) % g.n[a];
+      }
+      if (!inside) continue;
+      const int o = cell_rank[g.index(q)];
+      if (owner == rank_ && o != rank_ && last_send[o] != c) {
+        border_send_[cell_colour[c]][o].push_back(c);
+        last_send[o] = c;
+      }
+      if (o == rank_ && owner != rank_ && last_recv[owner] != c) {
+        border_recv_[cell_colour[c]][owner].push_back(c);
+        last_recv[owner] = c;
+      }
+    }
+  }
+  border_buf_.resize(size_);
+}
+
+const std::vector<std::int32_t>& Subdomain::solveTiles(const core::FluidWorkspace&) {
+  return solve_tiles_;
+}
+
+void Subdomain::shareSolveBorder(double* v, int colour) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& send = border_send_[colour];
+  const auto& recv = border_recv_[colour];
+  requests_.clear();
+  for (int r = 0; r < size_; ++r) {
+    if (recv[r].empty() && send[r].empty()) continue;
+    border_buf_[r].resize(send[r].size() + recv[r].size());
+    if (!recv[r].empty()) {
+      requests_.emplace_back();
+      MPI_Irecv(border_buf_[r].data() + send[r].size(), static_cast<int>(recv[r].size()),
+                MPI_DOUBLE, r, kSolveTag, comm_, &requests_.back());
+    }
+  }
+  for (int r = 0; r < size_; ++r) {
+    if (send[r].empty()) continue;
+    double* out = border_buf_[r].data();
+    for (std::size_t i = 0; i < send[r].size(); ++i) out[i] = v[send[r][i]];
+    requests_.emplace_back();
+    MPI_Isend(out, static_cast<int>(send[r].size()), MPI_DOUBLE, r, kSolveTag, comm_,
+              &requests_.back());
+    bytes_sent_ += send[r].size() * sizeof(double);
+  }
+  if (requests_.empty()) return;
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  for (int r = 0; r < size_; ++r) {
+    const double* in = border_buf_[r].data() + send[r].size();
+    for (std::size_t i = 0; i < recv[r].size(); ++i) v[recv[r][i]] = in[i];
+  }
+  countSolveMessages(t0);
+}
+
+namespace {
+
+// The solve's reduction in one message (Subdomain::sumSolve): an exact sum's bins, added, and
+// the bits of a largest mismatch, which order as its values do (it is not negative; a NaN's
+// bits are above every finite value's), so their integer max is its max.
+void addBinsMaxLast(void* in, void* inout, int* len, MPI_Datatype*) {
+  const auto* a = static_cast<const std::int64_t*>(in);
+  auto* b = static_cast<std::int64_t*>(inout);
+  for (int k = 0; k + 1 < *len; ++k) b[k] += a[k];
+  b[*len - 1] = std::max(b[*len - 1], a[*len - 1]);
+}
+
+}  // namespace
+
+void Subdomain::sumSolve(core::ExactSum& s, double& m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (solve_op_ == MPI_OP_NULL) MPI_Op_create(&addBinsMaxLast, 1, &solve_op_);
+  std::array<std::int64_t, core::ExactSum::kBins + 1> v;
+  std::copy(s.bins(), s.bins() + core::ExactSum::kBins, v.begin());
+  std::memcpy(&v.back(), &m, sizeof m);
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_INT64_T, solve_op_, comm_);
+  std::copy(v.begin(), v.begin() + core::ExactSum::kBins, s.bins());
+  std::memcpy(&m, &v.back(), sizeof m);
+  bytes_sent_ += v.size() * sizeof(std::int64_t);
+  countSolveMessages(t0);
+}
+
+void Subdomain::shareWater(core::FluidState& fs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  water_out_.clear();
+  for (std::int32_t c : cells_[rank_]) {
+    water_out_.push_back(fs.water_volume[c]);
+    water_out_.push_back(fs.pressure[c]);
+    for (int a = 0; a < 3; ++a) water_out_.push_back(fs.face_flow[a][c]);
+    for (int a = 0; a < 3; ++a) water_out_.push_back(fs.low_face_flow[a][c]);
+  }
+  MPI_Allgatherv(water_out_.data(), static_cast<int>(water_out_.size()), MPI_DOUBLE,
+                 water_in_.data(), water_count_.data(), water_at_.data(), MPI_DOUBLE, comm_);
+  bytes_sent_ += water_out_.size() * sizeof(double) * static_cast<std::size_t>(size_ - 1);
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_) continue;
+    const double* p = water_in_.data() + water_at_[r];
+    for (std::int32_t c : cells_[r]) {
+      fs.water_volume[c] = *p++;
+      fs.pressure[c] = *p++;
+      for (int a = 0; a < 3; ++a) fs.face_flow[a][c] = *p++;
+      for (int a = 0; a < 3; ++a) fs.low_face_flow[a][c] = *p++;
+    }
+  }
+  countSolveMessages(t0);
 }
 
 void Subdomain::afterPoreVolumes(const core::Model&, core::State& state, core::Workspace& ws) {
@@ -437,8 +614,8 @@ void Subdomain::sendCopies() {
     if (recv_[s].empty()) continue;
     recv_buf_[s].resize(recv_[s].size() * kPer);
     requests_.emplace_back();
-    MPI_Irecv(recv_buf_[s].data(), static_cast<int>(recv_buf_[s].size()), MPI_DOUBLE, s, 7,
-              comm_, &requests_.back());
+    MPI_Irecv(recv_buf_[s].data(), static_cast<int>(recv_buf_[s].size()), MPI_DOUBLE, s,
+              kCopyTag, comm_, &requests_.back());
   }
   for (int d = 0; d < size_; ++d) {
     if (send_[d].empty()) continue;
@@ -451,7 +628,8 @@ void Subdomain::sendCopies() {
       }
     }
     requests_.emplace_back();
-    MPI_Isend(b.data(), static_cast<int>(b.size()), MPI_DOUBLE, d, 7, comm_, &requests_.back());
+    MPI_Isend(b.data(), static_cast<int>(b.size()), MPI_DOUBLE, d, kCopyTag, comm_,
+              &requests_.back());
     bytes_sent_ += b.size() * sizeof(double);
   }
   MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);

@@ -15,12 +15,15 @@
 // halo of. The rank whose brick holds its centre owns it until the next rebuild. The springs thus
 // follow an element across a cut and across the periodic seam.
 //
-// The pore water: the grid is not cut. Every rank keeps the whole core::FluidState and solves the
-// pressure on it (the solve is one process's, so its bits are too); each step every rank sums
-// the pore volumes exactly for the cells of its brick (the bricks are cut on cell faces, and it
-// holds every sphere overlapping them: the halo is wider than a diameter), in the same chunks of
-// global element numbers as one process, and sends them to all. The water is thus conserved as
-// in one process, bit for bit.
+// The pore water: every rank keeps the whole core::FluidState. Each step every rank sums the
+// pore volumes exactly for the cells of its brick (the bricks are cut on the faces of the
+// pressure solve's tiles of cells, and it holds every sphere overlapping them: the halo is wider
+// than a diameter), in the same chunks of global element numbers as one process, and sends them
+// to all. The implicit pressure step is shared (core::Exchange): each rank assembles and solves
+// the rows of the tiles in its brick, colour by colour, sending each colour's border cells to
+// its neighbours after the colour's sweep, adds its dot products' tile partials exactly with the
+// others' (core/exact_sum.h), takes its cells' flows, and sends its cells' water, pressure and
+// face flows to all. The water is thus conserved as in one process, bit for bit.
 //
 // gather() puts the whole run back into one State in global order, the State one process would
 // have (the candidate list included), so a checkpoint from any number of ranks resumes on any
@@ -29,6 +32,7 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -49,6 +53,9 @@ class Subdomain final : public core::Exchange {
   // The bricks are cutBricks' unless given (the same on every rank).
   Subdomain(MPI_Comm comm, const core::Model& model, const core::State& whole,
             const Bricks* bricks = nullptr);
+  ~Subdomain() override;
+  Subdomain(const Subdomain&) = delete;
+  Subdomain& operator=(const Subdomain&) = delete;
 
   // core::evaluateForces and core::step on this rank's part.
   void evaluateForces(const core::Inputs& inputs = core::Inputs{});
@@ -95,6 +102,10 @@ class Subdomain final : public core::Exchange {
                         core::Workspace& ws) override;
   void plateSums(const core::State& state, core::Vec3& momentum, core::Vec3& force,
                  double& mass) override;
+  const std::vector<std::int32_t>& solveTiles(const core::FluidWorkspace& fw) override;
+  void shareSolveBorder(double* v, int colour) override;
+  void sumSolve(core::ExactSum& s, double& m) override;
+  void shareWater(core::FluidState& fs) override;
 
  private:
   void takePart(const core::State& whole);  // this rank's part of a whole state
@@ -105,6 +116,7 @@ class Subdomain final : public core::Exchange {
   void sortOwnership();                     // owned_/ghost_ lists from is_owned_
   void numberLocally();                     // what the engine indexes by element, for this part
   void listCells();                         // which rank owns which cells of the water
+  void countSolveMessages(std::chrono::steady_clock::time_point t0);
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
@@ -131,6 +143,16 @@ class Subdomain final : public core::Exchange {
   std::vector<std::vector<std::int32_t>> cells_;
   std::vector<double> cell_out_, cell_in_;
   std::vector<int> cell_count_, cell_at_;
+  // The implicit solve: this rank's tiles (core::pressureTiles, those in its brick, in the
+  // solve's order), per colour the cells it sends to and receives from each rank after that
+  // colour's sweeps (the tiles' borders, ascending), and the water after the step, from each
+  // cell's rank to all (8 values a cell, cells_ order).
+  std::vector<std::int32_t> solve_tiles_;
+  std::vector<std::vector<std::vector<std::int32_t>>> border_send_, border_recv_;
+  std::vector<std::vector<double>> border_buf_;
+  std::vector<double> water_out_, water_in_;
+  std::vector<int> water_count_, water_at_;
+  MPI_Op solve_op_ = MPI_OP_NULL;  // the dot products' reduction (made on first use)
   // Per element in global order, the model's reference travel of the water's moving boundary;
   // model_ holds this part's, in local order.
   std::vector<double> water_reference_;

@@ -223,6 +223,99 @@ void checkConsolidation(FluidModel::Scheme scheme) {
   EXPECT_EQ(s.x[0], m.fluid.grid.centre(0, 0, 0));  // frozen
 }
 
+// The implicit solve's tiles (pore_workspace.h): they cover the grid once, and tiles that meet
+// through a face, across a periodic seam too, differ in colour (the sweeps of one colour must
+// not read each other), with every colour in use.
+TEST(PressureTiles, CoverTheGridOnceAndNeighbourTilesDifferInColour) {
+  struct Case {
+    Vec3i n;
+    std::array<bool, 3> periodic;
+  };
+  // Odd and even tile counts across periodic and bounded axes, a tile across a whole axis.
+  for (const Case& k : {Case{{50, 20, 13}, {true, false, false}},
+                        Case{{24, 17, 8}, {true, true, false}},
+                        Case{{17, 9, 25}, {true, true, true}},
+                        Case{{8, 3, 40}, {true, false, true}}}) {
+    CellGrid g;
+    g.n = k.n;
+    g.width = Vec3::Constant(1e-3);
+    g.periodic = k.periodic;
+    const std::vector<CellBox> tiles = pressureTiles(g);
+    const std::vector<int> colour = pressureTileColours(g);
+    ASSERT_EQ(colour.size(), tiles.size());
+    std::vector<int> tile_of(g.count(), -1);
+    for (std::size_t t = 0; t < tiles.size(); ++t) {
+      for (int a = 0; a < 3; ++a) EXPECT_LE(tiles[t].hi[a] - tiles[t].lo[a], kTileEdge);
+      for (int z = tiles[t].lo.z(); z < tiles[t].hi.z(); ++z) {
+        for (int y = tiles[t].lo.y(); y < tiles[t].hi.y(); ++y) {
+          for (int x = tiles[t].lo.x(); x < tiles[t].hi.x(); ++x) {
+            int& o = tile_of[g.index(Vec3i(x, y, z))];
+            EXPECT_EQ(o, -1);
+            o = static_cast<int>(t);
+          }
+        }
+      }
+    }
+    EXPECT_EQ(std::count(tile_of.begin(), tile_of.end(), -1), 0);
+    const int n_colours = *std::max_element(colour.begin(), colour.end()) + 1;
+    for (int c = 0; c < n_colours; ++c) EXPECT_NE(std::count(colour.begin(), colour.end(), c), 0);
+    for (int c = 0; c < g.count(); ++c) {
+      const Vec3i p = g.cell(c);
+      for (int a = 0; a < 3; ++a) {
+        Vec3i q = p;
+        q[a] += 1;
+        if (q[a] == g.n[a]) {
+          if (!g.periodic[a]) continue;
+          q[a] = 0;
+        }
+        const int t = tile_of[c], u = tile_of[g.index(q)];
+        if (t != u) EXPECT_NE(colour[t], colour[u]) << "tiles " << t << " and " << u;
+      }
+    }
+  }
+}
+
+// One implicit step on a grid of several tiles a side, periodic across three tiles (an odd
+// number: the third colour) and drained on top, from a blob of excess water in sand: the
+// solution the CG stops at solves the step's system to its tolerance, max_c |b - A u|_c E_w/PV_c,
+// computed here anew from the matrix it was given, and the water is conserved.
+TEST(PorePressure, SolveInTilesMeetsItsToleranceOnTheWholeSystem) {
+  Model m = boxModel(20, 12, 10, 4e-3, {true, false, false});
+  m.fluid.bulk_modulus = 2.2e9;
+  m.fluid.permeability = Vec3::Constant(1e-4);
+  m.fluid.faces[5].condition = FaceCondition::kDrained;
+  State s;
+  scatterGrains(s, 3000, 3, Vec3::Zero(), m.domain.hi, 1.0e-3);
+  Workspace ws;
+  initFluid(m, s, ws);
+  for (int c = 0; c < m.fluid.grid.count(); ++c) {
+    const Vec3i p = m.fluid.grid.cell(c);
+    const double r2 = (p - Vec3i(10, 6, 5)).squaredNorm();
+    setCellPressure(m.fluid, s.fluid, c, 2e4 * std::exp(-r2 / 8.0));
+  }
+  const double water0 = totalWaterVolume(s.fluid);
+  advanceWater(m, s, ws, 1e-4);
+  const FluidWorkspace& fw = ws.fluid;
+  EXPECT_GT(fw.last_iterations, 0);
+  EXPECT_LT(fw.last_iterations, 60);
+  double mismatch = 0.0, symmetry = 0.0;
+  for (int c = 0; c < m.fluid.grid.count(); ++c) {
+    double ax = fw.diagonal[c] * fw.solution[c];
+    for (int k = 0; k < 6; ++k) {
+      const int d = fw.neighbour[k][c];
+      ax -= fw.coupling[k][c] * fw.solution[d];
+      if (fw.face_of[k][c] >= 0) {
+        symmetry = std::max(symmetry, std::abs(fw.coupling[k][c] - fw.coupling[k ^ 1][d]));
+      }
+    }
+    mismatch = std::max(mismatch, std::abs(fw.rhs[c] - ax) * m.fluid.bulk_modulus /
+                                      s.fluid.pore_volume[c]);
+  }
+  EXPECT_EQ(symmetry, 0.0);
+  EXPECT_LE(mismatch, m.fluid.solver_tolerance);
+  EXPECT_NEAR(totalWaterVolume(s.fluid), water0 + s.fluid.boundary_inflow, 1e-15 * water0);
+}
+
 TEST(PorePressure, OneDimensionalDiffusionImplicitMatchesSeries) {
   checkConsolidation(FluidModel::Scheme::kImplicit);
 }

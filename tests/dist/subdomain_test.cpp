@@ -186,9 +186,19 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   test::Scene scene = wetPourScene();
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
   EXPECT_EQ(sub.bricks().shape(), std::to_string(worldSize()) + " x 1 x 1");
-  for (double c : sub.bricks().axis[0].cut) {
-    const double faces = c / 4.4e-3;  // on the cells' faces
-    EXPECT_NEAR(faces, std::round(faces), 1e-9);
+  const std::vector<double>& cut = sub.bricks().axis[0].cut;
+  for (std::size_t k = 1; k + 1 < cut.size(); ++k) {
+    const double tiles = cut[k] / (core::kTileEdge * 4.4e-3);  // on the solve's tiles' faces
+    EXPECT_NEAR(tiles, std::round(tiles), 1e-9);
+  }
+  // The pressure solve is shared: every tile is solved by one rank (12 cells across x: two
+  // tiles, one each on two ranks).
+  const core::FluidWorkspace& fw = sub.workspace().fluid;
+  const auto solved = static_cast<std::int64_t>(sub.solveTiles(fw).size());
+  EXPECT_EQ(sumOverRanks(solved),
+            static_cast<std::int64_t>(core::pressureTiles(scene.model.fluid.grid).size()));
+  if (worldSize() == 2) {
+    EXPECT_EQ(solved, 1);
   }
   sub.advance(kSteps);
   EXPECT_EQ(sub.hash(), expected) << "on " << worldSize() << " ranks";
@@ -208,12 +218,15 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
 test::Scene cornerScene() {
   constexpr double kCell = 4.4e-3;
   test::Scene s;
-  s.model = test::pourBox(core::Vec3(4 * kCell, 4 * kCell, 2 * kCell), 1);
+  // Two tiles of the pressure solve (core::kTileEdge cells) a side across x and y.
+  constexpr double kSide = 2 * core::kTileEdge * kCell;
+  s.model = test::pourBox(core::Vec3(kSide, kSide, 2 * kCell), 1);
   core::Model& m = s.model;
   core::Rng rng(5);
   for (int i = -1; i <= 1; ++i) {
     for (int j = -1; j <= 1; ++j) {
-      const core::Vec3 x(2 * kCell + i * 2.3e-3, 2 * kCell + j * 2.3e-3, 1.0e-3 + 0.2e-3 * (i + j + 2));
+      const core::Vec3 x(0.5 * kSide + i * 2.3e-3, 0.5 * kSide + j * 2.3e-3,
+                         1.0e-3 + 0.2e-3 * (i + j + 2));
       core::addParticle(s.state, x, 1.0e-3, test::kQuartzDensity);
       for (int a = 0; a < 3; ++a) s.state.v.back()[a] = core::uniform(rng, -0.05, 0.05);
     }
@@ -241,8 +254,8 @@ TEST(Subdomain, SphereAtACornerGivesItsPiecesToCellsOfFourRanks) {
   if (n == 4) {
     // The middle grain (number 4) straddles both cuts: its cells belong to four ranks.
     const core::CellGrid& g = scene.model.fluid.grid;
-    EXPECT_EQ(bricks.axis[0].cut[1], 2 * 4.4e-3);
-    EXPECT_EQ(bricks.axis[1].cut[1], 2 * 4.4e-3);
+    EXPECT_EQ(bricks.axis[0].cut[1], core::kTileEdge * 4.4e-3);
+    EXPECT_EQ(bricks.axis[1].cut[1], core::kTileEdge * 4.4e-3);
     const core::SpherePieces& sp = scene.ws.fluid.pieces[4];
     std::vector<int> owners;
     core::forEachPiece(sp, [&](int k) {
