@@ -12,18 +12,24 @@ import math
 # bed tiled 5 x 2 by bench/tile_bed.sh; the 10k bed alone: 1 / 7.149e6, its data in cache)
 C_DEM = 1.0 / 5.061e6    # s per particle-step, the DEM step (contacts, neighbours, integration)
 # ... --fluid on, on the 100k bed (bench/tile_bed.sh ... 5 2), 300 steps: pore-volume 3.999 s and
-# fluid-forces 1.297 s; pore-pressure 0.902 s at 15.9 CG iterations a step on 13 000 cells
+# fluid-forces 1.297 s
 C_WATER_GRAIN = (3.999 + 1.297) / (1e5 * 300)  # s per particle-step, the water's grain stages
-C_CELL_ITER = 0.902 / (300 * 13000 * 15.9)      # s per cell per CG iteration (all of the stage)
-C_CELL_FIXED = 0.0                              # (folded into C_CELL_ITER)
-ITERS = ((1300, 11.4), (13000, 15.9))           # (cells, CG iterations a step): 10k and 100k beds
+# The pressure step (the solve by tiles, red and black): pore-pressure 1.85 s over 300 steps on
+# one thread at 17.5 CG iterations a step on 13 000 cells; on 2 ranks 1.16 s over 320 steps a
+# rank (its messages apart), so 0.5 ms a step of it is whole-grid work every rank repeats (the
+# grains' carried velocity per cell, the Kozeny-Carman factors, copies) and the rest divides.
+C_CELL_WHOLE = 0.5e-3 / 13000                         # s per cell per step, on every rank
+C_CELL_ITER = (1.85 / 300 - 0.5e-3) / (13000 * 17.5)  # s per cell per CG iteration, divided
+ITERS = ((1300, 14.0), (13000, 17.5))  # (cells, CG iterations a step): 10k and 100k beds
+COLOURS = 2                             # the tiles' colours (red, black), sweeps per iteration: 2
 # mpirun -np 2 quicksand bench --bed bench/beds/bed10k_mu0.5.data --threads 1 --steps 2000
 # --warmup 500 (dry): the exchange stage 0.136 s over 2000 steps for 660 ghosts a rank (packing,
 # the message, unpacking, repacking the pair records, and the wait for the other rank); a
 # ghost's own pair work counted as an owned grain's
 C_GHOST = 0.136 / (2000 * 660) + C_DEM          # s per ghost grain per step
 BYTES_GHOST = 12 * 8  # bytes per ghost per step: position, velocity, spin, travel
-BYTES_CELL = 7 * 8    # bytes per cell per step: pore volume, velocity moment, face areas
+BYTES_CELL = (7 + 8) * 8  # bytes per cell per step, every rank's cells to every rank: the
+                          # pore-volume sums (7), the water after the step (8)
 GRAINS_PER_CELL = 10.0  # the scenarios' and the bench's cells (two mean diameters wide)
 HALO_D = 1.5          # halo h = 2 r_max + 2 skin, in mean diameters (r_max = 1.3 r, skin 0.2 r)
 PHI = 0.6             # solid fraction of the packing
@@ -47,9 +53,10 @@ def step_time(n, p, plan, length=None):
     """Seconds per step on p ranks, as (compute, ghosts, messages, water), each the slowest
     rank's, for n grains of mean diameter d = 1 in a box of square cross-section.
 
-    plan "built": the water's grid whole on every rank (as built); plan "bricks": the grid cut
-    as the grains and solved by a distributed CG (two reductions an iteration; not built).
-    Either way the grains in slabs or bricks, whichever holds fewer copies (as built).
+    plan "built": the pressure solve divided among the ranks by tiles, the grid's state whole on
+    every rank (each rank's cells sent to all each step); plan "cut": the grid's state cut as the
+    grains, only the border cells sent (not built). Either way the grains in slabs or bricks,
+    whichever holds fewer copies (as built).
     length: the box's length in diameters (None: a cube)."""
     density = PHI / (math.pi / 6.0)                 # grains per d^3
     volume = n / density
@@ -76,15 +83,20 @@ def step_time(n, p, plan, length=None):
         # every DEAL_EVERY steps a dealing of the grains near the cuts.
         msgs = neighbours * ALPHA + ghosts * BYTES_GHOST / BETA + 2 * ALPHA * log_p
         msgs += (neighbours * ALPHA + ghosts * BYTES_DEAL / BETA) / DEAL_EVERY
+    solve = cells / p * it * C_CELL_ITER
+    if p > 1:
+        # Each iteration: a border exchange after each colour of both sweeps (the tiles' faces on
+        # the cut, half of them a colour) and two allreduces; after the solve the solution's
+        # border, once a colour.
+        face_cells = 6 * (cells / p) ** (2.0 / 3.0)
+        border = neighbours * ALPHA + face_cells / COLOURS * 8 / BETA
+        msgs += it * (2 * COLOURS * border + 2 * 2 * ALPHA * log_p) + COLOURS * border
     if plan == "built":
-        solve = cells * (it * C_CELL_ITER + C_CELL_FIXED)
+        solve += cells * C_CELL_WHOLE
         if p > 1:  # every rank's cells to every rank
-            msgs += ALPHA * log_p + cells * BYTES_CELL / BETA
-    else:
-        solve = cells / p * (it * C_CELL_ITER + C_CELL_FIXED)
-        if p > 1:  # a halo exchange and two allreduces an iteration
-            face_cells = 6 * (cells / p) ** (2.0 / 3.0)
-            msgs += it * (neighbours * ALPHA + face_cells * 8 / BETA + 2 * 2 * ALPHA * log_p)
+            msgs += 2 * ALPHA * log_p + cells * BYTES_CELL / BETA
+    elif p > 1:  # the border cells' sums and water
+        msgs += 2 * (neighbours * ALPHA + face_cells * BYTES_CELL / BETA)
     return compute, ghost, msgs, solve
 
 
@@ -112,13 +124,12 @@ def table_strong(plan):
 def table_weak(plan, per_rank=1e5):
     out = ["| ranks | grains | step, ms | efficiency | grains' work | ghosts | messages | water |",
            "|---|---|---|---|---|---|---|---|"]
-    # "built": a long specimen, the 10^5-grain cube's cross-section, one cube-long slab a rank
-    # (the grid whole on every rank grows with it); "bricks": a cube of 10^5 grains a rank.
+    # A cube of 10^5 grains a rank.
     cube = (per_rank / (PHI / (math.pi / 6.0))) ** (1.0 / 3.0)
     t1 = sum(step_time(per_rank, 1, plan))
     for p in RANKS:
         n = per_rank * p
-        c, g, m, s = step_time(n, p, plan, cube * p if plan == "built" else None)
+        c, g, m, s = step_time(n, p, plan)
         t = c + g + m + s
         out.append(f"| {p} | {n:.3g} | {t * 1e3:.3g} | {t1 / t * 100:.0f} % | {c * 1e3:.3g} | "
                    f"{g * 1e3:.3g} | {m * 1e3:.3g} | {s * 1e3:.3g} |")
@@ -133,7 +144,7 @@ def reductions_dominate():
         for _ in range(60):
             mid = math.sqrt(lo * hi)
             n = mid * p
-            c, g, m, s = step_time(n, p, "bricks")
+            c, g, m, s = step_time(n, p, "cut")
             it = iterations(n / GRAINS_PER_CELL)
             red = it * 2 * 2 * ALPHA * math.log2(p)
             if red > c + g + s:
@@ -153,13 +164,13 @@ def memory_note():
 
 
 if __name__ == "__main__":
-    print("Strong scaling, ms a step (efficiency), as built (slabs or bricks, the grid whole on every rank):\n")
+    print("Strong scaling, ms a step (efficiency), as built (the solve divided, the grid's state whole on every rank):\n")
     print(table_strong("built"))
-    print("\nStrong scaling, ms a step (efficiency), with a distributed CG (not built):\n")
-    print(table_strong("bricks"))
-    print("\nWeak scaling, 10^5 grains a rank, as built (a specimen growing in length):\n")
+    print("\nStrong scaling, ms a step (efficiency), the grid's state cut too (not built):\n")
+    print(table_strong("cut"))
+    print("\nWeak scaling, 10^5 grains a rank (a cube each), as built:\n")
     print(table_weak("built"))
-    print("\nWeak scaling, 10^5 grains a rank (a cube each), with a distributed CG:\n")
-    print(table_weak("bricks"))
+    print("\nWeak scaling, 10^5 grains a rank (a cube each), the grid's state cut too:\n")
+    print(table_weak("cut"))
     print("\nThe CG's reductions dominate: " + reductions_dominate())
     print("\n" + memory_note())
