@@ -38,8 +38,9 @@ class Exchange {
   // the cells of its tiles of cells (fw.tiles), in the solve's order (solveOrder); every tile is
   // one process's.
   virtual const std::vector<std::int32_t>& solveTiles(const FluidWorkspace& fw) = 0;
-  // v at the cells of colour `colour`'s tiles next to another process's tiles (through a face),
-  // to it and from it: after each colour of each sweep.
+  // v at the cells of colour `colour`'s tiles (every colour's: kAllColours) next to another
+  // process's tiles (through a face), to it and from it: after each colour of the sweeps.
+  static constexpr int kAllColours = -1;
   virtual void shareSolveBorder(double* v, int colour) = 0;
   // Every process's s added to s, and the largest m; the same on every process.
   virtual void sumSolve(ExactSum& s, double& m) = 0;

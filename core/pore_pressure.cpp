@@ -364,7 +364,9 @@ double sumTiles(const std::vector<std::int32_t>& tiles, const std::vector<double
 }
 
 // Runs f(t) for each tile t of `tiles` (in the solve's order) colour by colour, forward or
-// backward; after each colour a shared solve sends the colour's border values of v.
+// backward; after each colour a shared solve sends the colour's border values of v, except
+// after a forward sweep's last colour: no tile reads those (a forward sweep reads the earlier
+// colours' values, and the product A w reads w, sent in full by the backward sweep before).
 template <class F>
 void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, bool backward,
               Exchange* exchange, double* v, F&& f) {
@@ -384,7 +386,7 @@ void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, 
       if (fw.tile_colour[tiles[k]] != colour) break;
       f(tiles[k]);
     }
-    exchange->shareSolveBorder(v, colour);
+    if (backward || j + 1 < fw.n_colours) exchange->shareSolveBorder(v, colour);
   }
 }
 
@@ -552,9 +554,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
       fw.solution = Eigen::Map<const Eigen::VectorXd>(fs.pressure.data(), n);
       iterations = solvePressure(fm, fw, exchange);
       // The flows read the solution beside this process's tiles.
-      for (int k = 0; exchange != nullptr && k < fw.n_colours; ++k) {
-        exchange->shareSolveBorder(fw.solution.data(), k);
-      }
+      if (exchange != nullptr) exchange->shareSolveBorder(fw.solution.data(), Exchange::kAllColours);
     }
 
     // The flows from the solution and the new pressures, cell by cell. A face's volume is

@@ -408,8 +408,9 @@ void Subdomain::listCells() {
   // The solve's borders, per colour: the cells of this rank's tiles of that colour next to
   // another rank's tiles through a face (sent), and theirs next to this rank's (received); both
   // sides list them alike, ascending.
-  border_send_.assign(n_colours, std::vector<std::vector<std::int32_t>>(size_));
-  border_recv_.assign(n_colours, std::vector<std::vector<std::int32_t>>(size_));
+  // (The last entry: every colour's.)
+  border_send_.assign(n_colours + 1, std::vector<std::vector<std::int32_t>>(size_));
+  border_recv_.assign(n_colours + 1, std::vector<std::vector<std::int32_t>>(size_));
   const int faces[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
   std::vector<int> last_send(size_, -1), last_recv(size_, -1);
   for (int c = 0; c < g.count(); ++c) {
@@ -427,10 +428,12 @@ void Subdomain::listCells() {
       const int o = cell_rank[g.index(q)];
       if (owner == rank_ && o != rank_ && last_send[o] != c) {
         border_send_[cell_colour[c]][o].push_back(c);
+        border_send_[n_colours][o].push_back(c);
         last_send[o] = c;
       }
       if (o == rank_ && owner != rank_ && last_recv[owner] != c) {
         border_recv_[cell_colour[c]][owner].push_back(c);
+        border_recv_[n_colours][owner].push_back(c);
         last_recv[owner] = c;
       }
     }
@@ -444,8 +447,9 @@ const std::vector<std::int32_t>& Subdomain::solveTiles(const core::FluidWorkspac
 
 void Subdomain::shareSolveBorder(double* v, int colour) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto& send = border_send_[colour];
-  const auto& recv = border_recv_[colour];
+  const std::size_t list = colour == kAllColours ? border_send_.size() - 1 : colour;
+  const auto& send = border_send_[list];
+  const auto& recv = border_recv_[list];
   requests_.clear();
   for (int r = 0; r < size_; ++r) {
     if (recv[r].empty() && send[r].empty()) continue;

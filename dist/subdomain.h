@@ -144,9 +144,9 @@ class Subdomain final : public core::Exchange {
   std::vector<double> cell_out_, cell_in_;
   std::vector<int> cell_count_, cell_at_;
   // The implicit solve: this rank's tiles (core::pressureTiles, those in its brick, in the
-  // solve's order), per colour the cells it sends to and receives from each rank after that
-  // colour's sweeps (the tiles' borders, ascending), and the water after the step, from each
-  // cell's rank to all (8 values a cell, cells_ order).
+  // solve's order), per colour (and last for all colours) the cells it sends to and receives
+  // from each rank after that colour's sweeps (the tiles' borders, ascending), and the water
+  // after the step, from each cell's rank to all (8 values a cell, cells_ order).
   std::vector<std::int32_t> solve_tiles_;
   std::vector<std::vector<std::vector<std::int32_t>>> border_send_, border_recv_;
   std::vector<std::vector<double>> border_buf_;
