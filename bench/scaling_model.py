@@ -85,12 +85,13 @@ def step_time(n, p, plan, length=None):
         msgs += (neighbours * ALPHA + ghosts * BYTES_DEAL / BETA) / DEAL_EVERY
     solve = cells / p * it * C_CELL_ITER
     if p > 1:
-        # Each iteration: a border exchange after each colour of both sweeps (the tiles' faces on
-        # the cut, half of them a colour) and two allreduces; after the solve the solution's
-        # border, once a colour.
+        # Each iteration: a border exchange after each colour of both sweeps but the forward
+        # sweep's last (the tiles' faces on the cut, half of them a colour) and two allreduces;
+        # after the solve the solution's border, in one exchange.
         face_cells = 6 * (cells / p) ** (2.0 / 3.0)
         border = neighbours * ALPHA + face_cells / COLOURS * 8 / BETA
-        msgs += it * (2 * COLOURS * border + 2 * 2 * ALPHA * log_p) + COLOURS * border
+        whole_border = neighbours * ALPHA + face_cells * 8 / BETA
+        msgs += it * ((2 * COLOURS - 1) * border + 2 * 2 * ALPHA * log_p) + whole_border
     if plan == "built":
         solve += cells * C_CELL_WHOLE
         if p > 1:  # every rank's cells to every rank
