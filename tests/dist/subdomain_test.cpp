@@ -155,11 +155,11 @@ TEST(Subdomain, CheckpointResumesOnAnyNumberOfRanks) {
 // The pour into water: cells two grid pitches wide, real water's stiffness, a drained top,
 // and water injected into a cell near a cut (as sand boiling injects it), so the pressure
 // field is anything but uniform across the cuts.
-test::Scene wetPourScene() {
+test::Scene wetPourScene(double cell = 4.4e-3) {
   test::Scene s = pourScene();
   core::FluidModel& f = s.model.fluid;
   f.enabled = true;
-  f.grid = core::coveringGrid(s.model.domain, 4.4e-3, s.model.domain.hi.z());
+  f.grid = core::coveringGrid(s.model.domain, cell, s.model.domain.hi.z());
   f.bulk_modulus = 2.2e8;
   f.density = 1000.0;
   f.permeability = core::Vec3::Constant(1.0e-3);
@@ -210,6 +210,33 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
     EXPECT_EQ(core::waterBalanceError(whole.fluid), balance);
     EXPECT_LT(std::abs(balance), 1e-12 * core::totalWaterVolume(whole.fluid));
   }
+}
+
+// The same pour on cells of 2.2 mm: 24 x 8 x 14 cells, three tiles of the pressure solve across
+// the periodic x (an odd number: the last tile meets the first and takes colours of its own)
+// and two up z. On 3 ranks each solves a column of tiles, the seam between the last and the
+// first; on 4 the bricks are 2 x 1 x 2 (x and z are the axes with a tile for each part), so
+// tiles meet across cuts along two axes.
+TEST(Subdomain, PressureSolveAcrossTilesOfEveryColourIsOneProcessBits) {
+  constexpr std::int64_t kSteps = 1000;
+  const std::uint64_t expected = oneProcessHash(wetPourScene(2.2e-3), kSteps);
+  test::Scene scene = wetPourScene(2.2e-3);
+  const core::CellGrid& g = scene.model.fluid.grid;
+  ASSERT_EQ(g.n, core::Vec3i(24, 8, 14));
+  const std::vector<int> colour = core::pressureTileColours(g);
+  EXPECT_EQ(*std::max_element(colour.begin(), colour.end()), 3);
+  Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
+  const std::string shapes[] = {"1 x 1 x 1", "2 x 1 x 1", "3 x 1 x 1", "2 x 1 x 2"};
+  EXPECT_EQ(sub.bricks().shape(), shapes[worldSize() - 1]);
+  const auto solved = static_cast<std::int64_t>(sub.solveTiles(sub.workspace().fluid).size());
+  EXPECT_EQ(sumOverRanks(solved), 6);
+  if (worldSize() > 1) {
+    EXPECT_GT(solved, 0);
+  }
+  sub.advance(kSteps);
+  EXPECT_GT(sub.workspace().fluid.last_iterations, 0);
+  EXPECT_EQ(sub.hash(), expected) << "on " << worldSize() << " ranks, bricks "
+                                  << sub.bricks().shape();
 }
 
 // Nine grains in water about the corner where four cells meet in x and y, the middle one on
