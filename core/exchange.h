@@ -37,7 +37,7 @@ class Exchange {
   // The implicit pressure solve shared (pore_pressure.cpp: solvePressure). Each process solves
   // the cells of its tiles of cells (fw.tiles), in the solve's order (solveOrder); every tile is
   // one process's.
-  virtual const std::vector<std::int32_t>& solveTiles(const FluidWorkspace& fw) = 0;
+  virtual const std::vector<std::int32_t>& solveTiles() const = 0;
   // v at the cells of colour `colour`'s tiles (every colour's: kAllColours) next to another
   // process's tiles (through a face), to it and from it: after each colour of the sweeps.
   static constexpr int kAllColours = -1;

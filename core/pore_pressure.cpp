@@ -390,7 +390,8 @@ void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, 
   }
 }
 
-// Conjugate gradients for A u = b from the last pressure, in fw.solution; returns the iterations.
+// Conjugate gradients for A u = b from the last pressure, in fw.solution, over `tiles` (this
+// process's, in the solve's order); returns the iterations.
 // Serial within a process: an iteration is a few microseconds of work, less than what the
 // barriers between two threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance, r the
 // residual b - A u.
@@ -416,9 +417,8 @@ void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, 
 // preconditioned CG: with rho = T^-1 r, the direction in u is w, r.M^-1 r = sum (D/omega) rho^2,
 // and A w = p + (D - D/omega) w + L w comes from the forward solve; the residual r is updated
 // with it as in plain CG, and the tolerance is checked on r.
-int solvePressure(const FluidModel& fm, FluidWorkspace& fw, Exchange* exchange) {
-  const std::vector<std::int32_t>& tiles =
-      exchange != nullptr ? exchange->solveTiles(fw) : fw.all_tiles;
+int solvePressure(const FluidModel& fm, FluidWorkspace& fw,
+                  const std::vector<std::int32_t>& tiles, Exchange* exchange) {
   const double* b = fw.rhs.data();
   const double* d = fw.diagonal.data();
   const double* dt = fw.factor_diagonal.data();
@@ -502,7 +502,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
   for (int f = 0; f < 6; ++f) open |= (boundedFaceOpen(fm, f) ? 1u : 0u) << f;
   const double* x = fw.solution.data();
   const std::vector<std::int32_t>& tiles =
-      exchange != nullptr ? exchange->solveTiles(fw) : fw.all_tiles;
+      exchange != nullptr ? exchange->solveTiles() : fw.all_tiles;
   const int n_tiles = static_cast<int>(tiles.size());
   int iterations = 0;
 
@@ -552,9 +552,11 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
       for (const FluidWorkspace::CellInflow& in : fw.inflows) fw.rhs[in.cell] += in.volume;
       // From the last pressures, every cell's (the border's read by the residual).
       fw.solution = Eigen::Map<const Eigen::VectorXd>(fs.pressure.data(), n);
-      iterations = solvePressure(fm, fw, exchange);
+      iterations = solvePressure(fm, fw, tiles, exchange);
       // The flows read the solution beside this process's tiles.
-      if (exchange != nullptr) exchange->shareSolveBorder(fw.solution.data(), Exchange::kAllColours);
+      if (exchange != nullptr) {
+        exchange->shareSolveBorder(fw.solution.data(), Exchange::kAllColours);
+      }
     }
 
     // The flows from the solution and the new pressures, cell by cell. A face's volume is

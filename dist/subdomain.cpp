@@ -441,7 +441,7 @@ void Subdomain::listCells() {
   border_buf_.resize(size_);
 }
 
-const std::vector<std::int32_t>& Subdomain::solveTiles(const core::FluidWorkspace&) {
+const std::vector<std::int32_t>& Subdomain::solveTiles() const {
   return solve_tiles_;
 }
 

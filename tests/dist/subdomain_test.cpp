@@ -194,7 +194,7 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   // The pressure solve is shared: every tile is solved by one rank (12 cells across x: two
   // tiles, one each on two ranks).
   const core::FluidWorkspace& fw = sub.workspace().fluid;
-  const auto solved = static_cast<std::int64_t>(sub.solveTiles(fw).size());
+  const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
   EXPECT_EQ(sumOverRanks(solved),
             static_cast<std::int64_t>(core::pressureTiles(scene.model.fluid.grid).size()));
   if (worldSize() == 2) {
@@ -228,7 +228,7 @@ TEST(Subdomain, PressureSolveAcrossTilesOfEveryColourIsOneProcessBits) {
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
   const std::string shapes[] = {"1 x 1 x 1", "2 x 1 x 1", "3 x 1 x 1", "2 x 1 x 2"};
   EXPECT_EQ(sub.bricks().shape(), shapes[worldSize() - 1]);
-  const auto solved = static_cast<std::int64_t>(sub.solveTiles(sub.workspace().fluid).size());
+  const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
   EXPECT_EQ(sumOverRanks(solved), 6);
   if (worldSize() > 1) {
     EXPECT_GT(solved, 0);
