@@ -9,7 +9,9 @@
 // split mask and split batch by batch (the split has no branches but the one on the mask, so a
 // batch runs without mispredictions). All of it runs per fixed chunk of particles, in parallel,
 // and the chunks' per-cell sums are added in chunk order (pore_workspace.h), so the result does
-// not depend on the thread count.
+// not depend on the thread count. A chunk's partial is cleared and added only over the box of
+// cells its spheres reach (their extent, x - r to x + r on each axis), which for a chunk of
+// nearby particles is a small block of the grid.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -82,7 +84,6 @@ struct LocateBatch {
   alignas(64) std::array<Lane<double>, 3> plane;  // out: plane offsets, m
   alignas(64) std::array<Lane<std::int32_t>, 3> at_lo, at_hi;  // out: cell index terms
   alignas(64) Lane<std::int32_t> mask, far;
-  alignas(64) Lane<std::int32_t> cell_min, cell_max;  // out: the least and greatest cell index
 };
 
 struct LocateAxis {
@@ -93,7 +94,7 @@ struct LocateAxis {
 
 [[gnu::target_clones("avx512f", "avx2", "default")]] void locateLanes(
     const std::array<LocateAxis, 3>& axes, int count, LocateBatch& b) {
-  for (int k = 0; k < count; ++k) b.mask[k] = 0, b.far[k] = 0, b.cell_min[k] = 0, b.cell_max[k] = 0;
+  for (int k = 0; k < count; ++k) b.mask[k] = 0, b.far[k] = 0;
   for (int a = 0; a < 3; ++a) {
     const LocateAxis ax = axes[a];
     const double* const x = b.x[a].data();
@@ -121,10 +122,6 @@ struct LocateAxis {
       const std::int32_t c1 = hi < 0 ? hi + ax.n : (hi >= ax.n ? hi - ax.n : hi);
       b.at_lo[a][k] = c0 * ax.stride;
       b.at_hi[a][k] = c1 * ax.stride;
-      // A piece's cell is a sum of one term per axis: the least and greatest are the sums of
-      // each axis's least and greatest.
-      b.cell_min[k] += (c0 < c1 ? c0 : c1) * ax.stride;
-      b.cell_max[k] += (c0 < c1 ? c1 : c0) * ax.stride;
     }
   }
 }
@@ -138,6 +135,42 @@ void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& 
   sp.volume[0] = 4.0 / 3.0 * std::numbers::pi * r * r * r;
   for (auto& row : sp.area) row.fill(0.0);
 }
+
+// The extent of a chunk's spheres, per axis the least x - r and the greatest x + r (a NaN
+// centre or radius: `bad`), and the box of cells it reaches. Each end is located as
+// locateSphere and locateLanes locate a sphere's (floor of the same arithmetic, which is
+// monotone), so the box holds every cell of the chunk's pieces. On a periodic axis a box that
+// wraps takes the whole axis.
+struct ChunkExtent {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  bool bad = false;
+  void add(const Vec3& x, double r) {
+    for (int a = 0; a < 3; ++a) {
+      const double l = x[a] - r, h = x[a] + r;
+      lo[a] = l < lo[a] ? l : lo[a];
+      hi[a] = h > hi[a] ? h : hi[a];
+      bad |= !(l == l) || !(h == h);
+    }
+  }
+  ChunkBox box(const CellGrid& g, const Vec3& inv_width) const {
+    ChunkBox b;
+    if (!(lo[0] <= hi[0])) return b;  // no spheres
+    for (int a = 0; a < 3; ++a) {
+      int l = floorIndex((lo[a] - g.origin[a]) * inv_width[a]);
+      int h = floorIndex((hi[a] - g.origin[a]) * inv_width[a]);
+      if (!g.periodic[a]) {
+        l = std::clamp(l, 0, g.n[a] - 1);
+        h = std::clamp(h, 0, g.n[a] - 1);
+      } else if (bad || l < 0 || h >= g.n[a]) {
+        l = 0, h = g.n[a] - 1;
+      }
+      if (bad) l = 0, h = g.n[a] - 1;
+      b.lo[a] = l, b.hi[a] = h + 1;
+    }
+    return b;
+  }
+};
 
 // The water's boundary moves with the side and plate elements (boundary.h): each adds its
 // pass-on area times its outward travel, dv, to its cells, shared by its volume pieces. For the
@@ -222,18 +255,22 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
       std::array<std::int32_t, 9> start{};
-      // The cells the chunk's pieces lie in, [cell_lo, cell_hi + 1).
-      std::int32_t cell_lo = std::numeric_limits<std::int32_t>::max(), cell_hi = -1;
-      const auto cover = [&](const SpherePieces& sp) {
-        for (std::int32_t c : sp.cell) cell_lo = std::min(cell_lo, c), cell_hi = std::max(cell_hi, c);
-      };
+      // The cells the chunk's pieces lie in.
+      ChunkBox box;
+      ChunkExtent extent;
       if (centre_rule) {
+        // (One cell a sphere: the box of those cells.)
+        box.lo = {g.n[0], g.n[1], g.n[2]};
         for (std::size_t i = begin; i < end; ++i) {
           SpherePieces& sp = fw.pieces[i];
           if (!(sp.x == state.x[i])) centreRulePieces(g, state.x[i], state.radius[i], sp);
           fw.split_mask[i] = -1;
-          cover(sp);
+          const Vec3i p = g.cell(sp.cell[0]);
+          for (int a = 0; a < 3; ++a) {
+            box.lo[a] = std::min(box.lo[a], p[a]), box.hi[a] = std::max(box.hi[a], p[a] + 1);
+          }
         }
+        if (begin == end) box = ChunkBox{};
         start[0] = static_cast<std::int32_t>(end - begin);
       }
       for (std::size_t i0 = begin; i0 < end && !centre_rule; i0 += LocateBatch::kCapacity) {
@@ -242,6 +279,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           const Vec3& x = state.x[i0 + j];
           locate.x[0][j] = x[0], locate.x[1][j] = x[1], locate.x[2][j] = x[2];
           locate.r[j] = state.radius[i0 + j];
+          extent.add(x, locate.r[j]);
           prefetchPieces(fw.pieces, i0 + j, true, false, false);
         }
         locateLanes(axes, count, locate);
@@ -258,7 +296,6 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
             if (!(sp.x == state.x[i])) {
               mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
             }
-            cover(sp);
           } else {
             mask = locate.mask[j];
             sp.x = state.x[i];
@@ -270,8 +307,6 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
               sp.cell[m] = at[0][m & 1] + at[1][(m >> 1) & 1] + at[2][(m >> 2) & 1];
             }
             fw.split_plane[i] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
-            cell_lo = std::min(cell_lo, locate.cell_min[j]);
-            cell_hi = std::max(cell_hi, locate.cell_max[j]);
           }
           fw.split_mask[i] = static_cast<std::int8_t>(mask);
           ++start[mask + 1];
@@ -318,10 +353,15 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       const std::size_t part = static_cast<std::size_t>(k) * n_cells;
       Eigen::Vector4d* const content = fw.chunk_content.data() + part;
       Vec3* const face = fw.chunk_face_area.data() + part;
-      const std::array<std::int32_t, 2> cells = {std::min(cell_lo, cell_hi + 1), cell_hi + 1};
-      fw.chunk_cells[k] = cells;
-      std::fill(content + cells[0], content + cells[1], Eigen::Vector4d::Zero());
-      std::fill(face + cells[0], face + cells[1], Vec3::Zero());
+      if (!centre_rule) box = extent.box(g, inv_width);
+      fw.chunk_box[k] = box;
+      for (int z = box.lo[2]; z < box.hi[2]; ++z) {
+        for (int y = box.lo[1]; y < box.hi[1]; ++y) {
+          const int row = g.index(0, y, z);
+          std::fill(content + row + box.lo[0], content + row + box.hi[0], Eigen::Vector4d::Zero());
+          std::fill(face + row + box.lo[0], face + row + box.hi[0], Vec3::Zero());
+        }
+      }
       for (std::size_t i = begin; i < end; ++i) {
         if (any_dry && fm.dry(state.type[i])) continue;  // not in the water
         const SpherePieces& sp = fw.pieces[i];
@@ -348,20 +388,26 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       fw.n_passing_on[k] = n_listed;
     });
 #pragma omp barrier
-    // 5. Per cell, the chunks in order.
+    // 5. Per cell, the chunks in order, row by row along x.
+    const int n_rows = g.n[1] * g.n[2];
 #pragma omp for schedule(static)
-    for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
-      const int c1 = std::min(n_cells, c0 + kCellBlock);
-      std::array<Eigen::Vector4d, kCellBlock> content;
-      std::fill(content.begin(), content.end(), Eigen::Vector4d::Zero());
-      addChunkPartials(fw.chunk_content, fw.chunk_cells, n_cells, c0, c1, content.data());
-      for (int c = c0; c < c1; ++c) {
-        fs.pore_volume[c] = vc - content[c - c0][0];
-        fw.cell_moment[c] = content[c - c0].tail<3>();
+    for (int row = 0; row < n_rows; ++row) {
+      const int y = row % g.n[1], z = row / g.n[1], first = row * g.n[0];
+      for (int x0 = 0; x0 < g.n[0]; x0 += kCellBlock) {
+        const int x1 = std::min(g.n[0], x0 + kCellBlock);
+        std::array<Eigen::Vector4d, kCellBlock> content;
+        std::fill(content.begin(), content.begin() + (x1 - x0), Eigen::Vector4d::Zero());
+        addChunkPartials(fw.chunk_content, fw.chunk_box, n_cells, first, y, z, x0, x1,
+                         content.data());
+        for (int x = x0; x < x1; ++x) {
+          fs.pore_volume[first + x] = vc - content[x - x0][0];
+          fw.cell_moment[first + x] = content[x - x0].tail<3>();
+        }
+        Vec3* const face = fw.face_solid_area.data() + first;
+        std::fill(face + x0, face + x1, Vec3::Zero());
+        addChunkPartials(fw.chunk_face_area, fw.chunk_box, n_cells, first, y, z, x0, x1,
+                         face + x0);
       }
-      std::fill(fw.face_solid_area.begin() + c0, fw.face_solid_area.begin() + c1, Vec3::Zero());
-      addChunkPartials(fw.chunk_face_area, fw.chunk_cells, n_cells, c0, c1,
-                       fw.face_solid_area.data() + c0);
     }
   }
   if (model.boundary.moving_water_boundary) addMovedBoundaryVolume(model, open, state, ws);

@@ -8,8 +8,8 @@
 // chunk: the particles are cut into kSumChunks fixed index ranges, each scattered in particle
 // order into its own per-cell partial, and each cell adds the partials in chunk order. The
 // chunks run in parallel, yet the bits depend neither on the thread count nor on the schedule.
-// The particles are sorted spatially, so a chunk touches a short range of cells: only that
-// range of its partial is cleared and added (the zeros beyond it would change no sum).
+// The particles are sorted spatially, so a chunk touches a small box of cells: only that box of
+// its partial is cleared and added (the zeros beyond it would change no sum).
 #pragma once
 
 #include <Eigen/Core>
@@ -49,17 +49,27 @@ struct alignas(64) SpherePieces {
 };
 static_assert(sizeof(SpherePieces) == 256, "prefetchPieces takes a sphere's pieces as four lines");
 
-// Adds to sum[c - c0], for each cell c in [c0, c1), the chunks' partials part[k n_cells + c] of
-// the chunks whose cell range holds c, in chunk order: each cell's sum is the one a loop over the
-// chunks per cell gives, but only the ranges are visited.
+// The cells a chunk's pieces may lie in: per axis [lo, hi) of cell coordinates (empty: lo ==
+// hi on every axis).
+struct ChunkBox {
+  std::array<std::int32_t, 3> lo{}, hi{};
+  bool holdsRow(int y, int z) const { return y >= lo[1] && y < hi[1] && z >= lo[2] && z < hi[2]; }
+};
+
+// Adds to sum[x - x0], for each cell (x, y, z) with x in [x0, x1) (its index row_first + x),
+// the chunks' partials part[k n_cells + row_first + x] of the chunks whose box holds it, in
+// chunk order: each cell's sum is the one a loop over the chunks per cell gives (the other
+// chunks' partials there are zero), but only the boxes are visited.
 template <class T>
 inline void addChunkPartials(const std::vector<T>& part,
-                             const std::array<std::array<std::int32_t, 2>, kSumChunks>& ranges,
-                             int n_cells, int c0, int c1, T* sum) {
+                             const std::array<ChunkBox, kSumChunks>& boxes, int n_cells,
+                             int row_first, int y, int z, int x0, int x1, T* sum) {
   for (int k = 0; k < kSumChunks; ++k) {
-    const int lo = std::max(c0, ranges[k][0]), hi = std::min(c1, ranges[k][1]);
-    const T* const p = part.data() + static_cast<std::size_t>(k) * n_cells;
-    for (int c = lo; c < hi; ++c) sum[c - c0] += p[c];
+    const ChunkBox& b = boxes[k];
+    if (!b.holdsRow(y, z)) continue;
+    const int lo = std::max(x0, b.lo[0]), hi = std::min(x1, b.hi[0]);
+    const T* const p = part.data() + static_cast<std::size_t>(k) * n_cells + row_first;
+    for (int x = lo; x < hi; ++x) sum[x - x0] += p[x];
   }
 }
 // Cells per block of those sums.
@@ -184,7 +194,7 @@ struct FluidWorkspace {
   // Per listed element (at its place in passing_on): the water room it carries over its volume,
   // dv / V (pore_volume.cpp, addMovedBoundaryVolume), -.
   std::vector<double> moved_fraction;
-  std::array<std::array<std::int32_t, 2>, kSumChunks> chunk_cells{};  // per chunk: cells [lo, hi)
+  std::array<ChunkBox, kSumChunks> chunk_box{};  // per chunk: the cells of its pieces
   // Per chunk per cell: the solid volume (m^3) and the pieces' velocity moments, the sum of
   // V_m v_i (m^4/s), in one 4-vector (one packed add for all four), and the solid area in its
   // + faces, m^2.
