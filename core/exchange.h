@@ -28,7 +28,8 @@ class Exchange {
   // set with skin_exceeded clear, and partners_packed true only where every record is current.
   virtual void afterDrift(const Model& model, State& state, Workspace& ws) = 0;
   // After the pore volumes, before the pressure: each process's sums are exact only for the
-  // cells it owns (it holds every sphere overlapping them); make every cell's the owner's.
+  // cells it owns (it holds every sphere overlapping them); make those of the cells near its
+  // own, which its stages read, the owners'.
   virtual void afterPoreVolumes(const Model& model, State& state, Workspace& ws) = 0;
   // The rigid loading plate's momentum, force and mass, summed over its elements in element
   // order (integrate.cpp: plateSums), over every process's elements.
@@ -44,8 +45,8 @@ class Exchange {
   virtual void shareSolveBorder(double* v, int colour) = 0;
   // Every process's s added to s, and the largest m; the same on every process.
   virtual void sumSolve(ExactSum& s, double& m) = 0;
-  // Every cell's water, pressure and face flows from the process that solved it (after the
-  // step's flows).
+  // The water, pressure and face flows of the cells near this process's, from the processes
+  // that solved them (after the step's flows).
   virtual void shareWater(FluidState& fs) = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -257,13 +258,25 @@ std::vector<Record> collectOwned(MPI_Comm comm, const core::State& local, const 
   return records;
 }
 
-// Message tags: each step's copies, the pressure solve's border values.
+// Message tags: each step's copies, the pressure solve's border values, the cells near a rank's.
 constexpr int kCopyTag = 7;
 constexpr int kSolveTag = 8;
-// Values a cell: its pore-volume sums (pore volume, velocity moment, face solid areas), and its
-// water after the step (water, pressure, the face flows out of its + and into its - faces).
+constexpr int kCellTag = 9;
+// Values a cell: its pore-volume sums (pore volume, velocity moment, face solid areas), its
+// water after the step (water, pressure, the face flows out of its + and into its - faces), and
+// for the measures all of its state (pore volume, water, pressure, the face flows, the solid
+// areas in its faces at the step's start) and the force stage's gradient and drag factor.
 constexpr int kCellSums = 7;
 constexpr int kCellWater = 8;
+constexpr int kCellState = 12;
+constexpr int kCellForces = 6;
+
+// How far (in cells, on every axis) from its own cells a rank reads the others' (the halo of
+// cells). An owned sphere's centre lies in a cell of its rank's brick, or (within round-off of
+// a cut plane) in the next one; its pieces lie within one more cell; the water's force on a
+// piece reads its cell and that cell's neighbours through a face (the gradients, the face
+// flows), one more: three. The pressure solve reads one (the rows' neighbours).
+constexpr int kHaloCells = 3;
 
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -392,19 +405,6 @@ void Subdomain::listCells() {
   }
   solve_tiles_ = core::solveOrder(colour, &mine);
   for (int c = 0; c < g.count(); ++c) cells_[cell_rank[c]].push_back(c);
-  cell_count_.resize(size_), cell_at_.resize(size_);
-  water_count_.resize(size_), water_at_.resize(size_);
-  int total = 0;
-  for (int r = 0; r < size_; ++r) {
-    const int n = static_cast<int>(cells_[r].size());
-    cell_at_[r] = total * kCellSums;
-    cell_count_[r] = n * kCellSums;
-    water_at_[r] = total * kCellWater;
-    water_count_[r] = n * kCellWater;
-    total += n;
-  }
-  cell_in_.resize(static_cast<std::size_t>(total) * kCellSums);
-  water_in_.resize(static_cast<std::size_t>(total) * kCellWater);
   // The solve's borders, per colour: the cells of this rank's tiles of that colour next to
   // another rank's tiles through a face (sent), and theirs next to this rank's (received); both
   // sides list them alike, ascending.
@@ -439,6 +439,158 @@ void Subdomain::listCells() {
     }
   }
   border_buf_.resize(size_);
+  listHalo(cell_rank);
+}
+
+void Subdomain::listHalo(const std::vector<int>& cell_rank) {
+  const core::CellGrid& g = model_.fluid.grid;
+  halo_send_.assign(size_, {});
+  halo_recv_.assign(size_, {});
+  halo_buf_.resize(size_);
+  if (model_.fluid.scheme != core::FluidModel::Scheme::kImplicit) {
+    // The explicit scheme's step runs on every rank over the whole grid (it is not shared): each
+    // needs every cell's pore-volume sums.
+    for (int r = 0; r < size_; ++r) {
+      if (r == rank_) continue;
+      halo_send_[r] = cells_[rank_];
+      halo_recv_[r] = cells_[r];
+    }
+    return;
+  }
+  // A cell within kHaloCells of this rank's cell c (on every axis, across the periodic seam) is
+  // in its halo; then c is in the halo of that cell's rank too, so both sides list alike.
+  std::vector<int> last_send(size_, -1);
+  for (std::int32_t c : cells_[rank_]) {
+    const core::Vec3i p = g.cell(c);
+    for (int dz = -kHaloCells; dz <= kHaloCells; ++dz) {
+      for (int dy = -kHaloCells; dy <= kHaloCells; ++dy) {
+        for (int dx = -kHaloCells; dx <= kHaloCells; ++dx) {
+          core::Vec3i q = p + core::Vec3i(dx, dy, dz);
+          bool inside = true;
+          for (int a = 0; a < 3; ++a) {
+            if (q[a] >= 0 && q[a] < g.n[a]) continue;
+            if (!g.periodic[a]) inside = false;
+            q[a] = ((q[a] % g.n[a]) + g.n[a]) % g.n[a];
+          }
+          if (!inside) continue;
+          const int d = g.index(q);
+          const int o = cell_rank[d];
+          if (o == rank_) continue;
+          halo_recv_[o].push_back(d);
+          if (last_send[o] != c) halo_send_[o].push_back(c), last_send[o] = c;
+        }
+      }
+    }
+  }
+  for (auto& l : halo_recv_) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+}
+
+std::size_t Subdomain::haloCells() const {
+  std::size_t n = 0;
+  for (const auto& l : halo_recv_) n += l.size();
+  return n;
+}
+
+void Subdomain::forgetFarCells() {
+  if (cells_.empty()) return;
+  const int n = model_.fluid.grid.count();
+  std::vector<std::uint8_t> kept(n, 0);
+  for (std::int32_t c : cells_[rank_]) kept[c] = 1;
+  for (const auto& l : halo_recv_) {
+    for (std::int32_t c : l) kept[c] = 1;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  core::FluidState& fs = local_.fluid;
+  for (int c = 0; c < n; ++c) {
+    if (kept[c]) continue;
+    fs.pressure[c] = fs.pore_volume[c] = fs.water_volume[c] = nan;
+    for (int a = 0; a < 3; ++a) fs.face_flow[a][c] = fs.low_face_flow[a][c] = nan;
+    if (!fs.face_solid_area.empty()) fs.face_solid_area[c] = Vec3::Constant(nan);
+  }
+}
+
+template <class Pack, class Unpack>
+void Subdomain::shareHalo(int per_cell, Pack&& pack, Unpack&& unpack) {
+  requests_.clear();
+  for (int r = 0; r < size_; ++r) {
+    const std::size_t n_send = halo_send_[r].size(), n_recv = halo_recv_[r].size();
+    if (n_send + n_recv == 0) continue;
+    halo_buf_[r].resize((n_send + n_recv) * per_cell);
+    if (n_recv == 0) continue;
+    requests_.emplace_back();
+    MPI_Irecv(halo_buf_[r].data() + n_send * per_cell, static_cast<int>(n_recv * per_cell),
+              MPI_DOUBLE, r, kCellTag, comm_, &requests_.back());
+  }
+  for (int r = 0; r < size_; ++r) {
+    if (halo_send_[r].empty()) continue;
+    double* p = halo_buf_[r].data();
+    for (std::int32_t c : halo_send_[r]) pack(c, p), p += per_cell;
+    const int n = static_cast<int>(halo_send_[r].size()) * per_cell;
+    requests_.emplace_back();
+    MPI_Isend(halo_buf_[r].data(), n, MPI_DOUBLE, r, kCellTag, comm_, &requests_.back());
+    bytes_sent_ += static_cast<std::size_t>(n) * sizeof(double);
+  }
+  if (requests_.empty()) return;
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  for (int r = 0; r < size_; ++r) {
+    const double* p = halo_buf_[r].data() + halo_send_[r].size() * per_cell;
+    for (std::int32_t c : halo_recv_[r]) unpack(c, p), p += per_cell;
+  }
+}
+
+void Subdomain::collectCells(core::FluidState& fs, core::FluidWorkspace* fw,
+                             bool everywhere) const {
+  const int n_cells = model_.fluid.grid.count();
+  const bool forces = fw != nullptr && fw->force_factor.size() == static_cast<std::size_t>(n_cells) &&
+                      fw->gradient.size() == static_cast<std::size_t>(n_cells);
+  const int per = kCellState + (forces ? kCellForces : 0);
+  std::vector<double> mine;
+  mine.reserve(cells_[rank_].size() * per);
+  for (std::int32_t c : cells_[rank_]) {
+    mine.push_back(fs.pore_volume[c]);
+    mine.push_back(fs.water_volume[c]);
+    mine.push_back(fs.pressure[c]);
+    for (int a = 0; a < 3; ++a) mine.push_back(fs.face_flow[a][c]);
+    for (int a = 0; a < 3; ++a) mine.push_back(fs.low_face_flow[a][c]);
+    for (int a = 0; a < 3; ++a) mine.push_back(fs.face_solid_area[c][a]);
+    if (!forces) continue;
+    for (int a = 0; a < 3; ++a) mine.push_back(fw->gradient[c][a]);
+    for (int a = 0; a < 3; ++a) mine.push_back(fw->force_factor[c][a]);
+  }
+  std::vector<int> counts(size_), at(size_);
+  int total = 0;
+  for (int r = 0; r < size_; ++r) {
+    at[r] = total;
+    counts[r] = static_cast<int>(cells_[r].size()) * per;
+    total += counts[r];
+  }
+  const bool here = everywhere || rank_ == 0;
+  std::vector<double> all(here ? static_cast<std::size_t>(total) : 0);
+  if (everywhere) {
+    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(),
+                   counts.data(), at.data(), MPI_DOUBLE, comm_);
+  } else {
+    MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(),
+                counts.data(), at.data(), MPI_DOUBLE, 0, comm_);
+  }
+  if (!here) return;
+  for (int r = 0; r < size_; ++r) {
+    const double* p = all.data() + at[r];
+    for (std::int32_t c : cells_[r]) {
+      fs.pore_volume[c] = *p++;
+      fs.water_volume[c] = *p++;
+      fs.pressure[c] = *p++;
+      for (int a = 0; a < 3; ++a) fs.face_flow[a][c] = *p++;
+      for (int a = 0; a < 3; ++a) fs.low_face_flow[a][c] = *p++;
+      for (int a = 0; a < 3; ++a) fs.face_solid_area[c][a] = *p++;
+      if (!forces) continue;
+      for (int a = 0; a < 3; ++a) fw->gradient[c][a] = *p++;
+      for (int a = 0; a < 3; ++a) fw->force_factor[c][a] = *p++;
+    }
+  }
 }
 
 const std::vector<std::int32_t>& Subdomain::solveTiles() const {
@@ -507,26 +659,20 @@ void Subdomain::sumSolve(core::ExactSum& s, double& m) {
 
 void Subdomain::shareWater(core::FluidState& fs) {
   const auto t0 = std::chrono::steady_clock::now();
-  water_out_.clear();
-  for (std::int32_t c : cells_[rank_]) {
-    water_out_.push_back(fs.water_volume[c]);
-    water_out_.push_back(fs.pressure[c]);
-    for (int a = 0; a < 3; ++a) water_out_.push_back(fs.face_flow[a][c]);
-    for (int a = 0; a < 3; ++a) water_out_.push_back(fs.low_face_flow[a][c]);
-  }
-  MPI_Allgatherv(water_out_.data(), static_cast<int>(water_out_.size()), MPI_DOUBLE,
-                 water_in_.data(), water_count_.data(), water_at_.data(), MPI_DOUBLE, comm_);
-  bytes_sent_ += water_out_.size() * sizeof(double) * static_cast<std::size_t>(size_ - 1);
-  for (int r = 0; r < size_; ++r) {
-    if (r == rank_) continue;
-    const double* p = water_in_.data() + water_at_[r];
-    for (std::int32_t c : cells_[r]) {
-      fs.water_volume[c] = *p++;
-      fs.pressure[c] = *p++;
-      for (int a = 0; a < 3; ++a) fs.face_flow[a][c] = *p++;
-      for (int a = 0; a < 3; ++a) fs.low_face_flow[a][c] = *p++;
-    }
-  }
+  shareHalo(
+      kCellWater,
+      [&](std::int32_t c, double* p) {
+        p[0] = fs.water_volume[c];
+        p[1] = fs.pressure[c];
+        for (int a = 0; a < 3; ++a) p[2 + a] = fs.face_flow[a][c];
+        for (int a = 0; a < 3; ++a) p[5 + a] = fs.low_face_flow[a][c];
+      },
+      [&](std::int32_t c, const double* p) {
+        fs.water_volume[c] = p[0];
+        fs.pressure[c] = p[1];
+        for (int a = 0; a < 3; ++a) fs.face_flow[a][c] = p[2 + a];
+        for (int a = 0; a < 3; ++a) fs.low_face_flow[a][c] = p[5 + a];
+      });
   countSolveMessages(t0);
 }
 
@@ -534,24 +680,18 @@ void Subdomain::afterPoreVolumes(const core::Model&, core::State& state, core::W
   const auto t0 = std::chrono::steady_clock::now();
   core::FluidWorkspace& fw = ws.fluid;
   std::vector<double>& pv = state.fluid.pore_volume;
-  cell_out_.clear();
-  for (std::int32_t c : cells_[rank_]) {
-    cell_out_.push_back(pv[c]);
-    for (int a = 0; a < 3; ++a) cell_out_.push_back(fw.cell_moment[c][a]);
-    for (int a = 0; a < 3; ++a) cell_out_.push_back(fw.face_solid_area[c][a]);
-  }
-  MPI_Allgatherv(cell_out_.data(), static_cast<int>(cell_out_.size()), MPI_DOUBLE, cell_in_.data(),
-                 cell_count_.data(), cell_at_.data(), MPI_DOUBLE, comm_);
-  bytes_sent_ += cell_out_.size() * sizeof(double) * static_cast<std::size_t>(size_ - 1);
-  for (int r = 0; r < size_; ++r) {
-    if (r == rank_) continue;
-    const double* p = cell_in_.data() + cell_at_[r];
-    for (std::int32_t c : cells_[r]) {
-      pv[c] = *p++;
-      for (int a = 0; a < 3; ++a) fw.cell_moment[c][a] = *p++;
-      for (int a = 0; a < 3; ++a) fw.face_solid_area[c][a] = *p++;
-    }
-  }
+  shareHalo(
+      kCellSums,
+      [&](std::int32_t c, double* p) {
+        p[0] = pv[c];
+        for (int a = 0; a < 3; ++a) p[1 + a] = fw.cell_moment[c][a];
+        for (int a = 0; a < 3; ++a) p[4 + a] = fw.face_solid_area[c][a];
+      },
+      [&](std::int32_t c, const double* p) {
+        pv[c] = p[0];
+        for (int a = 0; a < 3; ++a) fw.cell_moment[c][a] = p[1 + a];
+        for (int a = 0; a < 3; ++a) fw.face_solid_area[c][a] = p[4 + a];
+      });
   ws.stage_seconds[static_cast<std::size_t>(core::Stage::kExchange)] += seconds(t0);
 }
 
@@ -748,9 +888,13 @@ core::State Subdomain::gather() const {
   bool listed = false;
   std::vector<Record> records =
       collectOwned(comm_, local_, ws_, gid_, owned_, false, false, listed);
+  core::FluidState fluid = local_.fluid;
+  if (model_.fluid.enabled && !fluid.pressure.empty()) collectCells(fluid, nullptr, false);
   if (rank_ != 0) return core::State{};
   std::vector<std::uint32_t> gid;
-  return assemble(local_, records, listed, model_.walls.size(), gid);
+  core::State whole = assemble(local_, records, listed, model_.walls.size(), gid);
+  whole.fluid = std::move(fluid);
+  return whole;
 }
 
 void Subdomain::gatherAll(const core::Model& model, core::State& whole,
@@ -776,9 +920,10 @@ void Subdomain::gatherAll(const core::Model& model, core::State& whole,
   ws.stage_seconds = ws_.stage_seconds;
   ws.n_rebuilds = ws_.n_rebuilds;
   if (model.fluid.enabled && !whole.fluid.pressure.empty()) {
-    // The grid's arrays are every rank's alike; the pieces, from the whole state's spheres
-    // (the pore volumes they sum to are the ones the ranks summed, bit for bit).
+    // Each cell's state and force factors from its rank; the pieces, from the whole state's
+    // spheres (the pore volumes they sum to are the ones the ranks summed, bit for bit).
     ws.fluid = ws_.fluid;
+    collectCells(whole.fluid, &ws.fluid, true);
     core::computePoreVolumes(model, whole, ws);
   }
 }

@@ -15,19 +15,23 @@
 // halo of. The rank whose brick holds its centre owns it until the next rebuild. The springs thus
 // follow an element across a cut and across the periodic seam.
 //
-// The pore water: every rank keeps the whole core::FluidState. Each step every rank sums the
-// pore volumes exactly for the cells of its brick (the bricks are cut on the faces of the
-// pressure solve's tiles of cells, and it holds every sphere overlapping them: the halo is wider
-// than a diameter), in the same chunks of global element numbers as one process, and sends them
-// to all. The implicit pressure step is shared (core::Exchange): each rank assembles and solves
-// the rows of the tiles in its brick, colour by colour, sending each colour's border cells to
-// its neighbours after the colour's sweep, adds its dot products' tile partials exactly with the
+// The pore water: each rank owns the cells of its brick (the bricks are cut on the faces of the
+// pressure solve's tiles of cells) and keeps them, and a halo of the cells within three of
+// them, current in its core::FluidState (the rest of the grid's arrays it holds go stale). Each
+// step every rank sums the pore volumes exactly for its cells (it holds every sphere
+// overlapping them: the grains' halo is wider than a diameter), in the same chunks of global
+// element numbers as one process, and sends them to the ranks whose halo holds them. The
+// implicit pressure step is shared (core::Exchange): each rank assembles and solves the rows of
+// the tiles in its brick, colour by colour, sending each colour's border cells to its
+// neighbours after the colour's sweep, adds its dot products' tile partials exactly with the
 // others' (core/exact_sum.h), takes its cells' flows, and sends its cells' water, pressure and
-// face flows to all. The water is thus conserved as in one process, bit for bit.
+// face flows to the ranks whose halo holds them. The water is thus conserved as in one process,
+// bit for bit. (The explicit scheme's step is not shared: there every rank gets every cell's
+// sums and steps the whole grid.)
 //
 // gather() puts the whole run back into one State in global order, the State one process would
-// have (the candidate list included), so a checkpoint from any number of ranks resumes on any
-// other number.
+// have (the candidate list and every cell's water from its owner included), so a checkpoint from
+// any number of ranks resumes on any other number.
 #pragma once
 
 #include <mpi.h>
@@ -86,6 +90,14 @@ class Subdomain final : public core::Exchange {
   int rank() const { return rank_; }
   int ranks() const { return size_; }
   MPI_Comm comm() const { return comm_; }
+  // The other ranks' cells this rank keeps current (its halo of cells: those within three
+  // cells of its own), and the number it owns.
+  std::size_t haloCells() const;
+  std::size_t ownedCells() const { return cells_.empty() ? 0 : cells_[rank_].size(); }
+  // Sets every value of the cells this rank does not keep current (neither its own nor in its
+  // halo) to NaN in its state: what a rank holding only its part of the grid would hold. A run
+  // that then gives the one-process bits read none of them.
+  void forgetFarCells();
   // Bytes this rank sent since construction: each step's copies, and the dealings at rebuilds.
   std::uint64_t bytesSent() const { return bytes_sent_; }
   // Since construction, on this rank: the dealings (one per rebuild), the owned elements that
@@ -116,6 +128,14 @@ class Subdomain final : public core::Exchange {
   void sortOwnership();                     // owned_/ghost_ lists from is_owned_
   void numberLocally();                     // what the engine indexes by element, for this part
   void listCells();                         // which rank owns which cells of the water
+  void listHalo(const std::vector<int>& cell_rank);  // the cells near each rank's, both ways
+  // The cells near the other ranks' (per_cell values each, packed by pack(c, p)) to them, and
+  // theirs near this rank's from them (unpack(c, p)).
+  template <class Pack, class Unpack>
+  void shareHalo(int per_cell, Pack&& pack, Unpack&& unpack);
+  // Every cell's state (and with fw, its force factors) from its rank, on rank 0 or everywhere.
+  // Collective.
+  void collectCells(core::FluidState& fs, core::FluidWorkspace* fw, bool everywhere) const;
   void countSolveMessages(std::chrono::steady_clock::time_point t0);
 
   MPI_Comm comm_;
@@ -137,21 +157,20 @@ class Subdomain final : public core::Exchange {
   std::vector<std::vector<double>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
 
-  // The water: every rank keeps the whole grid (core::FluidState) and solves the pressure on
-  // it; the pore volumes it sums exactly are those of the cells in its brick, cells_[r] for rank
-  // r (ascending), sent to all after each step's sums (7 values a cell).
+  // The water: rank r owns the cells in its brick, cells_[r] (ascending). Every rank keeps the
+  // whole grid's arrays (core::FluidState), current for its own cells and the halo of cells
+  // within kHaloCells of them: to rank r it sends halo_send_[r], its cells in r's halo, and
+  // from r it receives halo_recv_[r], r's cells in its halo (both ascending), after each step's
+  // pore-volume sums (7 values a cell) and after the water's step (8 values).
   std::vector<std::vector<std::int32_t>> cells_;
-  std::vector<double> cell_out_, cell_in_;
-  std::vector<int> cell_count_, cell_at_;
+  std::vector<std::vector<std::int32_t>> halo_send_, halo_recv_;
+  std::vector<std::vector<double>> halo_buf_;
   // The implicit solve: this rank's tiles (core::pressureTiles, those in its brick, in the
   // solve's order), per colour (and last for all colours) the cells it sends to and receives
-  // from each rank after that colour's sweeps (the tiles' borders, ascending), and the water
-  // after the step, from each cell's rank to all (8 values a cell, cells_ order).
+  // from each rank after that colour's sweeps (the tiles' borders, ascending).
   std::vector<std::int32_t> solve_tiles_;
   std::vector<std::vector<std::vector<std::int32_t>>> border_send_, border_recv_;
   std::vector<std::vector<double>> border_buf_;
-  std::vector<double> water_out_, water_in_;
-  std::vector<int> water_count_, water_at_;
   MPI_Op solve_op_ = MPI_OP_NULL;  // the dot products' reduction (made on first use)
   // Per element in global order, the model's reference travel of the water's moving boundary;
   // model_ holds this part's, in local order.

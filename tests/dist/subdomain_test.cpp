@@ -185,6 +185,7 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   MPI_Bcast(&expected, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
   test::Scene scene = wetPourScene();
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
+  sub.forgetFarCells();  // the hash below then shows that no rank reads beyond its halo
   EXPECT_EQ(sub.bricks().shape(), std::to_string(worldSize()) + " x 1 x 1");
   const std::vector<double>& cut = sub.bricks().axis[0].cut;
   for (std::size_t k = 1; k + 1 < cut.size(); ++k) {
@@ -228,6 +229,19 @@ TEST(Subdomain, PressureSolveAcrossTilesOfEveryColourIsOneProcessBits) {
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
   const std::string shapes[] = {"1 x 1 x 1", "2 x 1 x 1", "3 x 1 x 1", "2 x 1 x 2"};
   EXPECT_EQ(sub.bricks().shape(), shapes[worldSize() - 1]);
+  // Each rank keeps its own cells and a halo three cells deep: on 2 and 3 ranks (slabs across
+  // x, at least 8 cells wide) three layers of 8 x 14 cells on either side. The others' cells
+  // are set to NaN: the hash below then shows that no rank reads them.
+  const auto owned_cells = static_cast<std::int64_t>(sub.ownedCells());
+  EXPECT_EQ(sumOverRanks(owned_cells), g.count());
+  if (worldSize() == 2 || worldSize() == 3) {
+    EXPECT_EQ(sub.haloCells(), 6u * 8u * 14u);
+  }
+  if (worldSize() > 1) {
+    EXPECT_GT(sub.haloCells(), 0u);
+    EXPECT_LT(static_cast<std::int64_t>(sub.haloCells()), g.count() - owned_cells);
+  }
+  sub.forgetFarCells();
   const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
   EXPECT_EQ(sumOverRanks(solved), 6);
   if (worldSize() > 1) {
@@ -294,6 +308,7 @@ TEST(Subdomain, SphereAtACornerGivesItsPiecesToCellsOfFourRanks) {
     EXPECT_EQ(owners, (std::vector<int>{0, 1, 2, 3}));
   }
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state, &bricks);
+  sub.forgetFarCells();
   sub.advance(kSteps);
   EXPECT_EQ(sub.hash(), expected) << "on " << n << " ranks, bricks " << bricks.shape();
 }
