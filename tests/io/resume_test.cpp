@@ -3,8 +3,13 @@
 // controller and history; the replay file too), and in-process a save / load / continue equals continuing.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <array>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <random>
 #include <thread>
 
@@ -98,9 +103,12 @@ TEST(Resume, KilledRunResumesBitForBit) {
 }
 
 
-// kill -9 at random moments of a run that checkpoints every 10 steps, every other time as soon as
-// a checkpoint's temporary file is there (inside its write): the checkpoint on disk is always a whole one (its checksum holds,
-// or --resume would refuse it), and the resumed run ends in the bytes of the unbroken one.
+// kill -9 at random moments of a run that checkpoints every 10 steps (a hundred checkpoints in
+// all), every other time as soon as a checkpoint's temporary file is there (inside its write):
+// the checkpoint on disk is always a whole one (its checksum holds, or --resume would refuse
+// it), and the resumed run ends in the bytes of the unbroken one. The moments are counted in the
+// run's own checkpoints (after a random number of them, then a random fraction of a
+// checkpoint's interval), not in time, so a machine slowed by other work moves them with it.
 TEST(Resume, KilledAtRandomWhileCheckpointingKeepsAWholeCheckpoint) {
   const std::string dir = scratch("resume-kill-random");
   const std::string common = " --until 0.008 --set time.checkpoint_steps=10 --set specimen.cache_dir=" + specimenCache();
@@ -108,13 +116,17 @@ TEST(Resume, KilledAtRandomWhileCheckpointingKeepsAWholeCheckpoint) {
                   dir + "/w.txt"),
             0)
       << slurp(dir + "/w.txt");
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(shell(program() + " run demo --out " + dir + "/full" + common, dir + "/full.txt"), 0) << slurp(dir + "/full.txt");
-  const double whole_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const std::string full_ckpt = slurp(dir + "/full/checkpoint.qs");
   const std::string full_history = slurp(dir + "/full/history.csv");
   ASSERT_FALSE(full_ckpt.empty());
 
+  // A checkpoint's identity on disk: each write renames a new file over it.
+  const auto stamp = [](const std::string& path) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) return std::array<long, 3>{0, 0, 0};
+    return std::array<long, 3>{static_cast<long>(st.st_ino), st.st_mtim.tv_sec, st.st_mtim.tv_nsec};
+  };
   std::mt19937 rng(20261217);
   int killed = 0, mid_write = 0, resumed = 0;
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -122,10 +134,22 @@ TEST(Resume, KilledAtRandomWhileCheckpointingKeepsAWholeCheckpoint) {
     std::filesystem::create_directories(out);
     const pid_t pid = spawnDemo(out, "0.008", 10);
     ASSERT_GT(pid, 0);
-    const double at = std::uniform_real_distribution<double>(0.15, 0.9)(rng) * whole_ms;
-    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(1000.0 * at)));
+    // After the first checkpoint, `wait` more of them (of the hundred), polled every 0.1 ms.
+    const int wait = std::uniform_int_distribution<int>(0, 60)(rng);
+    const std::string ckpt = out + "/checkpoint.qs";
+    std::array<long, 3> last{0, 0, 0};
+    int seen = -1;
+    bool ended = false;
+    for (int poll = 0; poll < 1200000 && seen < wait && !ended; ++poll) {
+      const std::array<long, 3> now = stamp(ckpt);
+      if (now[0] != 0 && now != last) last = now, ++seen;
+      ended = waitpid(pid, nullptr, WNOHANG) == pid;
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+    if (ended) continue;  // it finished first
+    ASSERT_GE(seen, 0) << "no checkpoint appeared";
     // Every other try waits from there for a checkpoint's temporary to appear and kills the run
-    // in the middle of writing it.
+    // in the middle of writing it; the others, after up to a third of a checkpoint's interval.
     const auto writing = [&] {
       std::error_code ec;
       for (const auto& e : std::filesystem::directory_iterator(out, ec)) {
@@ -133,18 +157,22 @@ TEST(Resume, KilledAtRandomWhileCheckpointingKeepsAWholeCheckpoint) {
       }
       return false;
     };
-    for (int spin = 0; attempt % 2 == 1 && spin < 200000 && !writing(); ++spin) {
+    if (attempt % 2 == 1) {
+      for (int spin = 0; spin < 200000 && !writing(); ++spin) {
+      }
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, 2000)(rng)));
     }
-    kill(pid, SIGKILL);
     int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFSIGNALED(status)) continue;  // it finished first
+    if (kill(pid, SIGKILL) != 0 || waitpid(pid, &status, 0) != pid || !WIFSIGNALED(status)) {
+      continue;  // it finished first
+    }
     ++killed;
     for (const auto& e : std::filesystem::directory_iterator(out)) {
       if (e.path().filename().string().rfind("checkpoint.qs.tmp.", 0) == 0) ++mid_write;
     }
-    if (!std::filesystem::exists(out + "/checkpoint.qs")) continue;  // killed before the first
-    SCOPED_TRACE("attempt " + std::to_string(attempt) + ", killed after " + std::to_string(at) + " ms");
+    SCOPED_TRACE("attempt " + std::to_string(attempt) + ", killed after " + std::to_string(seen) + " more checkpoints");
+    ASSERT_TRUE(std::filesystem::exists(ckpt));
     ASSERT_EQ(shell(program() + " run demo --resume --out " + out + common, out + "/resumed.txt"), 0)
         << slurp(out + "/resumed.txt");
     EXPECT_TRUE(full_ckpt == slurp(out + "/checkpoint.qs")) << "final checkpoints differ";
