@@ -83,7 +83,6 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   const FluidState& fs = state.fluid;
   FluidWorkspace& fw = ws.fluid;
   prepareFluidWorkspace(model, state, ws);
-  const int n_cells = g.count();
   const std::size_t n = state.size();
   std::array<double, 6> u_face{};
   for (int f = 0; f < 6; ++f) u_face[f] = facePressure(fm.faces[f], state.time);
@@ -128,9 +127,12 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     // unit solid volume. Part 1 gives the cell half of every cut-face force on either side of
     // each of its faces: across a face of solid area S (the spheres' cross-sections in it,
     // summed by computePoreVolumes) that is -S du / 2.
+    // (The cells this process keeps: FluidWorkspace::cell_runs, each along x in one row.)
+    const int n_runs = static_cast<int>(fw.cell_runs.size());
 #pragma omp for schedule(static)
-    for (int c0 = 0; c0 < n_cells; c0 += kCellBlock) {
-      const int c1 = std::min(n_cells, c0 + kCellBlock);
+    for (int k = 0; k < n_runs; ++k) {
+      const int c0 = fw.cell_runs[k].row * g.n[0] + fw.cell_runs[k].x0;
+      const int c1 = c0 + fw.cell_runs[k].x1 - fw.cell_runs[k].x0;
       Vec3i p = g.cell(c0);  // the cell's (j, k, l), stepped along with c
       for (int c = c0; c < c1; ++c) {
         const double u = fs.pressure[c];

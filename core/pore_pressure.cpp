@@ -91,32 +91,47 @@ inline double boundaryConductance(const FluidModel& fm, const FluidWorkspace& fw
 // The velocity each cell carries its water at, and the flux the grains carry through each
 // internal face (the header above; fw.carried_velocity, fw.face_advection). Serial: a few
 // operations per cell, against the solve's hundreds.
+// The water the grains carry across internal face f over the step, as a rate (m^3/s): its
+// open area times the mean of its two cells' carried velocities, added to the cells' nets.
+inline void carryAcross(const FluidModel& fm, FluidWorkspace& fw, const FluidState& fs,
+                        const std::vector<Vec3>& start_area, double vc, int f) {
+  const CellFace& cf = fw.faces[f];
+  const int a = cf.axis;
+  const double area = fm.grid.faceArea(a);
+  const double mc = fw.carried_velocity[cf.c][a], md = fw.carried_velocity[cf.d][a];
+  const double solid_area = 0.5 * (start_area[cf.c][a] + fw.face_solid_area[cf.c][a]);
+  const double q =
+      fm.centre_rule
+          ? 0.5 * area * (fs.pore_volume[cf.c] / vc * mc + fs.pore_volume[cf.d] / vc * md)
+          : (area - solid_area) * (0.5 * (mc + md));
+  fw.face_advection[f] = q;
+  fw.carried_net[cf.c] += q;
+  fw.carried_net[cf.d] -= q;
+}
+
 void computeCarriedWater(const FluidModel& fm, FluidWorkspace& fw, const FluidState& fs) {
   const CellGrid& g = fm.grid;
-  const int n = g.count();
-  for (int c = 0; c < n; ++c) {
-    fw.carried_velocity[c] = fw.cell_moment[c] / dragSharingVolume(fm, fs.pore_volume[c]);
+  for (const CellRun& run : fw.cell_runs) {
+    for (int c = run.row * g.n[0] + run.x0; c < run.row * g.n[0] + run.x1; ++c) {
+      fw.carried_velocity[c] = fw.cell_moment[c] / dragSharingVolume(fm, fs.pore_volume[c]);
+    }
   }
-  const int n_faces = static_cast<int>(fw.faces.size());
   const double vc = g.cellVolume();
   std::fill(fw.carried_net.begin(), fw.carried_net.end(), 0.0);
   // The face's solid area at the step's start (a state from before the first pore-volume stage
   // has none: the end's then).
   const std::vector<Vec3>& start_area =
       fs.face_solid_area.size() == fw.face_solid_area.size() ? fs.face_solid_area : fw.face_solid_area;
-  for (int f = 0; f < n_faces; ++f) {
-    const CellFace& cf = fw.faces[f];
-    const int a = cf.axis;
-    const double area = g.faceArea(a);
-    const double mc = fw.carried_velocity[cf.c][a], md = fw.carried_velocity[cf.d][a];
-    const double solid_area = 0.5 * (start_area[cf.c][a] + fw.face_solid_area[cf.c][a]);
-    const double q =
-        fm.centre_rule
-            ? 0.5 * area * (fs.pore_volume[cf.c] / vc * mc + fs.pore_volume[cf.d] / vc * md)
-            : (area - solid_area) * (0.5 * (mc + md));
-    fw.face_advection[f] = q;
-    fw.carried_net[cf.c] += q;
-    fw.carried_net[cf.d] -= q;
+  // The faces in their order (listed by their lower cell, then axis): the kept cells' + faces.
+  // Those are all the faces of each kept cell whose - neighbours are kept too (a shared run's
+  // own cells, inside their halo), so such a cell's net is summed as over every face.
+  for (const CellRun& run : fw.cell_runs) {
+    for (int c = run.row * g.n[0] + run.x0; c < run.row * g.n[0] + run.x1; ++c) {
+      for (int a = 0; a < 3; ++a) {
+        const std::int32_t f = fw.face_of[2 * a + 1][c];
+        if (f >= 0) carryAcross(fm, fw, fs, start_area, vc, f);
+      }
+    }
   }
 }
 
@@ -788,12 +803,35 @@ std::vector<std::int32_t> solveOrder(const std::vector<std::int32_t>& colour,
   return order;
 }
 
+// The kept cells (all, without a list) as runs along x of at most kCellBlock cells.
+void listCellRuns(const CellGrid& g, const std::vector<std::int32_t>& kept, FluidWorkspace& fw) {
+  fw.cell_runs.clear();
+  fw.runs_kept_count = kept.size();
+  const auto add = [&](int c) {
+    const int row = c / g.n[0], x = c - row * g.n[0];
+    if (!fw.cell_runs.empty()) {
+      CellRun& last = fw.cell_runs.back();
+      if (last.row == row && last.x1 == x && last.x1 - last.x0 < kCellBlock) {
+        ++last.x1;
+        return;
+      }
+    }
+    fw.cell_runs.push_back({row, x, x + 1});
+  };
+  if (kept.empty()) {
+    for (int c = 0; c < g.count(); ++c) add(c);
+  } else {
+    for (std::int32_t c : kept) add(c);
+  }
+}
+
 void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws) {
   const FluidModel& fm = model.fluid;
   const CellGrid& g = fm.grid;
   FluidWorkspace& fw = ws.fluid;
   const bool same_grid = fw.built && fw.grid_n == g.n && fw.grid_origin == g.origin &&
                          fw.grid_width == g.width && fw.centre_rule == fm.centre_rule;
+  if (same_grid && fw.runs_kept_count != ws.kept_cells.size()) listCellRuns(g, ws.kept_cells, fw);
   if (same_grid && fw.pieces.size() == state.size()) return;
   const auto sizePerParticle = [&] {
     fw.pieces.assign(state.size(), SpherePieces{});
@@ -857,6 +895,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
     }
   }
   listTileRows(g, fw);
+  listCellRuns(g, ws.kept_cells, fw);
   // Drained faces: the face pressure acts half a cell from the centre.
   fw.boundary_conductance.assign(6 * static_cast<std::size_t>(n), 0.0);
   fw.on_region_face.assign(n, 0);
@@ -894,9 +933,13 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_t
     const double gamma_w = waterUnitWeight(model);
     for (int a = 0; a < 3; ++a) fw.mobility[a] = fm.permeability[a] / gamma_w;
     if (fm.kozeny_carman) {
+      const int n_runs = static_cast<int>(fw.cell_runs.size());
 #pragma omp parallel for schedule(static) num_threads(n_threads)
-      for (int c = 0; c < n; ++c) {
-        fw.cell_permeability_factor[c] = permeabilityFactor(fm, cellPorosity(fm, fs, c));
+      for (int k = 0; k < n_runs; ++k) {
+        const CellRun& run = fw.cell_runs[k];
+        for (int c = run.row * fm.grid.n[0] + run.x0; c < run.row * fm.grid.n[0] + run.x1; ++c) {
+          fw.cell_permeability_factor[c] = permeabilityFactor(fm, cellPorosity(fm, fs, c));
+        }
       }
     }
     fs.time = t1;

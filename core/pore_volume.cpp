@@ -365,11 +365,12 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       for (std::size_t i = begin; i < end; ++i) {
         if (any_dry && fm.dry(state.type[i])) continue;  // not in the water
         const SpherePieces& sp = fw.pieces[i];
-        // (1, v): a piece adds its volume and its velocity moment in one go.
-        Eigen::Vector4d unit_moment(1.0, 0.0, 0.0, 0.0);
-        if (advect && !open.beyond(state.x[i], state.radius[i])) {
-          unit_moment.tail<3>() = state.v[i];
-        }
+        // (1, v): a piece adds its volume and its velocity moment in one go. (Made from its
+        // four values at once: written into a zero vector's tail, it stalled the loop, its
+        // reads waiting on the partial writes.)
+        const bool carries = advect && !open.beyond(state.x[i], state.radius[i]);
+        const Vec3 v = carries ? state.v[i] : Vec3::Zero();
+        const Eigen::Vector4d unit_moment(1.0, v[0], v[1], v[2]);
         forEachPiece(sp, [&](int m) { content[sp.cell[m]] += sp.volume[m] * unit_moment; });
         forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
           face[sp.cell[m_lo]][a] += area;
@@ -388,13 +389,14 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       fw.n_passing_on[k] = n_listed;
     });
 #pragma omp barrier
-    // 5. Per cell, the chunks in order, row by row along x.
-    const int n_rows = g.n[1] * g.n[2];
+    // 5. Per cell (those this process keeps: FluidWorkspace::cell_runs), the chunks in order.
+    const int n_runs = static_cast<int>(fw.cell_runs.size());
 #pragma omp for schedule(static)
-    for (int row = 0; row < n_rows; ++row) {
-      const int y = row % g.n[1], z = row / g.n[1], first = row * g.n[0];
-      for (int x0 = 0; x0 < g.n[0]; x0 += kCellBlock) {
-        const int x1 = std::min(g.n[0], x0 + kCellBlock);
+    for (int k = 0; k < n_runs; ++k) {
+      const CellRun& run = fw.cell_runs[k];
+      const int y = run.row % g.n[1], z = run.row / g.n[1], first = run.row * g.n[0];
+      {
+        const int x0 = run.x0, x1 = run.x1;
         std::array<Eigen::Vector4d, kCellBlock> content;
         std::fill(content.begin(), content.begin() + (x1 - x0), Eigen::Vector4d::Zero());
         addChunkPartials(fw.chunk_content, fw.chunk_box, n_cells, first, y, z, x0, x1,

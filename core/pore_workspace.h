@@ -179,8 +179,17 @@ struct CellFace {
   std::int32_t axis = 0;
 };
 
+// A run of cells along x within one row (y, z) of the grid: cells row n_x + [x0, x1).
+struct CellRun {
+  std::int32_t row = 0, x0 = 0, x1 = 0;
+};
+
 struct FluidWorkspace {
   bool built = false;
+  // The cells the per-cell stages visit (Workspace::kept_cells, every cell when that is empty)
+  // as runs of at most kCellBlock cells, in index order; built for kept_count kept cells.
+  std::vector<CellRun> cell_runs;
+  std::size_t runs_kept_count = 0;
   Vec3 grid_origin = Vec3::Zero(), grid_width = Vec3::Zero();  // the grid it was built for, m
   Vec3i grid_n = Vec3i::Zero();
   bool centre_rule = false;                                       // and the volume rule

@@ -141,6 +141,9 @@ struct Workspace {
   // global chunk here (kSumChunks + 1 entries), so its sums run chunk by chunk as one process's
   // do. Empty: chunk k starts at chunkBegin(n, k).
   std::vector<std::size_t> sum_chunk_start;
+  // The cells the water's per-cell stages compute (ascending): one process of a shared run
+  // keeps only its own cells and a halo of them current (dist/subdomain.h). Empty: every cell.
+  std::vector<std::int32_t> kept_cells;
 
   std::array<double, kStageCount> stage_seconds{};  // wall time per stage since reset, s
   std::int64_t n_rebuilds = 0;

@@ -339,6 +339,7 @@ void Subdomain::takePart(const core::State& whole) {
   }
   local_ = assemble(whole, records, core::hasCandidateList(whole), n_walls, gid_);
   ws_ = core::Workspace{};
+  ws_.kept_cells = kept_cells_;
   settle();
 }
 
@@ -447,6 +448,7 @@ void Subdomain::listHalo(const std::vector<int>& cell_rank) {
   halo_send_.assign(size_, {});
   halo_recv_.assign(size_, {});
   halo_buf_.resize(size_);
+  kept_cells_.clear();
   if (model_.fluid.scheme != core::FluidModel::Scheme::kImplicit) {
     // The explicit scheme's step runs on every rank over the whole grid (it is not shared): each
     // needs every cell's pore-volume sums.
@@ -486,6 +488,10 @@ void Subdomain::listHalo(const std::vector<int>& cell_rank) {
     std::sort(l.begin(), l.end());
     l.erase(std::unique(l.begin(), l.end()), l.end());
   }
+  // The water's per-cell stages compute these cells only.
+  kept_cells_ = cells_[rank_];
+  for (const auto& l : halo_recv_) kept_cells_.insert(kept_cells_.end(), l.begin(), l.end());
+  std::sort(kept_cells_.begin(), kept_cells_.end());
 }
 
 std::size_t Subdomain::haloCells() const {

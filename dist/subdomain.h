@@ -165,6 +165,9 @@ class Subdomain final : public core::Exchange {
   std::vector<std::vector<std::int32_t>> cells_;
   std::vector<std::vector<std::int32_t>> halo_send_, halo_recv_;
   std::vector<std::vector<double>> halo_buf_;
+  // Its own cells and its halo, ascending: the cells its stages compute (core::Workspace::
+  // kept_cells; empty, every cell, with the explicit scheme).
+  std::vector<std::int32_t> kept_cells_;
   // The implicit solve: this rank's tiles (core::pressureTiles, those in its brick, in the
   // solve's order), per colour (and last for all colours) the cells it sends to and receives
   // from each rank after that colour's sweeps (the tiles' borders, ascending).

@@ -194,7 +194,6 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   }
   // The pressure solve is shared: every tile is solved by one rank (12 cells across x: two
   // tiles, one each on two ranks).
-  const core::FluidWorkspace& fw = sub.workspace().fluid;
   const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
   EXPECT_EQ(sumOverRanks(solved),
             static_cast<std::int64_t>(core::pressureTiles(scene.model.fluid.grid).size()));
