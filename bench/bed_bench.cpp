@@ -4,6 +4,8 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -94,6 +96,42 @@ void printStageTimes(std::ostream& out, const char* heading,
   }
 }
 
+// Timed steps in chunks of 100 of two ways (two runs, or one run two ways), alternately, the
+// order swapped every round: the machine's swings hit both alike. advance(way, n) steps way
+// `way` n steps. Per way, the seconds and the steps.
+struct Alternated {
+  std::array<double, 2> seconds{};
+  std::array<std::int64_t, 2> steps{};
+  double total() const { return seconds[0] + seconds[1]; }
+  double rate(int way, double n) const { return n * steps[way] / seconds[way]; }
+};
+template <class Advance>
+Alternated alternate(std::int64_t steps, Advance&& advance) {
+  using Clock = std::chrono::steady_clock;
+  Alternated a;
+  for (std::int64_t k = 0, round = 0; k < steps; ++round) {
+    for (int w = 0; w < 2 && k < steps; ++w) {
+      const int way = static_cast<int>((round + w) % 2);
+      const std::int64_t chunk = std::min<std::int64_t>(100, steps - k);
+      const auto c0 = Clock::now();
+      advance(way, chunk);
+      a.seconds[way] += std::chrono::duration<double>(Clock::now() - c0).count();
+      a.steps[way] += chunk;
+      k += chunk;
+    }
+  }
+  return a;
+}
+
+std::string fluidComparedLine(const Alternated& a, double n) {
+  char buf[192];
+  std::snprintf(buf, sizeof buf,
+                "water compared: dry %.4g, with water %.4g particle-steps/s (with water/dry "
+                "%.3f)\n",
+                a.rate(0, n), a.rate(1, n), a.rate(1, n) / a.rate(0, n));
+  return buf;
+}
+
 #ifdef QS_WITH_MPI
 // The bench under mpirun: the bed cut into one slab per rank (dist/subdomain.h), each rank on
 // its --threads. Rank 0 prints; the rate is the slowest rank's (every step waits for it), the
@@ -102,6 +140,12 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
                       core::Workspace& ws, std::ostream& out) {
   if (opt.near == "compare") throw std::invalid_argument("bench --near compare runs on one rank");
   const int rank = dist::worldRank(), ranks = dist::worldSize();
+  // With --fluid compare, the dry bed beside the wet one (which the figures below are of).
+  std::unique_ptr<dist::Subdomain> dry;
+  if (opt.fluid_compare) {
+    dry = std::make_unique<dist::Subdomain>(MPI_COMM_WORLD, model, state);
+    dry->workspace().near_list = nearListOf(opt.near);
+  }
   if (opt.fluid) addBedWater(model, state, ws);
   dist::Subdomain sub(MPI_COMM_WORLD, model, state);
   sub.workspace().near_list = nearListOf(opt.near);
@@ -117,17 +161,34 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
   using Clock = std::chrono::steady_clock;
   sub.evaluateForces();
   sub.advance(opt.warmup);
+  if (dry) {
+    dry->evaluateForces();
+    dry->advance(opt.warmup);
+  }
   sub.workspace().stage_seconds.fill(0.0);
   const auto rebuilds0 = sub.workspace().n_rebuilds;
   const auto bytes0 = sub.bytesSent();
-  MPI_Barrier(MPI_COMM_WORLD);
-  const auto t0 = Clock::now();
-  sub.advance(opt.steps);
-  MPI_Barrier(MPI_COMM_WORLD);
-  const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::int64_t wet_steps = opt.steps;
+  double run_s = 0.0;
+  if (dry) {
+    const Alternated a = alternate(opt.steps, [&](int way, std::int64_t k) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      (way == 1 ? sub : *dry).advance(k);
+      MPI_Barrier(MPI_COMM_WORLD);
+    });
+    if (rank == 0) out << fluidComparedLine(a, static_cast<double>(n));
+    wet_steps = a.steps[1];
+    run_s = a.seconds[1];
+  } else {
+    MPI_Barrier(MPI_COMM_WORLD);
+    const auto t0 = Clock::now();
+    sub.advance(opt.steps);
+    MPI_Barrier(MPI_COMM_WORLD);
+    run_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
   // Per rank: owned, ghosts, bytes sent per step.
   const double mine[3] = {static_cast<double>(sub.owned()), static_cast<double>(sub.ghosts()),
-                          static_cast<double>(sub.bytesSent() - bytes0) / opt.steps};
+                          static_cast<double>(sub.bytesSent() - bytes0) / wet_steps};
   std::vector<double> all(3 * static_cast<std::size_t>(ranks));
   MPI_Gather(mine, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   std::array<double, core::kStageCount> slowest{};
@@ -137,8 +198,8 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
   const core::State whole = sub.gather();
   if (rank != 0) return 0;
   std::snprintf(buf, sizeof buf, "steps: %lld in %.3f s\nparticle-steps/s: %.4g\n",
-                static_cast<long long>(opt.steps), run_s,
-                static_cast<double>(n) * opt.steps / run_s);
+                static_cast<long long>(wet_steps), run_s,
+                static_cast<double>(n) * wet_steps / run_s);
   out << buf;
   std::snprintf(buf, sizeof buf, "neighbour rebuilds: %lld\n",
                 static_cast<long long>(sub.workspace().n_rebuilds - rebuilds0));
@@ -177,6 +238,11 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
     return runSharedBedBench(opt, model, state, ws, out);
   }
 #endif
+  // With --fluid compare, the dry bed beside the wet one (which the figures below are of).
+  core::Model dry_model;
+  core::State dry_state;
+  core::Workspace dry_ws;
+  if (opt.fluid_compare) dry_model = model, dry_state = state;
   core::Workspace ws;
   if (opt.fluid) addBedWater(model, state, ws);
   const double dt_limit = core::stableTimeStep(model.contact, state.radius, state.mass);
@@ -189,6 +255,10 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   core::evaluateForces(model, state, ws);
   auto t0 = Clock::now();
   core::advance(model, state, ws, opt.warmup);
+  if (opt.fluid_compare) {
+    core::evaluateForces(dry_model, dry_state, dry_ws);
+    core::advance(dry_model, dry_state, dry_ws, opt.warmup);
+  }
   const double warm_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::snprintf(buf, sizeof buf, "warm-up: %lld steps in %.3f s (untimed)\n",
                 static_cast<long long>(opt.warmup), warm_s);
@@ -198,41 +268,41 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
   const auto rebuilds0 = ws.n_rebuilds;
   const auto near0 = ws.n_near_passes;
   double run_s = 0.0;
+  std::int64_t timed = opt.steps;  // of the run the figures below are of
   if (opt.near == "compare") {
-    // Chunks of 100 steps, without and with the near list, the order swapped every round: the
-    // machine's swings hit both alike. (Both ways give the same bits.)
-    std::array<double, 2> seconds{};
-    std::array<std::int64_t, 2> done{};
-    for (std::int64_t k = 0, round = 0; k < opt.steps; ++round) {
-      for (int w = 0; w < 2 && k < opt.steps; ++w) {
-        const int with = static_cast<int>((round + w) % 2);
-        ws.near_list =
-            with ? core::Workspace::NearList::kAlways : core::Workspace::NearList::kNever;
-        const std::int64_t chunk = std::min<std::int64_t>(100, opt.steps - k);
-        const auto c0 = Clock::now();
-        core::advance(model, state, ws, chunk);
-        seconds[with] += std::chrono::duration<double>(Clock::now() - c0).count();
-        done[with] += chunk;
-        k += chunk;
-      }
-    }
-    run_s = seconds[0] + seconds[1];
+    // Without and with the near list, alternately (both ways give the same bits).
+    const Alternated a = alternate(opt.steps, [&](int with, std::int64_t k) {
+      ws.near_list = with ? core::Workspace::NearList::kAlways : core::Workspace::NearList::kNever;
+      core::advance(model, state, ws, k);
+    });
+    run_s = a.total();
     const double n = static_cast<double>(state.size());
-    const double without = n * done[0] / seconds[0], with = n * done[1] / seconds[1];
     std::snprintf(buf, sizeof buf,
                   "near list compared: without %.4g, with %.4g particle-steps/s (with/without "
                   "%.3f)\n",
-                  without, with, with / without);
+                  a.rate(0, n), a.rate(1, n), a.rate(1, n) / a.rate(0, n));
     out << buf;
+  } else if (opt.fluid_compare) {
+    ws.near_list = dry_ws.near_list = nearListOf(opt.near);
+    const Alternated a = alternate(opt.steps, [&](int wet, std::int64_t k) {
+      if (wet) {
+        core::advance(model, state, ws, k);
+      } else {
+        core::advance(dry_model, dry_state, dry_ws, k);
+      }
+    });
+    out << fluidComparedLine(a, static_cast<double>(state.size()));
+    run_s = a.seconds[1];
+    timed = a.steps[1];
   } else {
     ws.near_list = nearListOf(opt.near);
     t0 = Clock::now();
     core::advance(model, state, ws, opt.steps);
     run_s = std::chrono::duration<double>(Clock::now() - t0).count();
   }
-  const double rate = static_cast<double>(state.size()) * opt.steps / run_s;
+  const double rate = static_cast<double>(state.size()) * timed / run_s;
   std::snprintf(buf, sizeof buf, "steps: %lld in %.3f s\nparticle-steps/s: %.4g\n",
-                static_cast<long long>(opt.steps), run_s, rate);
+                static_cast<long long>(timed), run_s, rate);
   out << buf;
   std::snprintf(buf, sizeof buf, "coordination: %.3f\nneighbour rebuilds: %lld\n",
                 core::coordinationNumber(state, ws),
@@ -243,7 +313,7 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
                                                              : " (the tuner drops it)";
   std::snprintf(buf, sizeof buf, "near list: %.1f %% of pair passes%s, gap %.3g mm\n",
                 100.0 * static_cast<double>(ws.n_near_passes - near0) /
-                    static_cast<double>(opt.steps),
+                    static_cast<double>(timed),
                 kept.c_str(), 1e3 * ws.near_gap);
   out << buf;
   std::snprintf(buf, sizeof buf, "kinetic energy: %.4g J\n", core::kineticEnergy(state));
@@ -259,7 +329,7 @@ int runBedBench(const BedBenchOptions& opt, std::ostream& out) {
                   "water: %d x %d x %d cells of %.3g mm, %.1f CG iterations/step, "
                   "balance error %.3g m^3 of %.3g m^3\n",
                   g.n.x(), g.n.y(), g.n.z(), 1e3 * g.width.x(),
-                  static_cast<double>(ws.fluid.total_iterations) / (opt.warmup + opt.steps),
+                  static_cast<double>(ws.fluid.total_iterations) / (opt.warmup + timed),
                   core::waterBalanceError(state.fluid), core::totalWaterVolume(state.fluid));
     out << buf;
   }

@@ -17,6 +17,9 @@ struct BedBenchOptions {
   std::int64_t steps = 5000;  // timed steps
   std::int64_t warmup = 1000; // untimed steps first
   bool fluid = false;         // add the pore-water stages
+  // The bed dry and with water side by side (two copies, on the same ranks and threads), the
+  // timed steps in chunks of 100, alternately of each: the coupled step against the DEM step.
+  bool fluid_compare = false;
   // The pair pass's near list (core/workspace.h): "tuned" (as step() runs it), "always",
   // "never", or "compare": the timed steps in chunks of 100, alternately without and with it.
   std::string near = "tuned";

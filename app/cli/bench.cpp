@@ -21,7 +21,11 @@ void addBenchCommand(CLI::App& cli, Action& action) {
   cmd->add_option("--warmup", opt->warmup, "untimed steps before timing")
       ->check(wholeNumber(0, 1000000000, "untimed steps"));
   // --fluid on: add the pore-water stages (cells two mean diameters wide, real water).
-  cmd->add_option("--fluid", opt->fluid, "pore water on|off (default off)");
+  auto fluid = std::make_shared<std::string>("off");
+  cmd->add_option("--fluid", *fluid,
+                  "pore water on, off (default), or compare (the bed dry and with water side by "
+                  "side, alternately every 100 timed steps)")
+      ->check(CLI::IsMember({"on", "off", "compare"}));
   cmd->add_option("--near", opt->near,
                   "the pair pass's near list: tuned (default), always, never, or compare "
                   "(alternately without and with it, every 100 timed steps)")
@@ -38,7 +42,7 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       ->check(wholeNumber(1, 100000000, "a sphere count"));
   cmd->add_option("--screenshot", render->screenshot,
                   "write the last frame of the first count as PNG (with --render)");
-  cmd->callback([opt, render, render_on, size, &action] {
+  cmd->callback([opt, fluid, render, render_on, size, &action] {
     if (*render_on) {
       if (!parseSize(*size, render->width, render->height)) {
         throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720, got " + *size);
@@ -47,11 +51,15 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       return;
     }
     if (opt->bed.empty()) throw CLI::RequiredError("--bed");
+    opt->fluid = *fluid != "off";
+    opt->fluid_compare = *fluid == "compare";
     action = [opt] { return runBedBench(*opt, std::cout); };
   });
 #else
-  cmd->callback([opt, &action] {
+  cmd->callback([opt, fluid, &action] {
     if (opt->bed.empty()) throw CLI::RequiredError("--bed");
+    opt->fluid = *fluid != "off";
+    opt->fluid_compare = *fluid == "compare";
     action = [opt] { return runBedBench(*opt, std::cout); };
   });
 #endif
