@@ -8,18 +8,19 @@ usage: bench/scaling_model.py
 import math
 
 # --- measured here (docs/scaling.md, "What was measured"), one core each ------------------
-# quicksand bench --bed build/bed100k_mu0.5.data --threads 1 --steps 300 --warmup 100 (the 10k
-# bed tiled 5 x 2 by bench/tile_bed.sh; the 10k bed alone: 1 / 7.149e6, its data in cache)
-C_DEM = 1.0 / 5.061e6    # s per particle-step, the DEM step (contacts, neighbours, integration)
-# ... --fluid on, on the 100k bed (bench/tile_bed.sh ... 5 2), 300 steps: pore-volume 3.999 s and
-# fluid-forces 1.297 s
-C_WATER_GRAIN = (3.999 + 1.297) / (1e5 * 300)  # s per particle-step, the water's grain stages
-# The pressure step (the solve by tiles, red and black): pore-pressure 1.85 s over 300 steps on
-# one thread at 17.5 CG iterations a step on 13 000 cells; on 2 ranks 1.16 s over 320 steps a
-# rank (its messages apart), so 0.5 ms a step of it is whole-grid work every rank repeats (the
-# grains' carried velocity per cell, the Kozeny-Carman factors, copies) and the rest divides.
-C_CELL_WHOLE = 0.5e-3 / 13000                         # s per cell per step, on every rank
-C_CELL_ITER = (1.85 / 300 - 0.5e-3) / (13000 * 17.5)  # s per cell per CG iteration, divided
+# quicksand bench --bed build/bed100k_mu0.5.data --threads 1 --steps 600 --warmup 100
+# --fluid compare (the 10k bed tiled 5 x 2 by bench/tile_bed.sh; 300 steps each way, dry and
+# with water alternating; the 10k bed alone: 1 / 7.149e6, its data in cache)
+C_DEM = 1.0 / 5.439e6    # s per particle-step, the DEM step (contacts, neighbours, integration)
+# ... with water, its 300 steps: pore-volume 3.133 s and fluid-forces 1.274 s
+C_WATER_GRAIN = (3.133 + 1.274) / (1e5 * 300)  # s per particle-step, the water's grain stages
+# The pressure step (the solve by tiles, red and black): pore-pressure 1.837 s over those 300
+# steps at 16.9 CG iterations a step on 13 000 cells; on 2 ranks 1.16 s over 320 steps a
+# rank (its messages apart), so 0.5 ms a step of it was per-cell work outside the solve (the
+# grains' carried velocity per cell, the Kozeny-Carman factors, copies), which a rank now does
+# for the cells it keeps (its own and its halo), and the rest divides.
+C_CELL_KEPT = 0.5e-3 / 13000                          # s per kept cell per step
+C_CELL_ITER = (1.837 / 300 - 0.5e-3) / (13000 * 16.9)  # s per cell per CG iteration, divided
 ITERS = ((1300, 14.0), (13000, 17.5))  # (cells, CG iterations a step): 10k and 100k beds
 COLOURS = 2                             # the tiles' colours (red, black), sweeps per iteration: 2
 # mpirun -np 2 quicksand bench --bed bench/beds/bed10k_mu0.5.data --threads 1 --steps 2000
@@ -28,8 +29,9 @@ COLOURS = 2                             # the tiles' colours (red, black), sweep
 # ghost's own pair work counted as an owned grain's
 C_GHOST = 0.136 / (2000 * 660) + C_DEM          # s per ghost grain per step
 BYTES_GHOST = 12 * 8  # bytes per ghost per step: position, velocity, spin, travel
-BYTES_CELL = (7 + 8) * 8  # bytes per cell per step, every rank's cells to every rank: the
+BYTES_CELL = (7 + 8) * 8  # bytes per halo cell per step, to the rank whose halo holds it: the
                           # pore-volume sums (7), the water after the step (8)
+HALO_CELLS = 3        # the halo of cells a rank keeps, cells deep (dist/subdomain.cpp)
 GRAINS_PER_CELL = 10.0  # the scenarios' and the bench's cells (two mean diameters wide)
 HALO_D = 1.5          # halo h = 2 r_max + 2 skin, in mean diameters (r_max = 1.3 r, skin 0.2 r)
 PHI = 0.6             # solid fraction of the packing
@@ -53,10 +55,11 @@ def step_time(n, p, plan, length=None):
     """Seconds per step on p ranks, as (compute, ghosts, messages, water), each the slowest
     rank's, for n grains of mean diameter d = 1 in a box of square cross-section.
 
-    plan "built": the pressure solve divided among the ranks by tiles, the grid's state whole on
-    every rank (each rank's cells sent to all each step); plan "cut": the grid's state cut as the
-    grains, only the border cells sent (not built). Either way the grains in slabs or bricks,
-    whichever holds fewer copies (as built).
+    plan "built": the pressure solve divided among the ranks by tiles, each rank keeping its
+    cells and a halo of HALO_CELLS (their sums and water sent to the ranks whose halo holds
+    them); plan "whole": as the build before, every rank's cells sent to every rank and the
+    per-cell work done over the whole grid on every rank. Either way the grains in slabs or
+    bricks, whichever holds fewer copies (as built).
     length: the box's length in diameters (None: a cube)."""
     density = PHI / (math.pi / 6.0)                 # grains per d^3
     volume = n / density
@@ -68,13 +71,17 @@ def step_time(n, p, plan, length=None):
     compute = n / p * (C_DEM + C_WATER_GRAIN)
     # The parts (dist/bricks.h, cutBricks): slabs across the length or q^3 bricks, whichever
     # holds fewer copies.
+    width = (GRAINS_PER_CELL / density) ** (1.0 / 3.0)  # a cell's width, d
+    halo = HALO_CELLS * width                           # the halo of cells, d
     if p == 1:
-        halo_volume, neighbours = 0.0, 0
+        halo_volume, neighbours, cell_halo = 0.0, 0, 0.0
     else:
         edge = (volume / p) ** (1.0 / 3.0)
         slabs = 2.0 * HALO_D * side * side if length / p >= 2 * HALO_D else math.inf
         bricks = (edge + 2 * HALO_D) ** 3 - edge ** 3
         halo_volume, neighbours = (slabs, 2) if slabs <= bricks else (bricks, 26)
+        cell_halo = (2.0 * halo * side * side if neighbours == 2
+                     else (edge + 2 * halo) ** 3 - edge ** 3) / width ** 3
     ghosts = halo_volume * density
     ghost = ghosts * C_GHOST
     msgs = 0.0
@@ -92,12 +99,14 @@ def step_time(n, p, plan, length=None):
         border = neighbours * ALPHA + face_cells / COLOURS * 8 / BETA
         whole_border = neighbours * ALPHA + face_cells * 8 / BETA
         msgs += it * ((2 * COLOURS - 1) * border + 2 * 2 * ALPHA * log_p) + whole_border
-    if plan == "built":
-        solve += cells * C_CELL_WHOLE
+    if plan == "whole":
+        solve += cells * C_CELL_KEPT
         if p > 1:  # every rank's cells to every rank
             msgs += 2 * ALPHA * log_p + cells * BYTES_CELL / BETA
-    elif p > 1:  # the border cells' sums and water
-        msgs += 2 * (neighbours * ALPHA + face_cells * BYTES_CELL / BETA)
+    else:
+        solve += (cells / p + cell_halo) * C_CELL_KEPT
+        if p > 1:  # the halo cells' sums and water, two messages to each neighbour
+            msgs += 2 * neighbours * ALPHA + cell_halo * BYTES_CELL / BETA
     return compute, ghost, msgs, solve
 
 
@@ -145,7 +154,7 @@ def reductions_dominate():
         for _ in range(60):
             mid = math.sqrt(lo * hi)
             n = mid * p
-            c, g, m, s = step_time(n, p, "cut")
+            c, g, m, s = step_time(n, p, "built")
             it = iterations(n / GRAINS_PER_CELL)
             red = it * 2 * 2 * ALPHA * math.log2(p)
             if red > c + g + s:
@@ -165,13 +174,13 @@ def memory_note():
 
 
 if __name__ == "__main__":
-    print("Strong scaling, ms a step (efficiency), as built (the solve divided, the grid's state whole on every rank):\n")
+    print("Strong scaling, ms a step (efficiency), as built (the solve divided, a halo of cells):\n")
     print(table_strong("built"))
-    print("\nStrong scaling, ms a step (efficiency), the grid's state cut too (not built):\n")
-    print(table_strong("cut"))
+    print("\nStrong scaling, ms a step (efficiency), the grid's state whole on every rank (before):\n")
+    print(table_strong("whole"))
     print("\nWeak scaling, 10^5 grains a rank (a cube each), as built:\n")
     print(table_weak("built"))
-    print("\nWeak scaling, 10^5 grains a rank (a cube each), the grid's state cut too:\n")
-    print(table_weak("cut"))
+    print("\nWeak scaling, 10^5 grains a rank (a cube each), the grid's state whole (before):\n")
+    print(table_weak("whole"))
     print("\nThe CG's reductions dominate: " + reductions_dominate())
     print("\n" + memory_note())
