@@ -99,8 +99,9 @@ TEST(Cli, NonsenseOnTheCommandLineExitsWithCode2NamingIt) {
 }
 
 // `bench --near compare` alternates the pair pass without and with its near list on one run;
-// both ways give the same bits, so the run ends in the state of a run without it.
-TEST(Cli, BenchComparingTheNearListKeepsTheBits) {
+// both ways give the same bits, so the run ends in the state of a run without it. `--fluid
+// compare` alternates two runs, dry and wet.
+TEST(Cli, BenchComparingTheNearListOrTheWaterKeepsTheBits) {
   const std::string dir = scratch("cli-bench-near");
   {
     // A small bed in the LAMMPS data format: 6 x 6 x 3 spheres 2.1 mm wide on a 2.2 mm grid.
@@ -131,6 +132,27 @@ TEST(Cli, BenchComparingTheNearListKeepsTheBits) {
   EXPECT_EQ(compared, hash("always").first);
   EXPECT_EQ(
       shell(program() + " bench --bed " + dir + "/bed.data --near sometimes", dir + "/bad.txt"), 2);
+
+  // `bench --fluid compare` runs the bed dry and with water side by side, alternately every
+  // 100 steps: its wet run (half the timed steps) ends in the state of a plain wet run.
+  const auto wet = [&](const std::string& fluid, int steps) {
+    const std::string log = dir + "/fluid-" + fluid + ".txt";
+    EXPECT_EQ(shell(program() + " bench --bed " + dir + "/bed.data --threads 1 --steps " +
+                        std::to_string(steps) + " --warmup 50 --fluid " + fluid,
+                    log),
+              0);
+    const std::string text = slurp(log);
+    const std::size_t at = text.find("state hash: ");
+    return std::make_pair(at == std::string::npos ? "" : text.substr(at, 30), text);
+  };
+  const auto [wet_compared, wet_out] = wet("compare", 400);
+  EXPECT_NE(wet_out.find("water compared: dry "), std::string::npos) << wet_out;
+  EXPECT_NE(wet_out.find("steps: 200 in"), std::string::npos) << wet_out;
+  EXPECT_FALSE(wet_compared.empty()) << wet_out;
+  EXPECT_EQ(wet_compared, wet("on", 200).first);
+  EXPECT_NE(wet_compared, wet("off", 200).first);
+  EXPECT_EQ(
+      shell(program() + " bench --bed " + dir + "/bed.data --fluid sometimes", dir + "/bad.txt"), 2);
 }
 
 TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
