@@ -823,6 +823,10 @@ void listCellRuns(const CellGrid& g, const std::vector<std::int32_t>& kept, Flui
   } else {
     for (std::int32_t c : kept) add(c);
   }
+  const int n_rows = g.n[1] * g.n[2];
+  fw.row_run_at.assign(n_rows + 1, 0);
+  for (const CellRun& run : fw.cell_runs) ++fw.row_run_at[run.row + 1];
+  for (int r = 0; r < n_rows; ++r) fw.row_run_at[r + 1] += fw.row_run_at[r];
 }
 
 void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws) {
@@ -853,8 +857,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.centre_rule = fm.centre_rule;
   const int n = g.count();
   sizePerParticle();
-  fw.chunk_content.assign(static_cast<std::size_t>(kSumChunks) * n, Eigen::Vector4d::Zero());
-  fw.chunk_face_area.assign(static_cast<std::size_t>(kSumChunks) * n, Vec3::Zero());
+  fw.cell_content.assign(n, Eigen::Vector4d::Zero());
   fw.face_solid_area.assign(n, Vec3::Zero());
   fw.cell_moment.assign(n, Vec3::Zero());
   fw.carried_velocity.assign(n, Vec3::Zero());

@@ -240,9 +240,33 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   for (int a = 0; a < 3; ++a) {
     axes[a] = {g.origin[a], inv_width[a], g.width[a], g.n[a], stride[a], g.periodic[a]};
   }
+  // One thread takes the chunks in order and adds each chunk's partial to the cells' totals as
+  // soon as it is summed, while it is in cache: the same additions in the same order as step 5
+  // below (each cell's total from zero, the chunks that reach it in chunk order), so the same
+  // bits, with one partial that every chunk reuses.
+  const int n_threads = threadCount(model);
+  const bool in_order = n_threads == 1;
+  const std::size_t partials = (in_order ? 1u : static_cast<std::size_t>(kSumChunks)) * n_cells;
+  if (fw.chunk_content.size() < partials) {
+    fw.chunk_content.assign(partials, Eigen::Vector4d::Zero());
+    fw.chunk_face_area.assign(partials, Vec3::Zero());
+  }
+  // The kept cells' runs along x of row `row`, [row_run_at[row], row_run_at[row + 1]).
+  const auto forKeptRuns = [&](int row, auto&& f) {
+    for (int j = fw.row_run_at[row]; j < fw.row_run_at[row + 1]; ++j) f(fw.cell_runs[j]);
+  };
+  if (in_order) {
+    for (const CellRun& run : fw.cell_runs) {
+      const int first = run.row * g.n[0];
+      std::fill(fw.cell_content.begin() + first + run.x0, fw.cell_content.begin() + first + run.x1,
+                Eigen::Vector4d::Zero());
+      std::fill(fw.face_solid_area.begin() + first + run.x0,
+                fw.face_solid_area.begin() + first + run.x1, Vec3::Zero());
+    }
+  }
   BlockDealer& chunks = fw.chunks;
   chunks.reset(kSumChunks);
-#pragma omp parallel num_threads(threadCount(model))
+#pragma omp parallel num_threads(n_threads)
   {
     LocateBatch locate;
     // Chunk by chunk (pore_workspace.h): each chunk's pieces stay in cache from locating to
@@ -250,7 +274,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
     // every stage, so the pieces stay in its cache from step to step; a thread held up elsewhere
     // has its last chunks taken by the other (BlockDealer: a chunk's result does not depend on
     // which thread computes it).
-    chunks.run([&](int k) {
+    const auto sumChunk = [&](int k) {
       const std::size_t begin = sumChunkBegin(ws, n, k), end = sumChunkBegin(ws, n, k + 1);
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
@@ -350,7 +374,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       // 4. The chunk's solid per cell, and its solid area in each cell's + faces (for the
       // water's forces: pore_force.cpp), and its grains' velocity moments (for the water they
       // carry), in particle order.
-      const std::size_t part = static_cast<std::size_t>(k) * n_cells;
+      const std::size_t part = in_order ? 0 : static_cast<std::size_t>(k) * n_cells;
       Eigen::Vector4d* const content = fw.chunk_content.data() + part;
       Vec3* const face = fw.chunk_face_area.data() + part;
       if (!centre_rule) box = extent.box(g, inv_width);
@@ -387,12 +411,43 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         }
       }
       fw.n_passing_on[k] = n_listed;
-    });
+      if (!in_order) return;
+      // (One thread: the chunk's partial to the kept cells' totals now.)
+      for (int z = box.lo[2]; z < box.hi[2]; ++z) {
+        for (int y = box.lo[1]; y < box.hi[1]; ++y) {
+          const int row = y + g.n[1] * z;
+          forKeptRuns(row, [&](const CellRun& run) {
+            const int first = row * g.n[0];
+            const int x0 = std::max(run.x0, box.lo[0]), x1 = std::min(run.x1, box.hi[0]);
+            for (int x = x0; x < x1; ++x) {
+              fw.cell_content[first + x] += content[first + x];
+              fw.face_solid_area[first + x] += face[first + x];
+            }
+          });
+        }
+      }
+    };
+    if (in_order) {
+      for (int k = 0; k < kSumChunks; ++k) sumChunk(k);
+    } else {
+      chunks.run(sumChunk);
+    }
 #pragma omp barrier
-    // 5. Per cell (those this process keeps: FluidWorkspace::cell_runs), the chunks in order.
+    // 5. Per cell (those this process keeps: FluidWorkspace::cell_runs), the chunks in order
+    // (one thread: their totals, summed above).
     const int n_runs = static_cast<int>(fw.cell_runs.size());
+    const int n_totalled = in_order ? n_runs : 0, n_summed = in_order ? 0 : n_runs;
 #pragma omp for schedule(static)
-    for (int k = 0; k < n_runs; ++k) {
+    for (int k = 0; k < n_totalled; ++k) {
+      const CellRun& run = fw.cell_runs[k];
+      const int first = run.row * g.n[0];
+      for (int c = first + run.x0; c < first + run.x1; ++c) {
+        fs.pore_volume[c] = vc - fw.cell_content[c][0];
+        fw.cell_moment[c] = fw.cell_content[c].tail<3>();
+      }
+    }
+#pragma omp for schedule(static)
+    for (int k = 0; k < n_summed; ++k) {
       const CellRun& run = fw.cell_runs[k];
       const int y = run.row % g.n[1], z = run.row / g.n[1], first = run.row * g.n[0];
       {

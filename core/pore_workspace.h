@@ -206,9 +206,12 @@ struct FluidWorkspace {
   std::array<ChunkBox, kSumChunks> chunk_box{};  // per chunk: the cells of its pieces
   // Per chunk per cell: the solid volume (m^3) and the pieces' velocity moments, the sum of
   // V_m v_i (m^4/s), in one 4-vector (one packed add for all four), and the solid area in its
-  // + faces, m^2.
+  // + faces, m^2. Sized by the pore-volume stage: a partial for each chunk, or with one thread
+  // one partial that every chunk reuses (it adds each chunk to the cells' totals as it ends).
   std::vector<Eigen::Vector4d> chunk_content;
   std::vector<Vec3> chunk_face_area;
+  std::vector<Eigen::Vector4d> cell_content;  // per cell: the chunks' content totals (one thread)
+  std::vector<std::int32_t> row_run_at;       // per grid row: its first entry of cell_runs
   BlockDealer chunks;                  // the chunks, dealt to the threads (pore volume)
   BlockDealer sphere_blocks;           // the fluid forces' blocks of spheres
 
