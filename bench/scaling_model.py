@@ -41,8 +41,10 @@ BYTES_DEAL = 200      # bytes per grain near a cut per dealing
 # --- assumed network ------------------------------------------------------------------------
 ALPHA = 2.0e-6        # s, latency of a message (InfiniBand-class)
 BETA = 10.0e9         # bytes/s per rank, point to point
-MEM_CELL = 2300       # bytes per cell of the whole grid each rank keeps: the state (12 doubles) and the
-                      # workspace (the 32 chunk partials of the per-cell sums: 1.8 kB; the solver)
+MEM_CELL = 700        # bytes per cell of the whole grid each rank sizes its arrays for, one thread a
+                      # rank: the state (12 doubles) and the workspace (the solver's vectors and
+                      # stencil, the faces, one chunk partial of the per-cell sums); with more
+                      # threads a partial for each of the 32 chunks, 1.8 kB more
 
 
 def iterations(cells):
