@@ -176,7 +176,15 @@ int runScenario(const RunOptions& opt) {
   std::vector<std::string> sets = opt.sets;
   if (opt.threads >= 0) sets.push_back("time.threads=" + std::to_string(opt.threads));
   Scenario scenario = readScenario(opt.scenario, sets);
-  if (opt.until > 0.0) scenario.end_time = opt.until;
+  if (opt.until > 0.0) {
+    scenario.end_time = opt.until;
+    // The packing scenario's run is the packing, which ends on its thresholds or at
+    // packing.max_time: --until S brings that end to S at the latest.
+    if (scenario.procedure == Procedure::kPacking) {
+      scenario.packing_max_time = std::min(scenario.packing_max_time, opt.until);
+      scenario.packing_min_time = std::min(scenario.packing_min_time, opt.until);
+    }
+  }
   const std::string dir = opt.out.empty() ? "out/" + scenario.name : opt.out;
   const std::string ckpt = dir + "/checkpoint.qs";
   if (opt.resume && !std::filesystem::exists(ckpt)) {

@@ -155,6 +155,20 @@ TEST(Cli, BenchComparingTheNearListOrTheWaterKeepsTheBits) {
       shell(program() + " bench --bed " + dir + "/bed.data --fluid sometimes", dir + "/bad.txt"), 2);
 }
 
+// In the packing scenario the packing is the run: --until ends it (unsettled) at that time, and
+// the resolved scenario says so.
+TEST(Cli, PackingRunEndsAtUntil) {
+  const std::string dir = scratch("cli-packing-until");
+  const std::string log = dir + "/log.txt";
+  ASSERT_EQ(shell(program() + " run packing --until 0.003 --out " + dir, log), 0) << slurp(log);
+  const Csv h = readCsv(dir + "/history.csv");
+  ASSERT_FALSE(h.rows.empty());
+  EXPECT_NEAR(h.rows.back()[h.col("time")], 0.003, 1e-9);
+  EXPECT_NE(slurp(log).find("before the thresholds"), std::string::npos) << slurp(log);
+  const std::string toml = slurp(dir + "/scenario.toml");
+  EXPECT_NE(toml.find("max_time = 0.003"), std::string::npos) << toml;
+}
+
 TEST(Cli, DemoRunsEndToEndWithEveryColumnAndVtk) {
   const std::string dir = scratch("cli-demo");
   const std::string log = dir + "/log.txt";
