@@ -162,7 +162,7 @@ struct ChunkExtent {
       if (!g.periodic[a]) {
         l = std::clamp(l, 0, g.n[a] - 1);
         h = std::clamp(h, 0, g.n[a] - 1);
-      } else if (bad || l < 0 || h >= g.n[a]) {
+      } else if (l < 0 || h >= g.n[a]) {
         l = 0, h = g.n[a] - 1;
       }
       if (bad) l = 0, h = g.n[a] - 1;
@@ -436,21 +436,19 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
     // 5. Per cell (those this process keeps: FluidWorkspace::cell_runs), the chunks in order
     // (one thread: their totals, summed above).
     const int n_runs = static_cast<int>(fw.cell_runs.size());
-    const int n_totalled = in_order ? n_runs : 0, n_summed = in_order ? 0 : n_runs;
-#pragma omp for schedule(static)
-    for (int k = 0; k < n_totalled; ++k) {
-      const CellRun& run = fw.cell_runs[k];
-      const int first = run.row * g.n[0];
-      for (int c = first + run.x0; c < first + run.x1; ++c) {
-        fs.pore_volume[c] = vc - fw.cell_content[c][0];
-        fw.cell_moment[c] = fw.cell_content[c].tail<3>();
+    if (in_order) {
+      for (const CellRun& run : fw.cell_runs) {
+        const int first = run.row * g.n[0];
+        for (int c = first + run.x0; c < first + run.x1; ++c) {
+          fs.pore_volume[c] = vc - fw.cell_content[c][0];
+          fw.cell_moment[c] = fw.cell_content[c].tail<3>();
+        }
       }
-    }
+    } else {
 #pragma omp for schedule(static)
-    for (int k = 0; k < n_summed; ++k) {
-      const CellRun& run = fw.cell_runs[k];
-      const int y = run.row % g.n[1], z = run.row / g.n[1], first = run.row * g.n[0];
-      {
+      for (int k = 0; k < n_runs; ++k) {
+        const CellRun& run = fw.cell_runs[k];
+        const int y = run.row % g.n[1], z = run.row / g.n[1], first = run.row * g.n[0];
         const int x0 = run.x0, x1 = run.x1;
         std::array<Eigen::Vector4d, kCellBlock> content;
         std::fill(content.begin(), content.begin() + (x1 - x0), Eigen::Vector4d::Zero());

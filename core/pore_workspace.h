@@ -187,7 +187,7 @@ struct CellRun {
 struct FluidWorkspace {
   bool built = false;
   // The cells the per-cell stages visit (Workspace::kept_cells, every cell when that is empty)
-  // as runs of at most kCellBlock cells, in index order; built for kept_count kept cells.
+  // as runs of at most kCellBlock cells, in index order; built for runs_kept_count kept cells.
   std::vector<CellRun> cell_runs;
   std::size_t runs_kept_count = 0;
   Vec3 grid_origin = Vec3::Zero(), grid_width = Vec3::Zero();  // the grid it was built for, m

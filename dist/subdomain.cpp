@@ -501,13 +501,10 @@ std::size_t Subdomain::haloCells() const {
 }
 
 void Subdomain::forgetFarCells() {
-  if (cells_.empty()) return;
+  if (kept_cells_.empty()) return;  // no water, or the explicit scheme: every cell kept
   const int n = model_.fluid.grid.count();
   std::vector<std::uint8_t> kept(n, 0);
-  for (std::int32_t c : cells_[rank_]) kept[c] = 1;
-  for (const auto& l : halo_recv_) {
-    for (std::int32_t c : l) kept[c] = 1;
-  }
+  for (std::int32_t c : kept_cells_) kept[c] = 1;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   core::FluidState& fs = local_.fluid;
   for (int c = 0; c < n; ++c) {
@@ -547,24 +544,26 @@ void Subdomain::shareHalo(int per_cell, Pack&& pack, Unpack&& unpack) {
   }
 }
 
-void Subdomain::collectCells(core::FluidState& fs, core::FluidWorkspace* fw,
+void Subdomain::collectCells(core::FluidState* fs, core::FluidWorkspace* fw,
                              bool everywhere) const {
   const int n_cells = model_.fluid.grid.count();
-  const bool forces = fw != nullptr && fw->force_factor.size() == static_cast<std::size_t>(n_cells) &&
-                      fw->gradient.size() == static_cast<std::size_t>(n_cells);
+  const core::FluidState& from = local_.fluid;
+  const core::FluidWorkspace& fw_from = ws_.fluid;
+  const bool forces = fw != nullptr && fw_from.force_factor.size() == static_cast<std::size_t>(n_cells) &&
+                      fw_from.gradient.size() == static_cast<std::size_t>(n_cells);
   const int per = kCellState + (forces ? kCellForces : 0);
   std::vector<double> mine;
   mine.reserve(cells_[rank_].size() * per);
   for (std::int32_t c : cells_[rank_]) {
-    mine.push_back(fs.pore_volume[c]);
-    mine.push_back(fs.water_volume[c]);
-    mine.push_back(fs.pressure[c]);
-    for (int a = 0; a < 3; ++a) mine.push_back(fs.face_flow[a][c]);
-    for (int a = 0; a < 3; ++a) mine.push_back(fs.low_face_flow[a][c]);
-    for (int a = 0; a < 3; ++a) mine.push_back(fs.face_solid_area[c][a]);
+    mine.push_back(from.pore_volume[c]);
+    mine.push_back(from.water_volume[c]);
+    mine.push_back(from.pressure[c]);
+    for (int a = 0; a < 3; ++a) mine.push_back(from.face_flow[a][c]);
+    for (int a = 0; a < 3; ++a) mine.push_back(from.low_face_flow[a][c]);
+    for (int a = 0; a < 3; ++a) mine.push_back(from.face_solid_area[c][a]);
     if (!forces) continue;
-    for (int a = 0; a < 3; ++a) mine.push_back(fw->gradient[c][a]);
-    for (int a = 0; a < 3; ++a) mine.push_back(fw->force_factor[c][a]);
+    for (int a = 0; a < 3; ++a) mine.push_back(fw_from.gradient[c][a]);
+    for (int a = 0; a < 3; ++a) mine.push_back(fw_from.force_factor[c][a]);
   }
   std::vector<int> counts(size_), at(size_);
   int total = 0;
@@ -586,12 +585,12 @@ void Subdomain::collectCells(core::FluidState& fs, core::FluidWorkspace* fw,
   for (int r = 0; r < size_; ++r) {
     const double* p = all.data() + at[r];
     for (std::int32_t c : cells_[r]) {
-      fs.pore_volume[c] = *p++;
-      fs.water_volume[c] = *p++;
-      fs.pressure[c] = *p++;
-      for (int a = 0; a < 3; ++a) fs.face_flow[a][c] = *p++;
-      for (int a = 0; a < 3; ++a) fs.low_face_flow[a][c] = *p++;
-      for (int a = 0; a < 3; ++a) fs.face_solid_area[c][a] = *p++;
+      fs->pore_volume[c] = *p++;
+      fs->water_volume[c] = *p++;
+      fs->pressure[c] = *p++;
+      for (int a = 0; a < 3; ++a) fs->face_flow[a][c] = *p++;
+      for (int a = 0; a < 3; ++a) fs->low_face_flow[a][c] = *p++;
+      for (int a = 0; a < 3; ++a) fs->face_solid_area[c][a] = *p++;
       if (!forces) continue;
       for (int a = 0; a < 3; ++a) fw->gradient[c][a] = *p++;
       for (int a = 0; a < 3; ++a) fw->force_factor[c][a] = *p++;
@@ -894,12 +893,14 @@ core::State Subdomain::gather() const {
   bool listed = false;
   std::vector<Record> records =
       collectOwned(comm_, local_, ws_, gid_, owned_, false, false, listed);
-  core::FluidState fluid = local_.fluid;
-  if (model_.fluid.enabled && !fluid.pressure.empty()) collectCells(fluid, nullptr, false);
-  if (rank_ != 0) return core::State{};
-  std::vector<std::uint32_t> gid;
-  core::State whole = assemble(local_, records, listed, model_.walls.size(), gid);
-  whole.fluid = std::move(fluid);
+  core::State whole;
+  if (rank_ == 0) {
+    std::vector<std::uint32_t> gid;
+    whole = assemble(local_, records, listed, model_.walls.size(), gid);
+  }
+  if (model_.fluid.enabled && !local_.fluid.pressure.empty()) {
+    collectCells(&whole.fluid, nullptr, false);
+  }
   return whole;
 }
 
@@ -929,7 +930,7 @@ void Subdomain::gatherAll(const core::Model& model, core::State& whole,
     // Each cell's state and force factors from its rank; the pieces, from the whole state's
     // spheres (the pore volumes they sum to are the ones the ranks summed, bit for bit).
     ws.fluid = ws_.fluid;
-    collectCells(whole.fluid, &ws.fluid, true);
+    collectCells(&whole.fluid, &ws.fluid, true);
     core::computePoreVolumes(model, whole, ws);
   }
 }

@@ -133,9 +133,9 @@ class Subdomain final : public core::Exchange {
   // theirs near this rank's from them (unpack(c, p)).
   template <class Pack, class Unpack>
   void shareHalo(int per_cell, Pack&& pack, Unpack&& unpack);
-  // Every cell's state (and with fw, its force factors) from its rank, on rank 0 or everywhere.
-  // Collective.
-  void collectCells(core::FluidState& fs, core::FluidWorkspace* fw, bool everywhere) const;
+  // Every cell's state into *fs (and with fw, its force factors into *fw) from its rank, on
+  // rank 0 or everywhere (elsewhere fs and fw are not touched). Collective.
+  void collectCells(core::FluidState* fs, core::FluidWorkspace* fw, bool everywhere) const;
   void countSolveMessages(std::chrono::steady_clock::time_point t0);
 
   MPI_Comm comm_;

@@ -53,6 +53,9 @@ void addBenchCommand(CLI::App& cli, Action& action) {
     if (opt->bed.empty()) throw CLI::RequiredError("--bed");
     opt->fluid = *fluid != "off";
     opt->fluid_compare = *fluid == "compare";
+    if (opt->fluid_compare && opt->near == "compare") {
+      throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
+    }
     action = [opt] { return runBedBench(*opt, std::cout); };
   });
 #else
@@ -60,6 +63,9 @@ void addBenchCommand(CLI::App& cli, Action& action) {
     if (opt->bed.empty()) throw CLI::RequiredError("--bed");
     opt->fluid = *fluid != "off";
     opt->fluid_compare = *fluid == "compare";
+    if (opt->fluid_compare && opt->near == "compare") {
+      throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
+    }
     action = [opt] { return runBedBench(*opt, std::cout); };
   });
 #endif

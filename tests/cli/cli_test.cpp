@@ -153,6 +153,11 @@ TEST(Cli, BenchComparingTheNearListOrTheWaterKeepsTheBits) {
   EXPECT_NE(wet_compared, wet("off", 200).first);
   EXPECT_EQ(
       shell(program() + " bench --bed " + dir + "/bed.data --fluid sometimes", dir + "/bad.txt"), 2);
+  EXPECT_EQ(shell(program() + " bench --bed " + dir + "/bed.data --fluid compare --near compare",
+                  dir + "/bad.txt"),
+            2);
+  EXPECT_NE(slurp(dir + "/bad.txt").find("one thing at a time"), std::string::npos)
+      << slurp(dir + "/bad.txt");
 }
 
 // In the packing scenario the packing is the run: --until ends it (unsettled) at that time, and
