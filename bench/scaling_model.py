@@ -11,16 +11,16 @@ import math
 # quicksand bench --bed build/bed100k_mu0.5.data --threads 1 --steps 600 --warmup 100
 # --fluid compare (the 10k bed tiled 5 x 2 by bench/tile_bed.sh; 300 steps each way, dry and
 # with water alternating; the 10k bed alone: 1 / 7.149e6, its data in cache)
-C_DEM = 1.0 / 5.439e6    # s per particle-step, the DEM step (contacts, neighbours, integration)
-# ... with water, its 300 steps: pore-volume 3.133 s and fluid-forces 1.274 s
-C_WATER_GRAIN = (3.133 + 1.274) / (1e5 * 300)  # s per particle-step, the water's grain stages
-# The pressure step (the solve by tiles, red and black): pore-pressure 1.837 s over those 300
+C_DEM = 1.0 / 5.358e6    # s per particle-step, the DEM step (contacts, neighbours, integration)
+# ... with water, its 300 steps: pore-volume 2.823 s and fluid-forces 1.308 s
+C_WATER_GRAIN = (2.823 + 1.308) / (1e5 * 300)  # s per particle-step, the water's grain stages
+# The pressure step (the solve by tiles, red and black): pore-pressure 1.913 s over those 300
 # steps at 16.9 CG iterations a step on 13 000 cells; on 2 ranks 1.16 s over 320 steps a
 # rank (its messages apart), so 0.5 ms a step of it was per-cell work outside the solve (the
 # grains' carried velocity per cell, the Kozeny-Carman factors, copies), which a rank now does
 # for the cells it keeps (its own and its halo), and the rest divides.
 C_CELL_KEPT = 0.5e-3 / 13000                          # s per kept cell per step
-C_CELL_ITER = (1.837 / 300 - 0.5e-3) / (13000 * 16.9)  # s per cell per CG iteration, divided
+C_CELL_ITER = (1.913 / 300 - 0.5e-3) / (13000 * 16.9)  # s per cell per CG iteration, divided
 ITERS = ((1300, 14.0), (13000, 17.5))  # (cells, CG iterations a step): 10k and 100k beds
 COLOURS = 2                             # the tiles' colours (red, black), sweeps per iteration: 2
 # mpirun -np 2 quicksand bench --bed bench/beds/bed10k_mu0.5.data --threads 1 --steps 2000
