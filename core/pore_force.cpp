@@ -131,8 +131,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
     const int n_runs = static_cast<int>(fw.cell_runs.size());
 #pragma omp for schedule(static)
     for (int k = 0; k < n_runs; ++k) {
-      const int c0 = fw.cell_runs[k].row * g.n[0] + fw.cell_runs[k].x0;
-      const int c1 = c0 + fw.cell_runs[k].x1 - fw.cell_runs[k].x0;
+      const int c0 = fw.cell_runs[k].begin(g.n[0]), c1 = fw.cell_runs[k].end(g.n[0]);
       Vec3i p = g.cell(c0);  // the cell's (j, k, l), stepped along with c
       for (int c = c0; c < c1; ++c) {
         const double u = fs.pressure[c];

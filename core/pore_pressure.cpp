@@ -88,9 +88,6 @@ inline double boundaryConductance(const FluidModel& fm, const FluidWorkspace& fw
   return fm.kozeny_carman ? t * fw.cell_permeability_factor[c] : t;
 }
 
-// The velocity each cell carries its water at, and the flux the grains carry through each
-// internal face (the header above; fw.carried_velocity, fw.face_advection). Serial: a few
-// operations per cell, against the solve's hundreds.
 // The water the grains carry across internal face f over the step, as a rate (m^3/s): its
 // open area times the mean of its two cells' carried velocities, added to the cells' nets.
 inline void carryAcross(const FluidModel& fm, FluidWorkspace& fw, const FluidState& fs,
@@ -109,10 +106,13 @@ inline void carryAcross(const FluidModel& fm, FluidWorkspace& fw, const FluidSta
   fw.carried_net[cf.d] -= q;
 }
 
+// The velocity each cell carries its water at, and the flux the grains carry through each
+// internal face (the header above; fw.carried_velocity, fw.face_advection). Serial: a few
+// operations per cell, against the solve's hundreds.
 void computeCarriedWater(const FluidModel& fm, FluidWorkspace& fw, const FluidState& fs) {
   const CellGrid& g = fm.grid;
   for (const CellRun& run : fw.cell_runs) {
-    for (int c = run.row * g.n[0] + run.x0; c < run.row * g.n[0] + run.x1; ++c) {
+    for (int c = run.begin(g.n[0]); c < run.end(g.n[0]); ++c) {
       fw.carried_velocity[c] = fw.cell_moment[c] / dragSharingVolume(fm, fs.pore_volume[c]);
     }
   }
@@ -126,7 +126,7 @@ void computeCarriedWater(const FluidModel& fm, FluidWorkspace& fw, const FluidSt
   // Those are all the faces of each kept cell whose - neighbours are kept too (a shared run's
   // own cells, inside their halo), so such a cell's net is summed as over every face.
   for (const CellRun& run : fw.cell_runs) {
-    for (int c = run.row * g.n[0] + run.x0; c < run.row * g.n[0] + run.x1; ++c) {
+    for (int c = run.begin(g.n[0]); c < run.end(g.n[0]); ++c) {
       for (int a = 0; a < 3; ++a) {
         const std::int32_t f = fw.face_of[2 * a + 1][c];
         if (f >= 0) carryAcross(fm, fw, fs, start_area, vc, f);
@@ -940,7 +940,7 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_t
 #pragma omp parallel for schedule(static) num_threads(n_threads)
       for (int k = 0; k < n_runs; ++k) {
         const CellRun& run = fw.cell_runs[k];
-        for (int c = run.row * fm.grid.n[0] + run.x0; c < run.row * fm.grid.n[0] + run.x1; ++c) {
+        for (int c = run.begin(fm.grid.n[0]); c < run.end(fm.grid.n[0]); ++c) {
           fw.cell_permeability_factor[c] = permeabilityFactor(fm, cellPorosity(fm, fs, c));
         }
       }

@@ -257,11 +257,10 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   };
   if (in_order) {
     for (const CellRun& run : fw.cell_runs) {
-      const int first = run.row * g.n[0];
-      std::fill(fw.cell_content.begin() + first + run.x0, fw.cell_content.begin() + first + run.x1,
-                Eigen::Vector4d::Zero());
-      std::fill(fw.face_solid_area.begin() + first + run.x0,
-                fw.face_solid_area.begin() + first + run.x1, Vec3::Zero());
+      std::fill(fw.cell_content.begin() + run.begin(g.n[0]),
+                fw.cell_content.begin() + run.end(g.n[0]), Eigen::Vector4d::Zero());
+      std::fill(fw.face_solid_area.begin() + run.begin(g.n[0]),
+                fw.face_solid_area.begin() + run.end(g.n[0]), Vec3::Zero());
     }
   }
   BlockDealer& chunks = fw.chunks;
@@ -438,8 +437,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
     const int n_runs = static_cast<int>(fw.cell_runs.size());
     if (in_order) {
       for (const CellRun& run : fw.cell_runs) {
-        const int first = run.row * g.n[0];
-        for (int c = first + run.x0; c < first + run.x1; ++c) {
+        for (int c = run.begin(g.n[0]); c < run.end(g.n[0]); ++c) {
           fs.pore_volume[c] = vc - fw.cell_content[c][0];
           fw.cell_moment[c] = fw.cell_content[c].tail<3>();
         }

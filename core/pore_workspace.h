@@ -182,6 +182,9 @@ struct CellFace {
 // A run of cells along x within one row (y, z) of the grid: cells row n_x + [x0, x1).
 struct CellRun {
   std::int32_t row = 0, x0 = 0, x1 = 0;
+  // Its cells' indices [begin, end) in a grid n_x cells wide.
+  int begin(int n_x) const { return row * n_x + x0; }
+  int end(int n_x) const { return row * n_x + x1; }
 };
 
 struct FluidWorkspace {
