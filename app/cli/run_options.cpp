@@ -1,7 +1,9 @@
 #include "app/cli/run_options.h"
 
 #include "app/cli/command.h"
+#if QS_WITH_RENDER
 #include "app/view/quantity.h"
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -79,8 +81,12 @@ void addRunOptions(CLI::App* cmd, RunOptions& opt) {
                   "with --frames: simulated seconds a film second shows (instead of --duration)")
       ->check(positiveUpTo1e6("simulated seconds per film second", "SECONDS"));
   cmd->add_option("--size", opt.size, "frame size WIDTHxHEIGHT (default 1280x720)");
+#if QS_WITH_RENDER
   cmd->add_option("--color-by", opt.color_by,
                   "with --frames: " + quantityNames() + " (default pressure)");
+#else
+  cmd->add_option("--color-by", opt.color_by, "with --frames (not in this build)");
+#endif
   cmd->add_option("--view", opt.view, "iso, x, y or z (default iso)");
   cmd->add_option("--range", opt.range,
                   "with --frames: the colour range: LO:HI, auto (each frame its own) or auto-run (over "
