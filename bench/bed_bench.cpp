@@ -133,6 +133,40 @@ std::string fluidComparedLine(const Alternated& a, double n) {
 }
 
 #ifdef QS_WITH_MPI
+// Each rank's stage times (a column a rank, up to kRankColumns; beyond, the least and the
+// greatest over the ranks), from seconds[r kStageCount + s]: where one rank computes while the
+// others wait (the wait is in their exchange).
+void printRankStageTimes(std::ostream& out, const std::vector<double>& seconds, int ranks,
+                         double run_s) {
+  constexpr int kRankColumns = 8;
+  const bool columns = ranks <= kRankColumns;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "stage times (s, %.3f s timed):\n  %-14s", run_s, "");
+  out << buf;
+  for (int r = 0; r < (columns ? ranks : 2); ++r) {
+    const std::string head = columns ? "rank " + std::to_string(r) : (r ? "most" : "least");
+    std::snprintf(buf, sizeof buf, " %9s", head.c_str());
+    out << buf;
+  }
+  out << "\n";
+  for (std::size_t s = 0; s < core::kStageCount; ++s) {
+    double lo = seconds[s], hi = seconds[s];
+    for (int r = 1; r < ranks; ++r) {
+      lo = std::min(lo, seconds[r * core::kStageCount + s]);
+      hi = std::max(hi, seconds[r * core::kStageCount + s]);
+    }
+    if (hi == 0.0) continue;
+    std::snprintf(buf, sizeof buf, "  %-14s", std::string(core::kStageNames[s]).c_str());
+    out << buf;
+    for (int r = 0; r < (columns ? ranks : 2); ++r) {
+      const double v = columns ? seconds[r * core::kStageCount + s] : (r ? hi : lo);
+      std::snprintf(buf, sizeof buf, " %9.3f", v);
+      out << buf;
+    }
+    out << "\n";
+  }
+}
+
 // The bench under mpirun: the bed cut into one slab per rank (dist/subdomain.h), each rank on
 // its --threads. Rank 0 prints; the rate is the slowest rank's (every step waits for it), the
 // hash the whole state's, which is the one process's for the same steps.
@@ -191,9 +225,9 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
                           static_cast<double>(sub.bytesSent() - bytes0) / wet_steps};
   std::vector<double> all(3 * static_cast<std::size_t>(ranks));
   MPI_Gather(mine, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  std::array<double, core::kStageCount> slowest{};
-  MPI_Reduce(sub.workspace().stage_seconds.data(), slowest.data(), core::kStageCount, MPI_DOUBLE,
-             MPI_MAX, 0, MPI_COMM_WORLD);
+  std::vector<double> stages(core::kStageCount * static_cast<std::size_t>(ranks));
+  MPI_Gather(sub.workspace().stage_seconds.data(), core::kStageCount, MPI_DOUBLE, stages.data(),
+             core::kStageCount, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   const std::uint64_t hash = sub.hash();
   const core::State whole = sub.gather();
   if (rank != 0) return 0;
@@ -221,7 +255,7 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
                   core::waterBalanceError(whole.fluid), core::totalWaterVolume(whole.fluid));
     out << buf;
   }
-  printStageTimes(out, "stage times (the slowest rank's):", slowest, run_s);
+  printRankStageTimes(out, stages, ranks, run_s);
   return 0;
 }
 #endif
