@@ -59,7 +59,7 @@ core::Vec3 extentOf(const core::Model& model, const core::State& state) {
   return extent;
 }
 
-// Axis a cut into `parts` of equal element counts, the planes on tile faces with water.
+// Axis a cut into `parts` of equal element counts, the planes on cell faces with water.
 AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int parts) {
   AxisCuts s;
   const core::Domain& dom = model.domain;
@@ -78,18 +78,13 @@ AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int 
     double plane = n > 0 ? c[n * static_cast<std::size_t>(k) / static_cast<std::size_t>(parts)]
                          : s.lo + (s.hi - s.lo) * k / parts;
     if (model.fluid.enabled) {
-      // On the nearest face of the pressure solve's tiles of cells (core::kTileEdge cells
-      // apart) inside the grid; on a bounded axis not on the grid's ends (its end cells reach
-      // out to infinity, so the end parts, which own every element beyond the grid, must own
-      // them).
-      const double edge = core::kTileEdge * g.width[a];
-      const double t = std::round((plane - g.origin[a]) / edge);
-      const double tiles = std::ceil(static_cast<double>(g.n[a]) / core::kTileEdge);
-      const double first = s.periodic ? 0.0 : std::min(1.0, tiles);
-      const double last = s.periodic ? tiles : std::max(tiles - 1.0, first);
-      const double face = std::min(std::clamp(t, first, last) * core::kTileEdge,
-                                   static_cast<double>(g.n[a]));
-      plane = g.origin[a] + face * g.width[a];
+      // On the nearest cell face inside the grid (a cell, and its sums, then lies in one
+      // brick); on a bounded axis not on the grid's ends (its end cells reach out to infinity,
+      // so the end parts, which own every element beyond the grid, must own them).
+      const double t = std::round((plane - g.origin[a]) / g.width[a]);
+      const double first = s.periodic ? 0.0 : std::min(1.0, static_cast<double>(g.n[a]));
+      const double last = s.periodic ? g.n[a] : std::max(g.n[a] - 1.0, first);
+      plane = g.origin[a] + std::clamp(t, first, last) * g.width[a];
     }
     s.cut[static_cast<std::size_t>(k)] = std::clamp(plane, s.cut[k - 1], s.hi);
   }
@@ -116,8 +111,8 @@ Bricks cutBricks(const core::Model& model, const core::State& state, int ranks) 
   // The grid of parts (p_x p_y p_z = ranks) whose cut planes have the least area (the copies a
   // rank holds go with it), among those whose parts are two halos thick; if none is, the one
   // with the thickest thinnest part. On a tie, the fewer axes cut (slabs first). With water,
-  // first those with a tile of the pressure solve for each part along each axis cut (the planes
-  // go on tile faces: with fewer, some parts would be empty).
+  // first those with a tile of the pressure solve for each part along each axis cut (with
+  // fewer, some ranks would solve nothing).
   const core::CellGrid& g = model.fluid.grid;
   const auto fits = [&](const core::Vec3i& p) {
     if (!model.fluid.enabled) return true;

@@ -77,11 +77,11 @@ struct Bricks {
 // Bricks of equal element counts per axis for `ranks` ranks: the grid of parts whose cut planes
 // have the least area across the elements' extent (the domain's on a periodic axis) among those
 // whose parts are at least two halos thick, slabs on a tie (with water, first among those with
-// at least a tile of cells a part along each axis cut); each plane moved to the nearest
-// face of the pressure solve's tiles of cells (core::kTileEdge) when the model has water (so a
-// cell, and a tile, lies in one brick), not onto a bounded axis's end faces (the end cells reach
-// out to infinity, and the end bricks own what lies beyond the grid). A brick may be empty when
-// cells are few.
+// at least a tile of the pressure solve's cells, core::kTileEdge, a part along each axis cut);
+// each plane moved to the nearest cell face when the model has water (so a cell lies in one
+// brick; a tile may not: the rank holding its middle cell solves it), not onto a bounded axis's
+// end faces (the end cells reach out to infinity, and the end bricks own what lies beyond the
+// grid). A brick may be empty when cells are few.
 Bricks cutBricks(const core::Model& model, const core::State& state, int ranks);
 // Slabs: `parts` across one axis, the others whole (cut as cutBricks cuts an axis).
 Bricks cutSlabs(const core::Model& model, const core::State& state, int axis, int parts);

@@ -278,6 +278,37 @@ constexpr int kCellForces = 6;
 // flows), one more: three. The pressure solve reads one (the rows' neighbours).
 constexpr int kHaloCells = 3;
 
+// Calls f(d) for each cell d near cell p: with `faces`, its neighbours through a face (k = 1);
+// without, every cell within k of it on each axis, itself too. Across a periodic axis the grid
+// wraps (a line of one cell has no face neighbours along it); beyond a bounded one there are
+// none. A cell may come more than once where the grid is narrower than the neighbourhood.
+template <class F>
+void forEachCellNear(const core::CellGrid& g, const core::Vec3i& p, int k, bool faces, F&& f) {
+  const auto visit = [&](core::Vec3i q) {
+    for (int a = 0; a < 3; ++a) {
+      if (q[a] >= 0 && q[a] < g.n[a]) continue;
+      if (!g.periodic[a] || (faces && g.n[a] < 2)) return;
+      q[a] = ((q[a] % g.n[a]) + g.n[a]) % g.n[a];
+    }
+    f(g.index(q));
+  };
+  if (faces) {
+    for (int a = 0; a < 3; ++a) {
+      for (int side = -1; side <= 1; side += 2) {
+        core::Vec3i q = p;
+        q[a] += side;
+        visit(q);
+      }
+    }
+    return;
+  }
+  for (int dz = -k; dz <= k; ++dz) {
+    for (int dy = -k; dy <= k; ++dy) {
+      for (int dx = -k; dx <= k; ++dx) visit(p + core::Vec3i(dx, dy, dz));
+    }
+  }
+}
+
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -379,26 +410,25 @@ void Subdomain::listCells() {
   const auto ownerOf = [&](const core::Vec3i& p) {
     return bricks_.owner(g.centre(p.x(), p.y(), p.z()));
   };
-  // The solve's tiles: each wholly in one brick (the bricks are cut on tile faces).
+  // A cell's sums go with the grains: the brick holding it (the bricks are cut on cell faces)
+  // sums it. A tile of the solve goes whole to one rank, the one whose brick holds its middle
+  // cell; where a cut crosses a tile, that rank solves cells beside the other's grains.
+  std::vector<int> cell_rank(g.count()), solve_rank(g.count()), cell_colour(g.count());
+  for (int c = 0; c < g.count(); ++c) cell_rank[c] = ownerOf(g.cell(c));
   const std::vector<core::CellBox> tiles = core::pressureTiles(g);
   std::vector<std::int32_t> colour;
   for (int c : core::pressureTileColours(g)) colour.push_back(c);
   const int n_colours = colour.empty() ? 0 : *std::max_element(colour.begin(), colour.end()) + 1;
-  std::vector<int> cell_rank(g.count()), cell_colour(g.count());
   std::vector<std::uint8_t> mine(tiles.size(), 0);
   for (std::size_t t = 0; t < tiles.size(); ++t) {
     const core::CellBox& b = tiles[t];
-    const int r = ownerOf(b.lo);
+    const int r = ownerOf(b.lo + (b.hi - b.lo) / 2);
     for (int z = b.lo.z(); z < b.hi.z(); ++z) {
       for (int y = b.lo.y(); y < b.hi.y(); ++y) {
         for (int x = b.lo.x(); x < b.hi.x(); ++x) {
-          const core::Vec3i p(x, y, z);
-          if (ownerOf(p) != r) {
-            throw std::invalid_argument("the bricks cut a tile of the pressure solve (cut them on "
-                                        "tile faces: dist::cutGrid)");
-          }
-          cell_rank[g.index(p)] = r;
-          cell_colour[g.index(p)] = colour[t];
+          const int c = g.index(core::Vec3i(x, y, z));
+          solve_rank[c] = r;
+          cell_colour[c] = colour[t];
         }
       }
     }
@@ -412,21 +442,11 @@ void Subdomain::listCells() {
   // (The last entry: every colour's.)
   border_send_.assign(n_colours + 1, std::vector<std::vector<std::int32_t>>(size_));
   border_recv_.assign(n_colours + 1, std::vector<std::vector<std::int32_t>>(size_));
-  const int faces[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
   std::vector<int> last_send(size_, -1), last_recv(size_, -1);
   for (int c = 0; c < g.count(); ++c) {
-    const core::Vec3i p = g.cell(c);
-    const int owner = cell_rank[c];
-    for (const auto& f : faces) {
-      core::Vec3i q = p + core::Vec3i(f[0], f[1], f[2]);
-      bool inside = true;
-      for (int a = 0; a < 3; ++a) {
-        if (q[a] >= 0 && q[a] < g.n[a]) continue;
-        if (!g.periodic[a] || g.n[a] < 2) inside = false;
-        q[a] = (q[a] + g.n[a]) % g.n[a];
-      }
-      if (!inside) continue;
-      const int o = cell_rank[g.index(q)];
+    const int owner = solve_rank[c];
+    forEachCellNear(g, g.cell(c), 1, true, [&](int d) {
+      const int o = solve_rank[d];
       if (owner == rank_ && o != rank_ && last_send[o] != c) {
         border_send_[cell_colour[c]][o].push_back(c);
         border_send_[n_colours][o].push_back(c);
@@ -437,66 +457,69 @@ void Subdomain::listCells() {
         border_recv_[n_colours][owner].push_back(c);
         last_recv[owner] = c;
       }
-    }
+    });
   }
   border_buf_.resize(size_);
-  listHalo(cell_rank);
+  listHalo(cell_rank, solve_rank);
 }
 
-void Subdomain::listHalo(const std::vector<int>& cell_rank) {
+void Subdomain::listHalo(const std::vector<int>& cell_rank, const std::vector<int>& solve_rank) {
   const core::CellGrid& g = model_.fluid.grid;
-  halo_send_.assign(size_, {});
-  halo_recv_.assign(size_, {});
-  halo_buf_.resize(size_);
+  for (CellShare* share : {&sums_, &water_}) {
+    share->send.assign(size_, {});
+    share->recv.assign(size_, {});
+    share->buf.resize(size_);
+  }
   kept_cells_.clear();
   if (model_.fluid.scheme != core::FluidModel::Scheme::kImplicit) {
     // The explicit scheme's step runs on every rank over the whole grid (it is not shared): each
-    // needs every cell's pore-volume sums.
+    // needs every cell's pore-volume sums, and its water is every rank's own.
     for (int r = 0; r < size_; ++r) {
       if (r == rank_) continue;
-      halo_send_[r] = cells_[rank_];
-      halo_recv_[r] = cells_[r];
+      sums_.send[r] = cells_[rank_];
+      sums_.recv[r] = cells_[r];
     }
     return;
   }
-  // A cell within kHaloCells of this rank's cell c (on every axis, across the periodic seam) is
-  // in its halo; then c is in the halo of that cell's rank too, so both sides list alike.
-  std::vector<int> last_send(size_, -1);
-  for (std::int32_t c : cells_[rank_]) {
+  // Rank r keeps current the cells within kHaloCells of those it sums and within one of those
+  // it solves (the rows' neighbours: their pressures, pore volumes and carried water). So a
+  // cell c is kept by the ranks that sum a cell within kHaloCells of c or solve one within one
+  // of it: the sums of a cell go from the rank that sums it, and its water from the rank that
+  // solves it, to those ranks. Both sides list from the same cells, ascending.
+  const auto keepers = [&](int c, auto&& f) {
     const core::Vec3i p = g.cell(c);
-    for (int dz = -kHaloCells; dz <= kHaloCells; ++dz) {
-      for (int dy = -kHaloCells; dy <= kHaloCells; ++dy) {
-        for (int dx = -kHaloCells; dx <= kHaloCells; ++dx) {
-          core::Vec3i q = p + core::Vec3i(dx, dy, dz);
-          bool inside = true;
-          for (int a = 0; a < 3; ++a) {
-            if (q[a] >= 0 && q[a] < g.n[a]) continue;
-            if (!g.periodic[a]) inside = false;
-            q[a] = ((q[a] % g.n[a]) + g.n[a]) % g.n[a];
-          }
-          if (!inside) continue;
-          const int d = g.index(q);
-          const int o = cell_rank[d];
-          if (o == rank_) continue;
-          halo_recv_[o].push_back(d);
-          if (last_send[o] != c) halo_send_[o].push_back(c), last_send[o] = c;
-        }
-      }
-    }
-  }
-  for (auto& l : halo_recv_) {
-    std::sort(l.begin(), l.end());
-    l.erase(std::unique(l.begin(), l.end()), l.end());
+    forEachCellNear(g, p, kHaloCells, false, [&](int d) { f(cell_rank[d]); });
+    forEachCellNear(g, p, 1, false, [&](int d) { f(solve_rank[d]); });
+  };
+  std::vector<int> last_sum(size_, -1), last_water(size_, -1);
+  std::vector<std::uint8_t> kept(g.count(), 0);
+  for (int c = 0; c < g.count(); ++c) {
+    const bool sums = cell_rank[c] == rank_, solves = solve_rank[c] == rank_;
+    if (!sums && !solves) continue;
+    const core::Vec3i p = g.cell(c);
+    if (sums) forEachCellNear(g, p, kHaloCells, false, [&](int d) { kept[d] = 1; });
+    if (solves) forEachCellNear(g, p, 1, false, [&](int d) { kept[d] = 1; });
+    keepers(c, [&](int r) {
+      if (r == rank_) return;
+      if (sums && last_sum[r] != c) sums_.send[r].push_back(c), last_sum[r] = c;
+      if (solves && last_water[r] != c) water_.send[r].push_back(c), last_water[r] = c;
+    });
   }
   // The water's per-cell stages compute these cells only.
-  kept_cells_ = cells_[rank_];
-  for (const auto& l : halo_recv_) kept_cells_.insert(kept_cells_.end(), l.begin(), l.end());
-  std::sort(kept_cells_.begin(), kept_cells_.end());
+  for (int c = 0; c < g.count(); ++c) {
+    if (!kept[c]) continue;
+    kept_cells_.push_back(c);
+    if (cell_rank[c] != rank_) sums_.recv[cell_rank[c]].push_back(c);
+    if (solve_rank[c] != rank_) water_.recv[solve_rank[c]].push_back(c);
+  }
 }
 
 std::size_t Subdomain::haloCells() const {
-  std::size_t n = 0;
-  for (const auto& l : halo_recv_) n += l.size();
+  if (cells_.empty()) return 0;
+  const std::size_t own = cells_[rank_].size();
+  if (kept_cells_.empty()) return static_cast<std::size_t>(model_.fluid.grid.count()) - own;
+  std::size_t n = 0;  // the kept cells this rank does not sum
+  for (std::int32_t c : kept_cells_) n += std::binary_search(cells_[rank_].begin(), cells_[rank_].end(), c) ? 0 : 1;
   return n;
 }
 
@@ -516,31 +539,31 @@ void Subdomain::forgetFarCells() {
 }
 
 template <class Pack, class Unpack>
-void Subdomain::shareHalo(int per_cell, Pack&& pack, Unpack&& unpack) {
+void Subdomain::shareHalo(CellShare& share, int per_cell, Pack&& pack, Unpack&& unpack) {
   requests_.clear();
   for (int r = 0; r < size_; ++r) {
-    const std::size_t n_send = halo_send_[r].size(), n_recv = halo_recv_[r].size();
+    const std::size_t n_send = share.send[r].size(), n_recv = share.recv[r].size();
     if (n_send + n_recv == 0) continue;
-    halo_buf_[r].resize((n_send + n_recv) * per_cell);
+    share.buf[r].resize((n_send + n_recv) * per_cell);
     if (n_recv == 0) continue;
     requests_.emplace_back();
-    MPI_Irecv(halo_buf_[r].data() + n_send * per_cell, static_cast<int>(n_recv * per_cell),
+    MPI_Irecv(share.buf[r].data() + n_send * per_cell, static_cast<int>(n_recv * per_cell),
               MPI_DOUBLE, r, kCellTag, comm_, &requests_.back());
   }
   for (int r = 0; r < size_; ++r) {
-    if (halo_send_[r].empty()) continue;
-    double* p = halo_buf_[r].data();
-    for (std::int32_t c : halo_send_[r]) pack(c, p), p += per_cell;
-    const int n = static_cast<int>(halo_send_[r].size()) * per_cell;
+    if (share.send[r].empty()) continue;
+    double* p = share.buf[r].data();
+    for (std::int32_t c : share.send[r]) pack(c, p), p += per_cell;
+    const int n = static_cast<int>(share.send[r].size()) * per_cell;
     requests_.emplace_back();
-    MPI_Isend(halo_buf_[r].data(), n, MPI_DOUBLE, r, kCellTag, comm_, &requests_.back());
+    MPI_Isend(share.buf[r].data(), n, MPI_DOUBLE, r, kCellTag, comm_, &requests_.back());
     bytes_sent_ += static_cast<std::size_t>(n) * sizeof(double);
   }
   if (requests_.empty()) return;
   MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   for (int r = 0; r < size_; ++r) {
-    const double* p = halo_buf_[r].data() + halo_send_[r].size() * per_cell;
-    for (std::int32_t c : halo_recv_[r]) unpack(c, p), p += per_cell;
+    const double* p = share.buf[r].data() + share.send[r].size() * per_cell;
+    for (std::int32_t c : share.recv[r]) unpack(c, p), p += per_cell;
   }
 }
 
@@ -665,7 +688,7 @@ void Subdomain::sumSolve(core::ExactSum& s, double& m) {
 void Subdomain::shareWater(core::FluidState& fs) {
   const auto t0 = std::chrono::steady_clock::now();
   shareHalo(
-      kCellWater,
+      water_, kCellWater,
       [&](std::int32_t c, double* p) {
         p[0] = fs.water_volume[c];
         p[1] = fs.pressure[c];
@@ -686,7 +709,7 @@ void Subdomain::afterPoreVolumes(const core::Model&, core::State& state, core::W
   core::FluidWorkspace& fw = ws.fluid;
   std::vector<double>& pv = state.fluid.pore_volume;
   shareHalo(
-      kCellSums,
+      sums_, kCellSums,
       [&](std::int32_t c, double* p) {
         p[0] = pv[c];
         for (int a = 0; a < 3; ++a) p[1 + a] = fw.cell_moment[c][a];

@@ -90,8 +90,8 @@ class Subdomain final : public core::Exchange {
   int rank() const { return rank_; }
   int ranks() const { return size_; }
   MPI_Comm comm() const { return comm_; }
-  // The other ranks' cells this rank keeps current (its halo of cells: those within three
-  // cells of its own), and the number it owns.
+  // The cells this rank keeps current beyond those it sums (its halo of cells: those within
+  // three cells of its own and within one of the tiles it solves), and the number it sums.
   std::size_t haloCells() const;
   std::size_t ownedCells() const { return cells_.empty() ? 0 : cells_[rank_].size(); }
   // Sets every value of the cells this rank does not keep current (neither its own nor in its
@@ -128,11 +128,14 @@ class Subdomain final : public core::Exchange {
   void sortOwnership();                     // owned_/ghost_ lists from is_owned_
   void numberLocally();                     // what the engine indexes by element, for this part
   void listCells();                         // which rank owns which cells of the water
-  void listHalo(const std::vector<int>& cell_rank);  // the cells near each rank's, both ways
-  // The cells near the other ranks' (per_cell values each, packed by pack(c, p)) to them, and
-  // theirs near this rank's from them (unpack(c, p)).
+  // The cells each rank keeps, and who sends whom which (per cell: the rank summing it, the
+  // rank solving it).
+  void listHalo(const std::vector<int>& cell_rank, const std::vector<int>& solve_rank);
+  struct CellShare;
+  // The cells of `share` to the other ranks (per_cell values each, packed by pack(c, p)), and
+  // theirs from them (unpack(c, p)).
   template <class Pack, class Unpack>
-  void shareHalo(int per_cell, Pack&& pack, Unpack&& unpack);
+  void shareHalo(CellShare& share, int per_cell, Pack&& pack, Unpack&& unpack);
   // Every cell's state into *fs (and with fw, its force factors into *fw) from its rank, on
   // rank 0 or everywhere (elsewhere fs and fw are not touched). Collective.
   void collectCells(core::FluidState* fs, core::FluidWorkspace* fw, bool everywhere) const;
@@ -157,15 +160,21 @@ class Subdomain final : public core::Exchange {
   std::vector<std::vector<double>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
 
-  // The water: rank r owns the cells in its brick, cells_[r] (ascending). Every rank keeps the
-  // whole grid's arrays (core::FluidState), current for its own cells and the halo of cells
-  // within kHaloCells of them: to rank r it sends halo_send_[r], its cells in r's halo, and
-  // from r it receives halo_recv_[r], r's cells in its halo (both ascending), after each step's
-  // pore-volume sums (7 values a cell) and after the water's step (8 values).
+  // The water. Rank r sums the cells in its brick, cells_[r] (ascending): their pore-volume
+  // sums come from its grains. It solves the tiles whose middle cell it sums (a cut may cross a
+  // tile: the cuts follow the grains). Every rank keeps the whole grid's arrays
+  // (core::FluidState), current for the cells within kHaloCells of those it sums and within one
+  // of those it solves: after each step's pore-volume sums (7 values a cell) it gets the kept
+  // cells' sums from the ranks that sum them (sums_), and after the water's step (8 values) their
+  // water from the ranks that solve them (water_). Per rank r: the cells sent to r and those
+  // received from r, both ascending.
+  struct CellShare {
+    std::vector<std::vector<std::int32_t>> send, recv;
+    std::vector<std::vector<double>> buf;
+  };
   std::vector<std::vector<std::int32_t>> cells_;
-  std::vector<std::vector<std::int32_t>> halo_send_, halo_recv_;
-  std::vector<std::vector<double>> halo_buf_;
-  // Its own cells and its halo, ascending: the cells its stages compute (core::Workspace::
+  CellShare sums_, water_;
+  // The cells it keeps current, ascending: the cells its stages compute (core::Workspace::
   // kept_cells; empty, every cell, with the explicit scheme).
   std::vector<std::int32_t> kept_cells_;
   // The implicit solve: this rank's tiles (core::pressureTiles, those in its brick, in the

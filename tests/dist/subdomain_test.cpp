@@ -189,16 +189,19 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   EXPECT_EQ(sub.bricks().shape(), std::to_string(worldSize()) + " x 1 x 1");
   const std::vector<double>& cut = sub.bricks().axis[0].cut;
   for (std::size_t k = 1; k + 1 < cut.size(); ++k) {
-    const double tiles = cut[k] / (core::kTileEdge * 4.4e-3);  // on the solve's tiles' faces
-    EXPECT_NEAR(tiles, std::round(tiles), 1e-9);
+    const double cells = cut[k] / 4.4e-3;  // on cell faces
+    EXPECT_NEAR(cells, std::round(cells), 1e-9);
   }
-  // The pressure solve is shared: every tile is solved by one rank (12 cells across x: two
-  // tiles, one each on two ranks).
+  // The pressure solve is shared: every tile is solved by one rank. (12 cells across x: two
+  // tiles, of 8 and 4 cells. On two ranks the cut follows the grains to the middle, 6 cells,
+  // through the first tile, which the first rank solves, beside the second rank's grains.)
   const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
   EXPECT_EQ(sumOverRanks(solved),
             static_cast<std::int64_t>(core::pressureTiles(scene.model.fluid.grid).size()));
   if (worldSize() == 2) {
     EXPECT_EQ(solved, 1);
+    EXPECT_NEAR(cut[1] / 4.4e-3, 6.0, 1e-9);
+    EXPECT_EQ(sub.ownedCells(), 6u * 4u * 7u);
   }
   sub.advance(kSteps);
   EXPECT_EQ(sub.hash(), expected) << "on " << worldSize() << " ranks";
@@ -228,12 +231,20 @@ TEST(Subdomain, PressureSolveAcrossTilesOfEveryColourIsOneProcessBits) {
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
   const std::string shapes[] = {"1 x 1 x 1", "2 x 1 x 1", "3 x 1 x 1", "2 x 1 x 2"};
   EXPECT_EQ(sub.bricks().shape(), shapes[worldSize() - 1]);
-  // Each rank keeps its own cells and a halo three cells deep: on 2 and 3 ranks (slabs across
-  // x, at least 8 cells wide) three layers of 8 x 14 cells on either side. The others' cells
-  // are set to NaN: the hash below then shows that no rank reads them.
+  // Each rank keeps the cells within three of those it sums (its brick's) and within one of
+  // those it solves. On 3 ranks (slabs across x, cut at 8 and 16 cells: on tile faces) that is
+  // three layers of 8 x 14 cells on either side. On 2 the cut at 12 crosses the middle tile,
+  // which the second rank solves (with the last): the first keeps three layers on either side,
+  // the second three above and five below (to one beside that tile). The others' cells are set
+  // to NaN: the hash below then shows that no rank reads them.
   const auto owned_cells = static_cast<std::int64_t>(sub.ownedCells());
   EXPECT_EQ(sumOverRanks(owned_cells), g.count());
-  if (worldSize() == 2 || worldSize() == 3) {
+  if (worldSize() == 2) {
+    EXPECT_NEAR(sub.bricks().axis[0].cut[1] / 2.2e-3, 12.0, 1e-9);
+    EXPECT_EQ(sub.haloCells(), (worldRank() == 0 ? 6u : 8u) * 8u * 14u);
+    EXPECT_EQ(sub.solveTiles().size(), worldRank() == 0 ? 2u : 4u);
+  }
+  if (worldSize() == 3) {
     EXPECT_EQ(sub.haloCells(), 6u * 8u * 14u);
   }
   if (worldSize() > 1) {
