@@ -21,9 +21,9 @@ double elementPorePressure(const Model& model, const State& state, const Workspa
   }
   const SpherePieces& sp = pieces[i];
   double sum = 0.0, v = 0.0;
-  forEachPiece(sp, [&](int m) {
-    sum += sp.volume[m] * u[sp.cell[m]];
-    v += sp.volume[m];
+  forEachPiece(sp, [&](int m, double vol) {
+    sum += vol * u[sp.cell[m]];
+    v += vol;
   });
   return sum / v;
 }

@@ -53,7 +53,7 @@ namespace {
       f[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
     });
   }
-  forEachPiece(sp, [&](int m) { f += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
+  forEachPiece(sp, [&](int m, double vol) { f += vol * fw.force_factor[sp.cell[m]]; });
   return f;
 }
 
@@ -120,6 +120,8 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   // may not end their step.
   const bool moved = model.boundary.moving_water_boundary && !centre_rule;
   const bool finish = ws.handoff.finish_elements && !moved;
+  // (One process of a shared run: the copies' forces are their owners' to compute.)
+  const std::uint8_t* const copy_kind = ws.copy_kind.empty() ? nullptr : ws.copy_kind.data();
   fw.sphere_blocks.reset(n_blocks);
 #pragma omp parallel num_threads(threadCount(model))
   {
@@ -183,10 +185,12 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
       const std::size_t block_end = blockBegin(n, n_blocks, block + 1);
       for (std::size_t i = blockBegin(n, n_blocks, block); i < block_end; ++i) {
         const SpherePieces& sp = fw.pieces[i];
-        prefetchPieces(fw.pieces, i + kPrefetchAhead, true, true, !centre_rule);
+        const std::size_t ahead = std::min(i + kPrefetchAhead, n - 1);
+        prefetchPieces(fw.pieces, ahead, true, true, fw.piece_mask[ahead] == 7);
         const double r = state.radius[i];
         const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        const Vec3 f = beyond(i) ? Vec3::Zero() : excessForce(sp, fs, fw, v, centre_rule);
+        const bool copy = copy_kind != nullptr && copy_kind[i] != kOwnElement;
+        const Vec3 f = copy || beyond(i) ? Vec3::Zero() : excessForce(sp, fs, fw, v, centre_rule);
         state.force[i] += f - (rho_w * v) * gravity;
       }
       if (finish) finishElements(model, ws.handoff.inputs, state, blockBegin(n, n_blocks, block), block_end);
@@ -214,7 +218,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
           water[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
         });
-        forEachPiece(sp, [&](int m) { water += sp.volume[m] * fw.force_factor[sp.cell[m]]; });
+        forEachPiece(sp, [&](int m, double vol) { water += vol * fw.force_factor[sp.cell[m]]; });
         state.force[i] -= f * water;
       }
     }

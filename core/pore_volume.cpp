@@ -126,14 +126,40 @@ struct LocateAxis {
   }
 }
 
-// The centre rule: the whole sphere in its centre's cell (every entry written, as above).
+// The centre rule: the whole sphere in its centre's cell (every cell entry written, as above).
 void centreRulePieces(const CellGrid& g, const Vec3& x, double r, SpherePieces& sp) {
   sp.x = x;
   sp.mask = 0;
   sp.cell.fill(g.index(g.cellOf(x)));
-  sp.volume.fill(0.0);
-  sp.volume[0] = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  for (auto& row : sp.area) row.fill(0.0);
+  sp.value[0] = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+// A batch's splits (lanes 0 .. count - 1, all with split mask kMask) into the pieces of spheres
+// order[0 .. count - 1], packed (SpherePieces): only the values the mask has.
+template <int kMask>
+void storeSplitsOf(const SplitBatch& b, int count, const std::int32_t* order,
+                   std::vector<SpherePieces>& pieces) {
+  for (int k = 0; k < count; ++k) {
+    SpherePieces& sp = pieces[static_cast<std::size_t>(order[k])];
+    const auto volume = [&](int m, double& v) { v = b.volume[m][k]; };
+    forEachPieceOf<kMask>(sp, volume);
+    const auto area = [&](int a, int m_lo, int, double& v) { v = b.area[a][cutFaceIndex(a, m_lo)][k]; };
+    forEachCutFaceOf<kMask>(sp, area);
+  }
+}
+
+void storeSplits(int mask, const SplitBatch& b, int count, const std::int32_t* order,
+                 std::vector<SpherePieces>& pieces) {
+  switch (mask) {
+    case 0: return storeSplitsOf<0>(b, count, order, pieces);
+    case 1: return storeSplitsOf<1>(b, count, order, pieces);
+    case 2: return storeSplitsOf<2>(b, count, order, pieces);
+    case 3: return storeSplitsOf<3>(b, count, order, pieces);
+    case 4: return storeSplitsOf<4>(b, count, order, pieces);
+    case 5: return storeSplitsOf<5>(b, count, order, pieces);
+    case 6: return storeSplitsOf<6>(b, count, order, pieces);
+    default: return storeSplitsOf<7>(b, count, order, pieces);
+  }
 }
 
 // The extent of a chunk's spheres, per axis the least x - r and the greatest x + r (a NaN
@@ -197,15 +223,15 @@ void addMovedBoundaryVolume(const Model& model, const OpenFaces& open, State& st
       const double dv = p.area * p.sign * (state.travel[i][p.axis] - p.reference);
       const SpherePieces& sp = fw.pieces[i];
       double v = 0.0;
-      forEachPiece(sp, [&](int m) { v += sp.volume[m]; });
-      forEachPiece(sp, [&](int m) { pv[sp.cell[m]] += dv * (sp.volume[m] / v); });
+      forEachPiece(sp, [&](int, double vol) { v += vol; });
+      forEachPiece(sp, [&](int m, double vol) { pv[sp.cell[m]] += dv * (vol / v); });
       const double f = dv / v;
       forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
         fw.face_solid_area[sp.cell[m_lo]][a] -= f * area;
       });
       if (advect && !open.beyond(state.x[i], state.radius[i])) {
         const Vec3 carried = f * state.v[i];
-        forEachPiece(sp, [&](int m) { fw.cell_moment[sp.cell[m]] -= sp.volume[m] * carried; });
+        forEachPiece(sp, [&](int m, double vol) { fw.cell_moment[sp.cell[m]] -= vol * carried; });
       }
       fw.moved_fraction[at + j] = f;
     }
@@ -233,6 +259,12 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
   const bool advect = fm.grain_advection;
   const OpenFaces open = openFaces(fm);
   const bool any_dry = fm.dry_types != 0;
+  // (One process of a shared run: the copies of others' elements that reach none of the cells it
+  // sums add nothing it keeps, Workspace::copy_kind.)
+  const std::uint8_t* const copy_kind = ws.copy_kind.empty() ? nullptr : ws.copy_kind.data();
+  const auto unneeded = [&](std::size_t i) {
+    return copy_kind != nullptr && copy_kind[i] == kCopyReachingNothing;
+  };
   const Vec3 inv_width = g.width.cwiseInverse();
   const double vc = g.cellVolume();
   const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
@@ -286,8 +318,10 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         box.lo = {g.n[0], g.n[1], g.n[2]};
         for (std::size_t i = begin; i < end; ++i) {
           SpherePieces& sp = fw.pieces[i];
-          if (!(sp.x == state.x[i])) centreRulePieces(g, state.x[i], state.radius[i], sp);
           fw.split_mask[i] = -1;
+          fw.piece_mask[i] = 0;
+          if (unneeded(i)) continue;
+          if (!(sp.x == state.x[i])) centreRulePieces(g, state.x[i], state.radius[i], sp);
           const Vec3i p = g.cell(sp.cell[0]);
           for (int a = 0; a < 3; ++a) {
             box.lo[a] = std::min(box.lo[a], p[a]), box.hi[a] = std::max(box.hi[a], p[a] + 1);
@@ -302,18 +336,20 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           const Vec3& x = state.x[i0 + j];
           locate.x[0][j] = x[0], locate.x[1][j] = x[1], locate.x[2][j] = x[2];
           locate.r[j] = state.radius[i0 + j];
-          extent.add(x, locate.r[j]);
+          if (!unneeded(i0 + j)) extent.add(x, locate.r[j]);
           prefetchPieces(fw.pieces, i0 + j, true, false, false);
         }
         locateLanes(axes, count, locate);
         for (int j = 0; j < count; ++j) {
           const std::size_t i = i0 + j;
           SpherePieces& sp = fw.pieces[i];
-          // The split writes the volume and area lines in mask order, not particle order:
-          // fetched now, in order, they are in cache by then.
-          prefetchPieces(fw.pieces, i, false, true, true);
+          // The split writes the values' lines in mask order, not particle order: fetched now,
+          // in order, they are in cache by then.
+          prefetchPieces(fw.pieces, i, false, true, locate.mask[j] == 7);
           int mask = -1;
-          if (sp.x == state.x[i] || locate.far[j]) {
+          if (unneeded(i)) {
+            // (Its pieces are left as they were, with the centre they were computed at.)
+          } else if (sp.x == state.x[i] || locate.far[j]) {
             // Unmoved (the cached pieces are exact), or beyond one period (never, for wrapped
             // positions): located one at a time.
             if (!(sp.x == state.x[i])) {
@@ -332,6 +368,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
             fw.split_plane[i] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
           }
           fw.split_mask[i] = static_cast<std::int8_t>(mask);
+          fw.piece_mask[i] = static_cast<std::int8_t>(sp.mask);
           ++start[mask + 1];
         }
       }
@@ -361,13 +398,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
             batch.px[k] = p[0], batch.py[k] = p[1], batch.pz[k] = p[2];
           }
           sphereSplitLanes(mask, count, batch);
-          for (int k = 0; k < count; ++k) {
-            SpherePieces& sp = fw.pieces[static_cast<std::size_t>(order[j0 + k])];
-            for (int m = 0; m < 8; ++m) sp.volume[m] = batch.volume[m][k];
-            for (int a = 0; a < 3; ++a) {
-              for (int c = 0; c < 4; ++c) sp.area[a][c] = batch.area[a][c][k];
-            }
-          }
+          storeSplits(mask, batch, count, order + j0, fw.pieces);
         }
       }
       // 4. The chunk's solid per cell, and its solid area in each cell's + faces (for the
@@ -386,7 +417,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         }
       }
       for (std::size_t i = begin; i < end; ++i) {
-        if (any_dry && fm.dry(state.type[i])) continue;  // not in the water
+        if ((any_dry && fm.dry(state.type[i])) || unneeded(i)) continue;  // not in the water
         const SpherePieces& sp = fw.pieces[i];
         // (1, v): a piece adds its volume and its velocity moment in one go. (Made from its
         // four values at once: written into a zero vector's tail, it stalled the loop, its
@@ -394,7 +425,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         const bool carries = advect && !open.beyond(state.x[i], state.radius[i]);
         const Vec3 v = carries ? state.v[i] : Vec3::Zero();
         const Eigen::Vector4d unit_moment(1.0, v[0], v[1], v[2]);
-        forEachPiece(sp, [&](int m) { content[sp.cell[m]] += sp.volume[m] * unit_moment; });
+        forEachPiece(sp, [&](int m, double vol) { content[sp.cell[m]] += vol * unit_moment; });
         forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
           face[sp.cell[m_lo]][a] += area;
         });
@@ -404,7 +435,8 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
       if (list_passing_on) {
         std::int32_t* const listed = fw.passing_on.data() + begin;
         for (std::size_t i = begin; i < end; ++i) {
-          if (pressurePassOn(model.boundary, state.type[i], state.radius[i], i).area != 0.0) {
+          if (!unneeded(i) &&
+              pressurePassOn(model.boundary, state.type[i], state.radius[i], i).area != 0.0) {
             listed[n_listed++] = static_cast<std::int32_t>(i);
           }
         }

@@ -39,15 +39,22 @@ inline std::size_t chunkBegin(std::size_t n, int k) {
 // split axis a, its cross-section in that axis's cell face, split among the cells by the other
 // two axes' planes (index k: bit 0 for the lower-numbered other axis, bit 1 for the higher).
 // Laid out in whole cache lines: the first holds what locating a sphere writes (centre, mask,
-// cells), the second the volumes (with the first, all the per-cell sum reads), then the areas.
+// cells), the next the values, packed: the pieces' volumes in ascending m (m a subset of the
+// mask), then the cut faces' areas in ascending (a, k) (forEachPiece and forEachCutFace give
+// them), 2^s + s 2^(s - 1) values for s split axes: 1, 3, 8 or 20. A sphere cut by at most two
+// planes (most) thus has all of it in two lines; only one cut by three reaches the last two.
 struct alignas(64) SpherePieces {
   Vec3 x = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // centre computed at, m
   std::int32_t mask = 0;               // split axes (bit a)
   std::array<std::int32_t, 8> cell{};  // cell index of piece m (m a subset of mask)
-  alignas(64) std::array<double, 8> volume{};   // m^3
-  std::array<std::array<double, 4>, 3> area{};  // m^2
+  alignas(64) std::array<double, 24> value{};  // m^3, then m^2
 };
 static_assert(sizeof(SpherePieces) == 256, "prefetchPieces takes a sphere's pieces as four lines");
+
+// Values a sphere with split mask `mask` keeps: its pieces (the volumes come first), its cut
+// faces.
+constexpr int pieceCount(int mask) { return 1 << __builtin_popcount(mask); }
+constexpr int cutFaceCount(int mask) { return __builtin_popcount(mask) * pieceCount(mask) / 2; }
 
 // The cells a chunk's pieces may lie in: per axis [lo, hi) of cell coordinates (empty: lo ==
 // hi on every axis).
@@ -75,66 +82,66 @@ inline void addChunkPartials(const std::vector<T>& part,
 // Cells per block of those sums.
 constexpr int kCellBlock = 64;
 
-// Prefetches the chosen lines of sphere i's pieces (the first: centre, mask, cells; the
-// volumes; the two of areas), for loops that walk the pieces in order and ask for a sphere
-// kPrefetchAhead ahead of the one they work on.
+// Prefetches the lines of sphere i's pieces: its first (centre, mask, cells), its values' first
+// (a sphere's values when at most two planes cut it), and with `three` the other two, for loops
+// that walk the pieces in order and ask for a sphere kPrefetchAhead ahead of the one they work
+// on.
 constexpr std::size_t kPrefetchAhead = 8;
 template <class Pieces>
-inline void prefetchPieces(const Pieces& pieces, std::size_t i, bool cells, bool volumes,
-                           bool areas) {
+inline void prefetchPieces(const Pieces& pieces, std::size_t i, bool cells, bool values,
+                           bool three) {
   const char* const line = reinterpret_cast<const char*>(&pieces[std::min(i, pieces.size() - 1)]);
   if (cells) __builtin_prefetch(line);
-  if (volumes) __builtin_prefetch(line + 64);
-  if (areas) {
+  if (values) __builtin_prefetch(line + 64);
+  if (three) {
     __builtin_prefetch(line + 128);
     __builtin_prefetch(line + 192);
   }
 }
 
-// The pieces a sphere has (m a subset of its mask), in ascending m: f(m). The other entries hold
-// zero volume in a cell the sphere does have a piece in, so sums that add all eight are the same
-// bits; but they add to one cell's total up to eight times in a row, each add waiting for the
-// last, and visiting only the real pieces is several times faster.
-template <int kMask, class F>
-[[gnu::always_inline]] inline void forEachPieceOf(F& f) {
+// The pieces a sphere has (m a subset of its mask), in ascending m: f(m, volume).
+template <int kMask, class Sp, class F>
+[[gnu::always_inline]] inline void forEachPieceOf(Sp& sp, F& f) {
+  int j = 0;
   for (int m = 0; m < 8; ++m) {
-    if (!(m & ~kMask)) f(m);
+    if (!(m & ~kMask)) f(m, sp.value[j++]);
   }
 }
 
 template <class F>
-inline void forEachPiece(const SpherePieces& sp, F&& f) {
+[[gnu::always_inline]] inline void forEachPiece(const SpherePieces& sp, F&& f) {
   switch (sp.mask) {
-    case 0: return forEachPieceOf<0>(f);
-    case 1: return forEachPieceOf<1>(f);
-    case 2: return forEachPieceOf<2>(f);
-    case 3: return forEachPieceOf<3>(f);
-    case 4: return forEachPieceOf<4>(f);
-    case 5: return forEachPieceOf<5>(f);
-    case 6: return forEachPieceOf<6>(f);
-    default: return forEachPieceOf<7>(f);
+    case 0: return forEachPieceOf<0>(sp, f);
+    case 1: return forEachPieceOf<1>(sp, f);
+    case 2: return forEachPieceOf<2>(sp, f);
+    case 3: return forEachPieceOf<3>(sp, f);
+    case 4: return forEachPieceOf<4>(sp, f);
+    case 5: return forEachPieceOf<5>(sp, f);
+    case 6: return forEachPieceOf<6>(sp, f);
+    default: return forEachPieceOf<7>(sp, f);
   }
 }
 
 // The cell faces that cut a sphere, in ascending (a, k): f(a, m_lo, m_hi, area), area the
-// sphere's cross-section in a face of axis a (SpherePieces::area[a][k]), m_lo / m_hi the pieces
-// on either side of it. A face exists where a is a split axis and k's bits (the lower-numbered
-// other axis in bit 0, the higher in bit 1) lie on split axes; the other areas are zeros, which
-// would change no sum (as for forEachPiece).
-template <int kMask, class F>
-[[gnu::always_inline]] inline void forEachCutFaceOf(const SpherePieces& sp, F& f) {
+// sphere's cross-section in a face of axis a, k as in SpherePieces, m_lo / m_hi the pieces on
+// either side of it. A face exists where a is a split axis and k's bits (the lower-numbered
+// other axis in bit 0, the higher in bit 1) lie on split axes. (Sp may be const: area is then
+// its value, else a reference to set.)
+template <int kMask, class Sp, class F>
+[[gnu::always_inline]] inline void forEachCutFaceOf(Sp& sp, F& f) {
   constexpr int kLo[3] = {1, 0, 0}, kHi[3] = {2, 2, 1};  // the other two axes of a
+  int j = pieceCount(kMask);
   for (int a = 0; a < 3; ++a) {
     if (!((kMask >> a) & 1)) continue;
     for (int k = 0; k < 4; ++k) {
       const int m_lo = ((k & 1) << kLo[a]) | (((k >> 1) & 1) << kHi[a]);
-      if (!(m_lo & ~kMask)) f(a, m_lo, m_lo | (1 << a), sp.area[a][k]);
+      if (!(m_lo & ~kMask)) f(a, m_lo, m_lo | (1 << a), sp.value[j++]);
     }
   }
 }
 
 template <class F>
-inline void forEachCutFace(const SpherePieces& sp, F&& f) {
+[[gnu::always_inline]] inline void forEachCutFace(const SpherePieces& sp, F&& f) {
   switch (sp.mask) {
     case 0: return;
     case 1: return forEachCutFaceOf<1>(sp, f);
@@ -145,6 +152,12 @@ inline void forEachCutFace(const SpherePieces& sp, F&& f) {
     case 6: return forEachCutFaceOf<6>(sp, f);
     default: return forEachCutFaceOf<7>(sp, f);
   }
+}
+
+// Which face of axis a, k (SpherePieces) a cut face is: its index k from m_lo.
+constexpr int cutFaceIndex(int a, int m_lo) {
+  constexpr int kLo[3] = {1, 0, 0}, kHi[3] = {2, 2, 1};
+  return ((m_lo >> kLo[a]) & 1) | (((m_lo >> kHi[a]) & 1) << 1);
 }
 
 // The pressure solve's preconditioner orders the cells by tiles (pore_pressure.cpp): boxes of
@@ -200,6 +213,7 @@ struct FluidWorkspace {
   std::vector<SpherePieces> pieces;  // per particle
   std::vector<Vec3> split_plane;          // per particle: plane offsets of this step's split, m
   std::vector<std::int8_t> split_mask;    // per particle: its split mask this step, -1: none
+  std::vector<std::int8_t> piece_mask;    // per particle: its pieces' mask (what to prefetch)
   std::vector<std::int32_t> split_order;  // per chunk's range: its particles to split, by mask
   std::vector<std::int32_t> passing_on;   // per chunk's range: its water-boundary elements
   std::array<std::int32_t, kSumChunks> n_passing_on{};  // per chunk: how many

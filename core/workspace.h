@@ -144,10 +144,18 @@ struct Workspace {
   // The cells the water's per-cell stages compute (ascending): one process of a shared run
   // keeps only its own cells and a halo of them current (dist/subdomain.h). Empty: every cell.
   std::vector<std::int32_t> kept_cells;
+  // One process of a shared run: per particle, kOwnElement, or for a copy of another process's
+  // element (whose forces are its owner's to compute) kCopy, or kCopyReachingNothing where its
+  // sphere reaches none of the cells this process sums (its pieces are not needed either).
+  // Empty: every particle is the process's own.
+  std::vector<std::uint8_t> copy_kind;
 
   std::array<double, kStageCount> stage_seconds{};  // wall time per stage since reset, s
   std::int64_t n_rebuilds = 0;
 };
+
+// Workspace::copy_kind's values.
+constexpr std::uint8_t kOwnElement = 0, kCopy = 1, kCopyReachingNothing = 2;
 
 // First particle of chunk k of the per-cell sums, for n particles.
 inline std::size_t sumChunkBegin(const Workspace& ws, std::size_t n, int k) {

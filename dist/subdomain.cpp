@@ -382,6 +382,7 @@ void Subdomain::settle() {
   sortOwnership();
   numberLocally();
   listCopies();
+  markCopies(ws_);
 }
 
 void Subdomain::numberLocally() {
@@ -854,9 +855,22 @@ void Subdomain::deal() {
   ++dealings_;
 }
 
+void Subdomain::markCopies(core::Workspace& ws) const {
+  ws.copy_kind.assign(local_.size(), core::kOwnElement);
+  if (!model_.fluid.enabled) return;
+  // A copy whose sphere comes within a thousandth of a cell of this brick (on every axis) may
+  // have pieces in its cells; the margin is far above the round-off of locating them.
+  const double margin = 1.0e-3 * model_.fluid.grid.width.minCoeff();
+  for (std::uint32_t i : ghost_) {
+    const bool reaches = bricks_.within(local_.x[i], rank_, local_.radius[i] + margin);
+    ws.copy_kind[i] = reaches ? core::kCopy : core::kCopyReachingNothing;
+  }
+}
+
 void Subdomain::afterDrift(const core::Model& model, core::State& state, core::Workspace& ws) {
   const auto t0 = std::chrono::steady_clock::now();
   sendCopies();
+  markCopies(ws);
   // Whether any owned element has moved half the skin, decided for all ranks at once.
   int moved = core::hasCandidateList(state) ? 0 : 1;
   const core::HalfSkin half_skin(model);

@@ -126,6 +126,7 @@ class Subdomain final : public core::Exchange {
   void sendCopies();                        // the owners' positions and velocities to the copies
   void settle();                            // a new part: who owns what, numbers, copies
   void sortOwnership();                     // owned_/ghost_ lists from is_owned_
+  void markCopies(core::Workspace& ws) const;  // which copies the water stages need
   void numberLocally();                     // what the engine indexes by element, for this part
   void listCells();                         // which rank owns which cells of the water
   // The cells each rank keeps, and who sends whom which (per cell: the rank summing it, the

@@ -159,8 +159,8 @@ TEST(GrainAdvection, CarriedWaterIsTheTransposeOfTheDrag) {
     const std::vector<double>& u = s.fluid.pressure;
     double drag_power = 0.0;  // grain by grain, from their pieces
     for (std::size_t i = 0; i < s.size(); ++i) {
-      forEachPiece(fw.pieces[i], [&](int k) {
-        drag_power += fw.pieces[i].volume[k] * fw.force_factor[fw.pieces[i].cell[k]].dot(s.v[i]);
+      forEachPiece(fw.pieces[i], [&](int k, double vol) {
+        drag_power += vol * fw.force_factor[fw.pieces[i].cell[k]].dot(s.v[i]);
       });
     }
     double carried = 0.0;  // sum of C (u_to - u_from)

@@ -383,7 +383,7 @@ TEST(WaterBoundary, BoundaryElementWaterForceIsMinusTheEnergyGradientAlongEveryA
   const SpherePieces& sp = ws.fluid.pieces[0];
   ASSERT_EQ(sp.mask, 5);  // cut by an x plane and a z plane
   Vec3 drag = Vec3::Zero();
-  forEachPiece(sp, [&](int k) { drag += sp.volume[k] * ws.fluid.force_factor[sp.cell[k]]; });
+  forEachPiece(sp, [&](int k, double vol) { drag += vol * ws.fluid.force_factor[sp.cell[k]]; });
   Vec3 force = s.force[0] + m.fluid.density * sphereVolume(r) * m.gravity - (1.0 - f) * drag;
   for (Vec3& x : s.force) x.setZero();
   addBoundaryLoads(m, s, ws);

@@ -309,7 +309,7 @@ TEST(Subdomain, SphereAtACornerGivesItsPiecesToCellsOfFourRanks) {
     EXPECT_EQ(bricks.axis[1].cut[1], core::kTileEdge * 4.4e-3);
     const core::SpherePieces& sp = scene.ws.fluid.pieces[4];
     std::vector<int> owners;
-    core::forEachPiece(sp, [&](int k) {
+    core::forEachPiece(sp, [&](int k, double) {
       const core::Vec3i c = g.cell(sp.cell[k]);
       owners.push_back(bricks.owner(g.centre(c.x(), c.y(), c.z())));
     });
