@@ -417,7 +417,9 @@ void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, 
 // solving different tiles (Exchange::solveTiles) go colour by colour and compute what one
 // process does; the dot products are per tile, added exactly. Iterations a step over the first
 // 300 steps of the bench beds (10k: 10 x 10 x 13 cells; 100k: 50 x 20 x 13): in plain index
-// order 13.3 and 16.4; by tiles of 8, red and black, 14.0 and 17.5; by tiles of 8 in eight
+// order 13.3 and 16.4; by tiles of 8, red and black, 14.0 and 17.7 (17.5 with the odd tile
+// counts across the periodic x and y given colours of their own, eight in all: fifteen border
+// messages an iteration, not three, on two ranks); by tiles of 8 in eight
 // colours (per axis the index mod 2) 13.3 and 16.7, but with four times the messages; by tiles
 // of 4 in eight colours 13.5 and 18.1, the stage 1.5 times as long (shorter chains); the tiles
 // solved alone (block Jacobi) 21.9 and 28.8. (In index order, against 15 with symmetric
@@ -689,16 +691,31 @@ void explicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, doub
 
 }  // namespace
 
+namespace {
+
+// Where the tiles along axis a begin (and, last, the axis's end): every kTileEdge cells from
+// the grid's origin, the last tile shorter; across a periodic axis an odd number of them (three
+// or more) has its last two made one, so that red and black alternate across the seam too.
+std::vector<int> tileStarts(const CellGrid& g, int a) {
+  std::vector<int> starts;
+  for (int i = 0; i < g.n[a]; i += kTileEdge) starts.push_back(i);
+  if (g.periodic[a] && starts.size() >= 3 && starts.size() % 2 == 1) starts.pop_back();
+  starts.push_back(g.n[a]);
+  return starts;
+}
+
+}  // namespace
+
 std::vector<CellBox> pressureTiles(const CellGrid& g) {
-  std::array<int, 3> count{};
-  for (int a = 0; a < 3; ++a) count[a] = (g.n[a] + kTileEdge - 1) / kTileEdge;
+  const std::array<std::vector<int>, 3> starts = {tileStarts(g, 0), tileStarts(g, 1),
+                                                  tileStarts(g, 2)};
   std::vector<CellBox> tiles;
-  for (int k = 0; k < count[2]; ++k) {
-    for (int j = 0; j < count[1]; ++j) {
-      for (int i = 0; i < count[0]; ++i) {
+  for (std::size_t k = 0; k + 1 < starts[2].size(); ++k) {
+    for (std::size_t j = 0; j + 1 < starts[1].size(); ++j) {
+      for (std::size_t i = 0; i + 1 < starts[0].size(); ++i) {
         CellBox b;
-        b.lo = Vec3i(i, j, k) * kTileEdge;
-        b.hi = (b.lo + Vec3i::Constant(kTileEdge)).cwiseMin(g.n);
+        b.lo = Vec3i(starts[0][i], starts[1][j], starts[2][k]);
+        b.hi = Vec3i(starts[0][i + 1], starts[1][j + 1], starts[2][k + 1]);
         tiles.push_back(b);
       }
     }
@@ -707,29 +724,17 @@ std::vector<CellBox> pressureTiles(const CellGrid& g) {
 }
 
 std::vector<int> pressureTileColours(const CellGrid& g) {
-  const std::vector<CellBox> tiles = pressureTiles(g);
-  // Red and black by the parity of the tile's indices, except across a periodic axis with an odd
-  // number of tiles, where the last meets the first: per axis a, bit a of `last` marks that
-  // tile, which leaves the parity's sum and takes colours of its own, 2 last + parity.
-  std::vector<int> colour(tiles.size());
-  std::array<bool, 16> present{};
-  for (std::size_t t = 0; t < tiles.size(); ++t) {
-    int sum = 0, last = 0;
-    for (int a = 0; a < 3; ++a) {
-      const int i = tiles[t].lo[a] / kTileEdge;
-      const int count = (g.n[a] + kTileEdge - 1) / kTileEdge;
-      if (g.periodic[a] && count > 1 && count % 2 == 1 && i == count - 1) {
-        last |= 1 << a;
-      } else {
-        sum += i;
-      }
+  // Red and black by the parity of the tile's indices (pressureTiles gives a periodic axis an
+  // even number of tiles, or one, whose sweep reaches across the seam within itself), in the
+  // order of pressureTiles.
+  std::array<int, 3> count{};
+  for (int a = 0; a < 3; ++a) count[a] = static_cast<int>(tileStarts(g, a).size()) - 1;
+  std::vector<int> colour;
+  for (int k = 0; k < count[2]; ++k) {
+    for (int j = 0; j < count[1]; ++j) {
+      for (int i = 0; i < count[0]; ++i) colour.push_back((i + j + k) % 2);
     }
-    colour[t] = 2 * last + sum % 2;
-    present[colour[t]] = true;
   }
-  std::array<int, 16> number{};
-  for (int c = 0, k = 0; c < 16; ++c) number[c] = present[c] ? k++ : -1;
-  for (int& c : colour) c = number[c];
   return colour;
 }
 

@@ -31,9 +31,9 @@ void updatePorePressure(const Model& model, State& state, Workspace& ws, int n_t
                         Exchange* exchange = nullptr);
 
 // The implicit pressure solve's tiles of cells (pore_workspace.h: kTileEdge), in index order:
-// x fastest, then y, then z; their colours (0 to the number present less one; neighbour tiles
-// differ); and the solve's order of the tiles (those with mine[t] set, all without): by
-// colour, then index.
+// x fastest, then y, then z; their colours (red and black, 0 and 1; neighbour tiles differ);
+// and the solve's order of the tiles (those with mine[t] set, all without): by colour, then
+// index.
 std::vector<CellBox> pressureTiles(const CellGrid& grid);
 std::vector<int> pressureTileColours(const CellGrid& grid);
 std::vector<std::int32_t> solveOrder(const std::vector<std::int32_t>& colour,

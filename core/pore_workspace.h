@@ -161,12 +161,14 @@ constexpr int cutFaceIndex(int a, int m_lo) {
 }
 
 // The pressure solve's preconditioner orders the cells by tiles (pore_pressure.cpp): boxes of
-// kTileEdge cells a side from the grid's origin (the last along an axis shorter), red and black
-// so that neighbour tiles differ (by the parity of the tile's indices; the last of an odd number
-// across a periodic axis, which meets the first, takes colours of its own); the order is colour,
-// then tile, then the tile's cells z, y, x. Tiles of one colour are independent in its sweeps,
-// so processes solving different tiles compute what one process does (a shared run's bricks are
-// cut on tile faces: dist/bricks.h). Changing it changes the bits of every implicit fluid run.
+// kTileEdge cells a side from the grid's origin (the last along an axis shorter; across a
+// periodic axis, where the last meets the first, an odd number of three or more has its last
+// two made one, up to twice as long), red and black by the parity of the tile's indices, so
+// that neighbour tiles differ, across the seam too; the order is colour, then tile, then the
+// tile's cells z, y, x. Tiles of one colour are independent in its sweeps, so processes solving
+// different tiles compute what one process does, and a shared solve sends its tiles' borders
+// twice a sweep at most (dist/subdomain.h: a tile is solved whole by one process). Changing it
+// changes the bits of every implicit fluid run.
 constexpr int kTileEdge = 8;
 
 // Cells [lo, hi) along each axis.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <set>
 
 #include "core/measure.h"
 #include "core/particles.h"
@@ -225,7 +226,8 @@ void checkConsolidation(FluidModel::Scheme scheme) {
 
 // The implicit solve's tiles (pore_workspace.h): they cover the grid once, and tiles that meet
 // through a face, across a periodic seam too, differ in colour (the sweeps of one colour must
-// not read each other), with every colour in use.
+// not read each other): red and black, both in use where there is more than one tile, and an
+// even number of tiles (or one) across a periodic axis.
 TEST(PressureTiles, CoverTheGridOnceAndNeighbourTilesDifferInColour) {
   struct Case {
     Vec3i n;
@@ -245,7 +247,7 @@ TEST(PressureTiles, CoverTheGridOnceAndNeighbourTilesDifferInColour) {
     ASSERT_EQ(colour.size(), tiles.size());
     std::vector<int> tile_of(g.count(), -1);
     for (std::size_t t = 0; t < tiles.size(); ++t) {
-      for (int a = 0; a < 3; ++a) EXPECT_LE(tiles[t].hi[a] - tiles[t].lo[a], kTileEdge);
+      for (int a = 0; a < 3; ++a) EXPECT_LE(tiles[t].hi[a] - tiles[t].lo[a], 2 * kTileEdge);
       for (int z = tiles[t].lo.z(); z < tiles[t].hi.z(); ++z) {
         for (int y = tiles[t].lo.y(); y < tiles[t].hi.y(); ++y) {
           for (int x = tiles[t].lo.x(); x < tiles[t].hi.x(); ++x) {
@@ -258,7 +260,13 @@ TEST(PressureTiles, CoverTheGridOnceAndNeighbourTilesDifferInColour) {
     }
     EXPECT_EQ(std::count(tile_of.begin(), tile_of.end(), -1), 0);
     const int n_colours = *std::max_element(colour.begin(), colour.end()) + 1;
+    EXPECT_EQ(n_colours, tiles.size() > 1 ? 2 : 1);
     for (int c = 0; c < n_colours; ++c) EXPECT_NE(std::count(colour.begin(), colour.end(), c), 0);
+    for (int a = 0; a < 3; ++a) {
+      std::set<int> starts;
+      for (const CellBox& b : tiles) starts.insert(b.lo[a]);
+      if (g.periodic[a] && starts.size() > 1) EXPECT_EQ(starts.size() % 2, 0u) << "axis " << a;
+    }
     for (int c = 0; c < g.count(); ++c) {
       const Vec3i p = g.cell(c);
       for (int a = 0; a < 3; ++a) {
@@ -275,8 +283,8 @@ TEST(PressureTiles, CoverTheGridOnceAndNeighbourTilesDifferInColour) {
   }
 }
 
-// One implicit step on a grid of several tiles a side, periodic across three tiles (an odd
-// number: the third colour) and drained on top, from a blob of excess water in sand: the
+// One implicit step on a grid of several tiles a side, periodic across three tile widths (two
+// tiles: the second 12 cells long) and drained on top, from a blob of excess water in sand: the
 // solution the CG stops at solves the step's system to its tolerance, max_c |b - A u|_c E_w/PV_c,
 // computed here anew from the matrix it was given, and the water is conserved.
 TEST(PorePressure, SolveInTilesMeetsItsToleranceOnTheWholeSystem) {

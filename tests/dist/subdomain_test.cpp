@@ -215,48 +215,47 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
   }
 }
 
-// The same pour on cells of 2.2 mm: 24 x 8 x 14 cells, three tiles of the pressure solve across
-// the periodic x (an odd number: the last tile meets the first and takes colours of its own)
-// and two up z. On 3 ranks each solves a column of tiles, the seam between the last and the
-// first; on 4 the bricks are 2 x 1 x 2 (x and z are the axes with a tile for each part), so
-// tiles meet across cuts along two axes.
+// The same pour on cells of 2.2 mm: 24 x 8 x 14 cells. Across the periodic x three tile
+// widths, an odd number: the last two make one tile, 16 cells long, so that red and black
+// alternate across the seam; two tiles up z. On 2 ranks the cut at 12 cells crosses the long
+// tile, which the second rank solves; on 3 (cuts at 8 and 16) the middle rank solves nothing
+// and the last the long tile; on 4 the bricks are 2 x 1 x 2 (x and z are the axes with a tile
+// for each part), so tiles meet across cuts along two axes.
 TEST(Subdomain, PressureSolveAcrossTilesOfEveryColourIsOneProcessBits) {
   constexpr std::int64_t kSteps = 1000;
   const std::uint64_t expected = oneProcessHash(wetPourScene(2.2e-3), kSteps);
   test::Scene scene = wetPourScene(2.2e-3);
   const core::CellGrid& g = scene.model.fluid.grid;
   ASSERT_EQ(g.n, core::Vec3i(24, 8, 14));
+  ASSERT_EQ(core::pressureTiles(g).size(), 4u);
   const std::vector<int> colour = core::pressureTileColours(g);
-  EXPECT_EQ(*std::max_element(colour.begin(), colour.end()), 3);
+  EXPECT_EQ(*std::max_element(colour.begin(), colour.end()), 1);
   Subdomain sub(MPI_COMM_WORLD, scene.model, scene.state);
   const std::string shapes[] = {"1 x 1 x 1", "2 x 1 x 1", "3 x 1 x 1", "2 x 1 x 2"};
   EXPECT_EQ(sub.bricks().shape(), shapes[worldSize() - 1]);
   // Each rank keeps the cells within three of those it sums (its brick's) and within one of
-  // those it solves. On 3 ranks (slabs across x, cut at 8 and 16 cells: on tile faces) that is
-  // three layers of 8 x 14 cells on either side. On 2 the cut at 12 crosses the middle tile,
-  // which the second rank solves (with the last): the first keeps three layers on either side,
-  // the second three above and five below (to one beside that tile). The others' cells are set
-  // to NaN: the hash below then shows that no rank reads them.
+  // those it solves: layers of 8 x 14 cells beside its own. On 2 ranks the first keeps three
+  // on either side, the second three above and five below (to one beside the long tile); on
+  // 3 the first two keep three on either side, the last (8 cells wide, solving 16) twelve. The
+  // others' cells are set to NaN: the hash below then shows that no rank reads them.
   const auto owned_cells = static_cast<std::int64_t>(sub.ownedCells());
   EXPECT_EQ(sumOverRanks(owned_cells), g.count());
+  const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
+  EXPECT_EQ(sumOverRanks(solved), 4);
   if (worldSize() == 2) {
     EXPECT_NEAR(sub.bricks().axis[0].cut[1] / 2.2e-3, 12.0, 1e-9);
     EXPECT_EQ(sub.haloCells(), (worldRank() == 0 ? 6u : 8u) * 8u * 14u);
-    EXPECT_EQ(sub.solveTiles().size(), worldRank() == 0 ? 2u : 4u);
+    EXPECT_EQ(solved, 2);
   }
   if (worldSize() == 3) {
-    EXPECT_EQ(sub.haloCells(), 6u * 8u * 14u);
+    EXPECT_EQ(sub.haloCells(), (worldRank() == 2 ? 12u : 6u) * 8u * 14u);
+    EXPECT_EQ(solved, worldRank() == 1 ? 0 : 2);
   }
   if (worldSize() > 1) {
     EXPECT_GT(sub.haloCells(), 0u);
     EXPECT_LT(static_cast<std::int64_t>(sub.haloCells()), g.count() - owned_cells);
   }
   sub.forgetFarCells();
-  const auto solved = static_cast<std::int64_t>(sub.solveTiles().size());
-  EXPECT_EQ(sumOverRanks(solved), 6);
-  if (worldSize() > 1) {
-    EXPECT_GT(solved, 0);
-  }
   sub.advance(kSteps);
   EXPECT_GT(sub.workspace().fluid.last_iterations, 0);
   EXPECT_EQ(sub.hash(), expected) << "on " << worldSize() << " ranks, bricks "
