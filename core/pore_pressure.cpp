@@ -252,9 +252,9 @@ constexpr double kSsorOmega = 1.4;
 // the diagonal) and T = D/omega + L:
 //   forward,  y = T^-1 s:    y_c = (s_c + sum_{d earlier} hT_cd y_d) omega/D_c,
 //   backward, w = T^-T v:    w_c = (v_c + sum_{d later} hT_cd w_d) omega/D_c.
-// In the chain the coupling to the previous cell is taken over D_c/omega beforehand
-// (chain_lower, chain_upper), so that each cell waits for its predecessor by one product and one
-// sum only. The row's ends couple to the neighbour tiles along x, or, where a tile spans a
+// In the chain the coupling to the previous cell is taken over D_c/omega first (hT_cd times
+// omega/D_c, which needs no value of the chain), so that each cell waits for its predecessor by
+// one product and one sum only. The row's ends couple to the neighbour tiles along x, or, where a tile spans a
 // periodic x, to each other.
 //
 // With the iteration's terms (kIteration), forwardSolve takes s = p + (D - 2 D/omega) w, also
@@ -298,21 +298,20 @@ double forwardSolve(const FluidWorkspace& fw, int tile, const double* p, const d
       if constexpr (kIteration) ql[i] = qa;
     }
     const double* idt = fw.inv_factor_diagonal.data() + b0;
-    const double* cl = fw.chain_lower.data() + b0;
-    const double* cu = fw.chain_upper.data() + b0;
+    const double* tl = fw.coupling[0].data() + b0;
+    const double* tu = fw.coupling[1].data() + b0;
     const int lo = fw.neighbour[0][b0], hi = fw.neighbour[1][b0 + n - 1];
     const bool lo_in = row.x_lo == TileRow::kEarlier, hi_in = row.x_hi == TileRow::kEarlier;
-    yl[0] = yl[0] * idt[0] + (lo_in ? cl[0] * y[lo] : 0.0);
-    for (int i = 1; i < n - 1; ++i) yl[i] = yl[i] * idt[i] + cl[i] * yl[i - 1];
+    yl[0] = yl[0] * idt[0] + (lo_in ? (tl[0] * idt[0]) * y[lo] : 0.0);
+    for (int i = 1; i < n - 1; ++i) yl[i] = yl[i] * idt[i] + (tl[i] * idt[i]) * yl[i - 1];
     if (n > 1) {
       const int i = n - 1;  // its + neighbour may be the row's first cell (a periodic x)
-      yl[i] = (yl[i] * idt[i] + (hi_in ? cu[i] * y[hi] : 0.0)) + cl[i] * yl[i - 1];
+      yl[i] = (yl[i] * idt[i] + (hi_in ? (tu[i] * idt[i]) * y[hi] : 0.0)) +
+              (tl[i] * idt[i]) * yl[i - 1];
     } else if (hi_in) {
-      yl[0] += cu[0] * y[hi];
+      yl[0] += (tu[0] * idt[0]) * y[hi];
     }
     if constexpr (kIteration) {
-      const double* tl = fw.coupling[0].data() + b0;
-      const double* tu = fw.coupling[1].data() + b0;
       if (lo_in) ql[0] += tl[0] * w[lo];
       if (hi_in) ql[n - 1] += tu[n - 1] * w[hi];
       for (int i = 0; i < n; ++i) {
@@ -353,18 +352,19 @@ void backwardSolve(const FluidWorkspace& fw, int tile, const double* rho, bool f
       wl[i] = s;
     }
     const double* idt = fw.inv_factor_diagonal.data() + b0;
-    const double* cl = fw.chain_lower.data() + b0;
-    const double* cu = fw.chain_upper.data() + b0;
+    const double* tl = fw.coupling[0].data() + b0;
+    const double* tu = fw.coupling[1].data() + b0;
     const int lo = fw.neighbour[0][b0], hi = fw.neighbour[1][b0 + n - 1];
     const bool lo_in = row.x_lo == TileRow::kLater, hi_in = row.x_hi == TileRow::kLater;
     if (n == 1) {
-      wl[0] = wl[0] * idt[0] + (lo_in ? cl[0] * w[lo] : 0.0) + (hi_in ? cu[0] * w[hi] : 0.0);
+      wl[0] = wl[0] * idt[0] + (lo_in ? (tl[0] * idt[0]) * w[lo] : 0.0) +
+              (hi_in ? (tu[0] * idt[0]) * w[hi] : 0.0);
       continue;
     }
-    wl[n - 1] = wl[n - 1] * idt[n - 1] + (hi_in ? cu[n - 1] * w[hi] : 0.0);
-    for (int i = n - 2; i > 0; --i) wl[i] = wl[i] * idt[i] + cu[i] * wl[i + 1];
+    wl[n - 1] = wl[n - 1] * idt[n - 1] + (hi_in ? (tu[n - 1] * idt[n - 1]) * w[hi] : 0.0);
+    for (int i = n - 2; i > 0; --i) wl[i] = wl[i] * idt[i] + (tu[i] * idt[i]) * wl[i + 1];
     // Its - neighbour may be the row's last cell (a periodic x).
-    wl[0] = (wl[0] * idt[0] + (lo_in ? cl[0] * w[lo] : 0.0)) + cu[0] * wl[1];
+    wl[0] = (wl[0] * idt[0] + (lo_in ? (tl[0] * idt[0]) * w[lo] : 0.0)) + (tu[0] * idt[0]) * wl[1];
   }
 }
 
@@ -558,8 +558,6 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
       fw.diagonal[c] = diag;
       fw.factor_diagonal[c] = dt;
       fw.inv_factor_diagonal[c] = idt;
-      fw.chain_lower[c] = fw.coupling[0][c] * idt;
-      fw.chain_upper[c] = fw.coupling[1][c] * idt;
       fw.mismatch_scale[c] = fm.bulk_modulus / fs.pore_volume[c];
       fw.rhs[c] = rhs;
     });
@@ -918,9 +916,9 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
     }
   }
   for (Eigen::VectorXd* v :
-       {&fw.diagonal, &fw.factor_diagonal, &fw.inv_factor_diagonal, &fw.chain_lower,
-        &fw.chain_upper, &fw.rhs, &fw.solution, &fw.residual, &fw.solved_residual, &fw.direction,
-        &fw.product, &fw.back_solved, &fw.forward_solved, &fw.mismatch_scale}) {
+       {&fw.diagonal, &fw.factor_diagonal, &fw.inv_factor_diagonal, &fw.rhs, &fw.solution,
+        &fw.residual, &fw.solved_residual, &fw.direction, &fw.product, &fw.back_solved,
+        &fw.forward_solved, &fw.mismatch_scale}) {
     v->setZero(n);
   }
   fw.built = true;

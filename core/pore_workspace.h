@@ -55,6 +55,9 @@ static_assert(sizeof(SpherePieces) == 256, "prefetchPieces takes a sphere's piec
 // faces.
 constexpr int pieceCount(int mask) { return 1 << __builtin_popcount(mask); }
 constexpr int cutFaceCount(int mask) { return __builtin_popcount(mask) * pieceCount(mask) / 2; }
+static_assert(pieceCount(7) + cutFaceCount(7) <= std::tuple_size_v<decltype(SpherePieces::value)>,
+              "a sphere cut by three planes keeps 8 volumes and 12 areas");
+static_assert(pieceCount(3) + cutFaceCount(3) <= 8, "two planes' values fill one line");
 
 // The cells a chunk's pieces may lie in: per axis [lo, hi) of cell coordinates (empty: lo ==
 // hi on every axis).
@@ -258,9 +261,8 @@ struct FluidWorkspace {
   Eigen::VectorXd diagonal;                 // m^3/Pa
   std::vector<std::uint8_t> on_region_face;  // per cell: bit f set if it touches region face f
   // Conjugate gradients (pore_pressure.cpp, solvePressure): the SSOR factor diagonal D/omega, its
-  // inverse, the x-neighbour couplings over it, and the iteration vectors; per tile, its part of
-  // this iteration's two dot products.
-  Eigen::VectorXd factor_diagonal, inv_factor_diagonal, chain_lower, chain_upper;
+  // inverse, and the iteration vectors; per tile, its part of this iteration's two dot products.
+  Eigen::VectorXd factor_diagonal, inv_factor_diagonal;
   Eigen::VectorXd rhs, solution, residual, solved_residual, direction, product, back_solved,
       forward_solved;
   Eigen::VectorXd mismatch_scale;  // per cell: E_w / PV, Pa/m^3

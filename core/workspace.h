@@ -142,7 +142,8 @@ struct Workspace {
   // do. Empty: chunk k starts at chunkBegin(n, k).
   std::vector<std::size_t> sum_chunk_start;
   // The cells the water's per-cell stages compute (ascending): one process of a shared run
-  // keeps only its own cells and a halo of them current (dist/subdomain.h). Empty: every cell.
+  // keeps only the cells near those it sums or solves current (dist/subdomain.h). Empty: every
+  // cell.
   std::vector<std::int32_t> kept_cells;
   // One process of a shared run: per particle, kOwnElement, or for a copy of another process's
   // element (whose forces are its owner's to compute) kCopy, or kCopyReachingNothing where its
