@@ -870,7 +870,6 @@ void Subdomain::markCopies(core::Workspace& ws) const {
 void Subdomain::afterDrift(const core::Model& model, core::State& state, core::Workspace& ws) {
   const auto t0 = std::chrono::steady_clock::now();
   sendCopies();
-  markCopies(ws);
   // Whether any owned element has moved half the skin, decided for all ranks at once.
   int moved = core::hasCandidateList(state) ? 0 : 1;
   const core::HalfSkin half_skin(model);
@@ -890,6 +889,8 @@ void Subdomain::afterDrift(const core::Model& model, core::State& state, core::W
     ws.handoff.partners_packed = false;  // the elements are others now
     ws.handoff.near_checked = false;
   } else {
+    // (Dealt, the new part's copies are marked by settle.)
+    markCopies(ws);
     // The drift packed the ghosts' records before their copies came: pack them again, and see
     // whether a copy left the near list's gap (a ghost's drift is not its owner's).
     if (ws.handoff.partners_packed) {
