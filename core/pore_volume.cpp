@@ -150,16 +150,7 @@ void storeSplitsOf(const SplitBatch& b, int count, const std::int32_t* order,
 
 void storeSplits(int mask, const SplitBatch& b, int count, const std::int32_t* order,
                  std::vector<SpherePieces>& pieces) {
-  switch (mask) {
-    case 0: return storeSplitsOf<0>(b, count, order, pieces);
-    case 1: return storeSplitsOf<1>(b, count, order, pieces);
-    case 2: return storeSplitsOf<2>(b, count, order, pieces);
-    case 3: return storeSplitsOf<3>(b, count, order, pieces);
-    case 4: return storeSplitsOf<4>(b, count, order, pieces);
-    case 5: return storeSplitsOf<5>(b, count, order, pieces);
-    case 6: return storeSplitsOf<6>(b, count, order, pieces);
-    default: return storeSplitsOf<7>(b, count, order, pieces);
-  }
+  withSplitMask(mask, [&](auto m) __attribute__((always_inline)) { storeSplitsOf<m()>(b, count, order, pieces); });
 }
 
 // The extent of a chunk's spheres, per axis the least x - r and the greatest x + r (a NaN

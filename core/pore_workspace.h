@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/block_dealer.h"
+#include "core/split_mask.h"
 #include "core/vec.h"
 
 namespace qs::core {
@@ -113,16 +114,7 @@ template <int kMask, class Sp, class F>
 
 template <class F>
 [[gnu::always_inline]] inline void forEachPiece(const SpherePieces& sp, F&& f) {
-  switch (sp.mask) {
-    case 0: return forEachPieceOf<0>(sp, f);
-    case 1: return forEachPieceOf<1>(sp, f);
-    case 2: return forEachPieceOf<2>(sp, f);
-    case 3: return forEachPieceOf<3>(sp, f);
-    case 4: return forEachPieceOf<4>(sp, f);
-    case 5: return forEachPieceOf<5>(sp, f);
-    case 6: return forEachPieceOf<6>(sp, f);
-    default: return forEachPieceOf<7>(sp, f);
-  }
+  withSplitMask(sp.mask, [&](auto mask) __attribute__((always_inline)) { forEachPieceOf<mask()>(sp, f); });
 }
 
 // The cell faces that cut a sphere, in ascending (a, k): f(a, m_lo, m_hi, area), area the
@@ -145,16 +137,7 @@ template <int kMask, class Sp, class F>
 
 template <class F>
 [[gnu::always_inline]] inline void forEachCutFace(const SpherePieces& sp, F&& f) {
-  switch (sp.mask) {
-    case 0: return;
-    case 1: return forEachCutFaceOf<1>(sp, f);
-    case 2: return forEachCutFaceOf<2>(sp, f);
-    case 3: return forEachCutFaceOf<3>(sp, f);
-    case 4: return forEachCutFaceOf<4>(sp, f);
-    case 5: return forEachCutFaceOf<5>(sp, f);
-    case 6: return forEachCutFaceOf<6>(sp, f);
-    default: return forEachCutFaceOf<7>(sp, f);
-  }
+  withSplitMask(sp.mask, [&](auto mask) __attribute__((always_inline)) { forEachCutFaceOf<mask()>(sp, f); });
 }
 
 // Which face of axis a, k (SpherePieces) a cut face is: its index k from m_lo.

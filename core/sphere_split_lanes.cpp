@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/sphere_box.h"
+#include "core/split_mask.h"
 
 namespace qs::core {
 
@@ -195,16 +196,7 @@ template <int kMask>
 }  // namespace
 
 void sphereSplitLanes(int mask, int count, SplitBatch& b) {
-  switch (mask) {
-    case 0: splitLanes<0>(count, b); break;
-    case 1: splitLanes<1>(count, b); break;
-    case 2: splitLanes<2>(count, b); break;
-    case 3: splitLanes<3>(count, b); break;
-    case 4: splitLanes<4>(count, b); break;
-    case 5: splitLanes<5>(count, b); break;
-    case 6: splitLanes<6>(count, b); break;
-    default: splitLanes<7>(count, b); break;
-  }
+  withSplitMask(mask, [&](auto m) __attribute__((always_inline)) { splitLanes<m()>(count, b); });
 }
 
 }  // namespace qs::core
