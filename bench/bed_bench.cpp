@@ -176,28 +176,56 @@ int runSharedBedBench(const BedBenchOptions& opt, core::Model& model, core::Stat
   const int rank = dist::worldRank(), ranks = dist::worldSize();
   // With --fluid compare, the dry bed beside the wet one (which the figures below are of).
   std::unique_ptr<dist::Subdomain> dry;
+  const core::Model dry_model = model;
   if (opt.fluid_compare) {
     dry = std::make_unique<dist::Subdomain>(MPI_COMM_WORLD, model, state);
     dry->workspace().near_list = nearListOf(opt.near);
   }
   if (opt.fluid) addBedWater(model, state, ws);
-  dist::Subdomain sub(MPI_COMM_WORLD, model, state);
-  sub.workspace().near_list = nearListOf(opt.near);
+  auto wet = std::make_unique<dist::Subdomain>(MPI_COMM_WORLD, model, state);
+  wet->workspace().near_list = nearListOf(opt.near);
+  // After the warm-up the bricks are cut again for the ranks' speeds over it (as `run` cuts
+  // them, app/cli/shared_run.cpp): a rank on a slower core gets fewer grains. The bits do not
+  // depend on the cut.
+  std::vector<std::string> recut;
+  const auto rebalance = [&](std::unique_ptr<dist::Subdomain>& part, const core::Model& m,
+                             const char* what) {
+    const dist::Subdomain::Load load = part->load();
+    if (load.speed.empty() || !opt.balance) return;
+    core::State whole;
+    core::Workspace measures;
+    part->gatherAll(m, whole, measures);
+    const dist::Bricks bricks = dist::cutBricks(m, whole, ranks, load.speed);
+    part = std::make_unique<dist::Subdomain>(MPI_COMM_WORLD, m, whole, &bricks);
+    part->workspace().near_list = nearListOf(opt.near);
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "%s: bricks cut again for the ranks' speeds (the busiest rank %.3f x the "
+                  "mean over the warm-up)\n",
+                  what, load.imbalance);
+    recut.push_back(line);
+  };
   char buf[256];
-  const std::size_t n = sub.total();
+  const std::size_t n = wet->total();
   if (rank == 0) {
     std::snprintf(buf, sizeof buf,
                   "bed %s: %zu spheres, dt %.3g s, %d ranks x %d threads, bricks %s\n",
                   opt.bed.c_str(), n, model.dt, ranks, core::threadCount(model),
-                  sub.bricks().shape().c_str());
+                  wet->bricks().shape().c_str());
     out << buf;
   }
   using Clock = std::chrono::steady_clock;
-  sub.evaluateForces();
-  sub.advance(opt.warmup);
+  wet->evaluateForces();
+  wet->advance(opt.warmup);
+  rebalance(wet, model, opt.fluid ? "with water" : "dry");
   if (dry) {
     dry->evaluateForces();
     dry->advance(opt.warmup);
+    rebalance(dry, dry_model, "dry");
+  }
+  dist::Subdomain& sub = *wet;
+  if (rank == 0) {
+    for (const std::string& line : recut) out << line;
   }
   sub.workspace().stage_seconds.fill(0.0);
   const auto rebuilds0 = sub.workspace().n_rebuilds;

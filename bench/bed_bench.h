@@ -23,6 +23,9 @@ struct BedBenchOptions {
   // The pair pass's near list (core/workspace.h): "tuned" (as step() runs it), "always",
   // "never", or "compare": the timed steps in chunks of 100, alternately without and with it.
   std::string near = "tuned";
+  // Under mpirun: cut the bricks again after the warm-up for the ranks' speeds over it, as a
+  // run does (dist::Subdomain::load); off: the cut of equal grain counts throughout.
+  bool balance = true;
 };
 
 // The peers' benchmark set-up for a bed: kn = 634 N/m, gamma_n = 4605 1/s, kt = 2/7 kn,

@@ -59,8 +59,10 @@ core::Vec3 extentOf(const core::Model& model, const core::State& state) {
   return extent;
 }
 
-// Axis a cut into `parts` of equal element counts, the planes on cell faces with water.
-AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int parts) {
+// Axis a cut into `parts` of equal element counts (or, with `share`, part k holding that
+// fraction of them), the planes on cell faces with water.
+AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int parts,
+                 const std::vector<double>& share = {}) {
   AxisCuts s;
   const core::Domain& dom = model.domain;
   s.periodic = dom.periodic[a];
@@ -74,9 +76,11 @@ AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int 
   s.cut.front() = s.lo;
   s.cut.back() = s.hi;
   const core::CellGrid& g = model.fluid.grid;
+  double below = 0.0;  // the fraction of the elements below plane k
   for (int k = 1; k < parts; ++k) {
-    double plane = n > 0 ? c[n * static_cast<std::size_t>(k) / static_cast<std::size_t>(parts)]
-                         : s.lo + (s.hi - s.lo) * k / parts;
+    below = share.empty() ? static_cast<double>(k) / parts : below + share[k - 1];
+    const std::size_t at = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, below * n)));
+    double plane = n > 0 ? c[at] : s.lo + (s.hi - s.lo) * k / parts;
     if (model.fluid.enabled) {
       // On the nearest cell face inside the grid (a cell, and its sums, then lies in one
       // brick); on a bounded axis not on the grid's ends (its end cells reach out to infinity,
@@ -93,9 +97,25 @@ AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int 
 
 }  // namespace
 
-Bricks cutGrid(const core::Model& model, const core::State& state, const core::Vec3i& parts) {
+Bricks cutGrid(const core::Model& model, const core::State& state, const core::Vec3i& parts,
+               const std::vector<double>& speed) {
   Bricks b;
-  for (int a = 0; a < 3; ++a) b.axis[a] = cutAxis(model, state, a, parts[a]);
+  const int ranks = parts[0] * parts[1] * parts[2];
+  const bool weighted = static_cast<int>(speed.size()) == ranks;
+  double total = 0.0;
+  for (int r = 0; weighted && r < ranks; ++r) total += speed[r];
+  for (int a = 0; a < 3; ++a) {
+    // Part k of axis a holds the ranks' share of the speed whose brick index there is k.
+    std::vector<double> share;
+    if (weighted && total > 0.0) {
+      share.assign(static_cast<std::size_t>(parts[a]), 0.0);
+      for (int r = 0; r < ranks; ++r) {
+        const int ijk[3] = {r % parts[0], (r / parts[0]) % parts[1], r / (parts[0] * parts[1])};
+        share[static_cast<std::size_t>(ijk[a])] += speed[r] / total;
+      }
+    }
+    b.axis[a] = cutAxis(model, state, a, parts[a], share);
+  }
   return b;
 }
 
@@ -105,7 +125,8 @@ Bricks cutSlabs(const core::Model& model, const core::State& state, int axis, in
   return cutGrid(model, state, p);
 }
 
-Bricks cutBricks(const core::Model& model, const core::State& state, int ranks) {
+Bricks cutBricks(const core::Model& model, const core::State& state, int ranks,
+                 const std::vector<double>& speed) {
   const core::Vec3 extent = extentOf(model, state);
   const double h = haloWidth(model, state);
   // The grid of parts (p_x p_y p_z = ranks) whose cut planes have the least area (the copies a
@@ -154,7 +175,7 @@ Bricks cutBricks(const core::Model& model, const core::State& state, int ranks) 
       }
     }
   }
-  return cutGrid(model, state, best);
+  return cutGrid(model, state, best, speed);
 }
 
 double haloWidth(const core::Model& model, const core::State& state) {

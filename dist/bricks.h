@@ -82,11 +82,16 @@ struct Bricks {
 // brick; a tile may not: the rank holding its middle cell solves it), not onto a bounded axis's
 // end faces (the end cells reach out to infinity, and the end bricks own what lies beyond the
 // grid). A brick may be empty when cells are few.
-Bricks cutBricks(const core::Model& model, const core::State& state, int ranks);
+// With `speed` (per rank, elements a second: Subdomain::rankSpeeds), the parts along each axis
+// hold shares of the elements in proportion to the summed speed of their ranks instead of equal
+// counts, so a rank on a slower core gets fewer (exactly so for slabs; for bricks per axis).
+Bricks cutBricks(const core::Model& model, const core::State& state, int ranks,
+                 const std::vector<double>& speed = {});
 // Slabs: `parts` across one axis, the others whole (cut as cutBricks cuts an axis).
 Bricks cutSlabs(const core::Model& model, const core::State& state, int axis, int parts);
-// The same with parts (n_x, n_y, n_z).
-Bricks cutGrid(const core::Model& model, const core::State& state, const core::Vec3i& parts);
+// The same with parts (n_x, n_y, n_z) (and `speed` as cutBricks takes it).
+Bricks cutGrid(const core::Model& model, const core::State& state, const core::Vec3i& parts,
+               const std::vector<double>& speed = {});
 
 // The halo every rank holds copies within: two of the largest radius and two skins. The
 // candidate list reaches r_i + r_j + skin from an element, and each element moves at most half

@@ -973,6 +973,25 @@ void Subdomain::gatherAll(const core::Model& model, core::State& whole,
   }
 }
 
+Subdomain::Load Subdomain::load() const {
+  double busy = 0.0;
+  for (std::size_t k = 0; k < core::kStageCount; ++k) {
+    if (k != static_cast<std::size_t>(core::Stage::kExchange)) busy += ws_.stage_seconds[k];
+  }
+  const double mine[2] = {static_cast<double>(owned_.size()), busy};
+  std::vector<double> all(2 * static_cast<std::size_t>(size_));
+  MPI_Allgather(mine, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, comm_);
+  Load l;
+  double most = 0.0, sum = 0.0;
+  for (int r = 0; r < size_; ++r) most = std::max(most, all[2 * r + 1]), sum += all[2 * r + 1];
+  if (sum > 0.0) l.imbalance = most * size_ / sum;
+  for (int r = 0; r < size_; ++r) {
+    if (!(all[2 * r] > 0.0 && all[2 * r + 1] > 0.0)) return Load{{}, l.imbalance};
+    l.speed.push_back(all[2 * r] / all[2 * r + 1]);
+  }
+  return l;
+}
+
 std::uint64_t Subdomain::hash() const {
   const core::State whole = gather();
   std::uint64_t h = rank_ == 0 ? core::stateHash(whole) : 0;

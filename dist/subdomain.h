@@ -76,6 +76,17 @@ class Subdomain final : public core::Exchange {
   // core::stateHash of the whole state, the same on every rank. Collective.
   std::uint64_t hash() const;
 
+  // How fast each rank has worked since this part was dealt (or its workspace's stage times
+  // were last cleared): per rank its owned elements over its busy seconds (every stage's time
+  // but the messages' and the waits'), and the largest busy time over the mean, 1 when even.
+  // `speed` is empty until every rank has owned elements and been busy. The same on every rank.
+  // Collective. (cutBricks takes `speed` to deal a slower rank fewer elements.)
+  struct Load {
+    std::vector<double> speed;  // elements/s
+    double imbalance = 1.0;
+  };
+  Load load() const;
+
   const core::State& local() const { return local_; }
   core::Workspace& workspace() { return ws_; }
   const core::Workspace& workspace() const { return ws_; }

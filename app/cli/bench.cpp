@@ -30,6 +30,11 @@ void addBenchCommand(CLI::App& cli, Action& action) {
                   "the pair pass's near list: tuned (default), always, never, or compare "
                   "(alternately without and with it, every 100 timed steps)")
       ->check(CLI::IsMember({"tuned", "always", "never", "compare"}));
+  auto balance = std::make_shared<std::string>("on");
+  cmd->add_option("--balance", *balance,
+                  "under mpirun: on (default) cuts the bricks again after the warm-up for the "
+                  "ranks' speeds over it, as a run does; off keeps equal grain counts")
+      ->check(CLI::IsMember({"on", "off"}));
 #ifdef QS_WITH_RENDER
   // --render: frames/s of the headless renderer instead (app/render_bench.h).
   auto render = std::make_shared<RenderBenchOptions>();
@@ -42,7 +47,7 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       ->check(wholeNumber(1, 100000000, "a sphere count"));
   cmd->add_option("--screenshot", render->screenshot,
                   "write the last frame of the first count as PNG (with --render)");
-  cmd->callback([opt, fluid, render, render_on, size, &action] {
+  cmd->callback([opt, fluid, balance, render, render_on, size, &action] {
     if (*render_on) {
       if (!parseSize(*size, render->width, render->height)) {
         throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720, got " + *size);
@@ -53,16 +58,18 @@ void addBenchCommand(CLI::App& cli, Action& action) {
     if (opt->bed.empty()) throw CLI::RequiredError("--bed");
     opt->fluid = *fluid != "off";
     opt->fluid_compare = *fluid == "compare";
+    opt->balance = *balance == "on";
     if (opt->fluid_compare && opt->near == "compare") {
       throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
     }
     action = [opt] { return runBedBench(*opt, std::cout); };
   });
 #else
-  cmd->callback([opt, fluid, &action] {
+  cmd->callback([opt, fluid, balance, &action] {
     if (opt->bed.empty()) throw CLI::RequiredError("--bed");
     opt->fluid = *fluid != "off";
     opt->fluid_compare = *fluid == "compare";
+    opt->balance = *balance == "on";
     if (opt->fluid_compare && opt->near == "compare") {
       throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
     }

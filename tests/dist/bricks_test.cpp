@@ -97,6 +97,31 @@ TEST(Bricks, CutAtEqualCountsOnCellFaces) {
   }
 }
 
+TEST(Bricks, CutBySpeedGivesEachRankItsShare) {
+  // Ranks of speeds 1 : 2 : 3 : 2 (elements a second) own 1/8, 2/8, 3/8 and 2/8 of the 400
+  // elements: each part's count at the elements' quantile of the speeds summed below it.
+  core::Model model;
+  model.domain.lo = core::Vec3::Zero();
+  model.domain.hi = core::Vec3(0.04, 0.01, 0.01);
+  model.domain.periodic = {true, false, false};
+  core::State state;
+  for (int i = 0; i < 400; ++i) {
+    const double t = (i + 0.5) / 400.0;
+    core::addParticle(state, core::Vec3(0.04 * t * t, 0.005, 0.005), 1e-4, 2650.0);
+  }
+  const Bricks b = cutBricks(model, state, 4, {1.0, 2.0, 3.0, 2.0});
+  ASSERT_EQ(b.shape(), "4 x 1 x 1");
+  const int expected[4] = {50, 100, 150, 100};
+  for (int r = 0; r < 4; ++r) {
+    int owned = 0;
+    for (const core::Vec3& x : state.x) owned += b.owner(x) == r ? 1 : 0;
+    EXPECT_EQ(owned, expected[r]) << "slab " << r;
+  }
+  // Equal speeds cut as no speeds do.
+  const Bricks even = cutBricks(model, state, 4, {5.0, 5.0, 5.0, 5.0});
+  EXPECT_EQ(even.axis[0].cut, cutBricks(model, state, 4).axis[0].cut);
+}
+
 TEST(Bricks, TooThinForSlabsCutsAGrid) {
   // A square specimen 20 halos wide: 16 slabs would be thinner than two halos, 4 x 4 bricks are not.
   core::Model model;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -213,6 +214,37 @@ TEST(Subdomain, PourIntoWaterIsBitIdenticalToOneProcess) {
     EXPECT_EQ(core::waterBalanceError(whole.fluid), balance);
     EXPECT_LT(std::abs(balance), 1e-12 * core::totalWaterVolume(whole.fluid));
   }
+}
+
+// Dealt again halfway, by the ranks' speeds (here made up, rank r as fast as r + 1), as a run
+// deals them when a rank lags (app/cli/shared_run.cpp): the grains, their springs and the
+// water go to the new bricks and the bits are the one process's.
+TEST(Subdomain, PourIntoWaterDealtAgainBySpeedIsOneProcessBits) {
+  constexpr std::int64_t kSteps = 2000;
+  const std::uint64_t expected = oneProcessHash(wetPourScene(), kSteps);
+  test::Scene scene = wetPourScene();
+  auto sub = std::make_unique<Subdomain>(MPI_COMM_WORLD, scene.model, scene.state);
+  sub->advance(kSteps / 2);
+  const Subdomain::Load load = sub->load();
+  ASSERT_EQ(load.speed.size(), static_cast<std::size_t>(worldSize()));
+  EXPECT_GE(load.imbalance, 1.0);
+  std::vector<double> speed(static_cast<std::size_t>(worldSize()));
+  for (int r = 0; r < worldSize(); ++r) speed[r] = r + 1.0;
+  core::State whole;
+  core::Workspace measures;
+  sub->gatherAll(scene.model, whole, measures);
+  const Bricks bricks = cutBricks(scene.model, whole, worldSize(), speed);
+  sub = std::make_unique<Subdomain>(MPI_COMM_WORLD, scene.model, whole, &bricks);
+  sub->forgetFarCells();
+  if (worldSize() > 1) {
+    // The first rank, the slowest, owns fewer than the last.
+    std::vector<std::int64_t> owned(static_cast<std::size_t>(worldSize()));
+    const auto mine = static_cast<std::int64_t>(sub->owned());
+    MPI_Allgather(&mine, 1, MPI_INT64_T, owned.data(), 1, MPI_INT64_T, MPI_COMM_WORLD);
+    EXPECT_LT(owned.front(), owned.back());
+  }
+  sub->advance(kSteps / 2);
+  EXPECT_EQ(sub->hash(), expected) << "on " << worldSize() << " ranks";
 }
 
 // The same pour on cells of 2.2 mm: 24 x 8 x 14 cells. Across the periodic x three tile
