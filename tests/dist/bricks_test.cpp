@@ -66,17 +66,27 @@ TEST(Bricks, CornerIsHeldByTheFourBricksAroundIt) {
   EXPECT_EQ(holders, (std::vector<int>{3, 5}));
 }
 
-TEST(Bricks, CutAtEqualCountsOnCellFaces) {
+// A box 40 x 10 x 10 mm, periodic along x, and 400 grains along it, denser towards x = 0
+// (equal counts put the cuts closer together there).
+core::Model longBox() {
   core::Model model;
   model.domain.lo = core::Vec3::Zero();
   model.domain.hi = core::Vec3(0.04, 0.01, 0.01);
   model.domain.periodic = {true, false, false};
+  return model;
+}
+core::State denserTowardsZero() {
   core::State state;
   for (int i = 0; i < 400; ++i) {
-    // Denser towards x = 0: equal counts put the cuts closer together there.
     const double t = (i + 0.5) / 400.0;
     core::addParticle(state, core::Vec3(0.04 * t * t, 0.005, 0.005), 1e-4, 2650.0);
   }
+  return state;
+}
+
+TEST(Bricks, CutAtEqualCountsOnCellFaces) {
+  core::Model model = longBox();
+  const core::State state = denserTowardsZero();
   Bricks b = cutBricks(model, state, 4);
   ASSERT_EQ(b.ranks(), 4);
   EXPECT_EQ(b.shape(), "4 x 1 x 1");  // slabs across the longest axis, each thick enough
@@ -100,15 +110,8 @@ TEST(Bricks, CutAtEqualCountsOnCellFaces) {
 TEST(Bricks, CutBySpeedGivesEachRankItsShare) {
   // Ranks of speeds 1 : 2 : 3 : 2 (elements a second) own 1/8, 2/8, 3/8 and 2/8 of the 400
   // elements: each part's count at the elements' quantile of the speeds summed below it.
-  core::Model model;
-  model.domain.lo = core::Vec3::Zero();
-  model.domain.hi = core::Vec3(0.04, 0.01, 0.01);
-  model.domain.periodic = {true, false, false};
-  core::State state;
-  for (int i = 0; i < 400; ++i) {
-    const double t = (i + 0.5) / 400.0;
-    core::addParticle(state, core::Vec3(0.04 * t * t, 0.005, 0.005), 1e-4, 2650.0);
-  }
+  const core::Model model = longBox();
+  const core::State state = denserTowardsZero();
   const Bricks b = cutBricks(model, state, 4, {1.0, 2.0, 3.0, 2.0});
   ASSERT_EQ(b.shape(), "4 x 1 x 1");
   const int expected[4] = {50, 100, 150, 100};
