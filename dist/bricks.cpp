@@ -78,8 +78,12 @@ AxisCuts cutAxis(const core::Model& model, const core::State& state, int a, int 
   const core::CellGrid& g = model.fluid.grid;
   double below = 0.0;  // the fraction of the elements below plane k
   for (int k = 1; k < parts; ++k) {
-    below = share.empty() ? static_cast<double>(k) / parts : below + share[k - 1];
-    const std::size_t at = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, below * n)));
+    // (Equal counts in integers: the element at n k / parts exactly.)
+    std::size_t at = n * static_cast<std::size_t>(k) / static_cast<std::size_t>(parts);
+    if (!share.empty() && n > 0) {
+      below += share[k - 1];
+      at = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, below * static_cast<double>(n))));
+    }
     double plane = n > 0 ? c[at] : s.lo + (s.hi - s.lo) * k / parts;
     if (model.fluid.enabled) {
       // On the nearest cell face inside the grid (a cell, and its sums, then lies in one
