@@ -53,6 +53,7 @@
 // into that many sub-steps automatically.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/exact_sum.h"
 #include "core/exchange.h"
@@ -241,6 +242,19 @@ inline void forTileCells(const FluidWorkspace& fw, std::int32_t t, F&& f) {
   }
 }
 
+// f(std::integral_constant<int, sides>{}) for a tile row's 0 to 4 neighbour rows on one side: the
+// loop over a row's cells then has a fixed inner count and is unrolled.
+template <class F>
+[[gnu::always_inline]] inline void withSideCount(int sides, F&& f) {
+  switch (sides) {
+    case 0: return f(std::integral_constant<int, 0>{});
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    default: return f(std::integral_constant<int, 4>{});
+  }
+}
+
 // SSOR relaxation of the preconditioner (1: symmetric Gauss-Seidel). Measured on the 10k bench
 // bed: 14.8 iterations a step at 1, 13.0 at 1.2, 12.2 at 1.4 to 1.5, 13.0 at 1.6.
 constexpr double kSsorOmega = 1.4;
@@ -287,16 +301,18 @@ double forwardSolve(const FluidWorkspace& fw, int tile, const double* p, const d
       wo[sides] = w + o;
       ++sides;
     }
-    for (int i = 0; i < n; ++i) {
-      double s = kIteration ? pl[i] + (d[i] - 2.0 * dt[i]) * wl[i] : pl[i];
-      double qa = 0.0;  // sum_{d earlier} hT_cd w_d
-      for (int j = 0; j < sides; ++j) {
-        s += t[j][i] * yo[j][i];
-        if constexpr (kIteration) qa += t[j][i] * wo[j][i];
+    withSideCount(sides, [&](auto k_sides) __attribute__((always_inline)) {
+      for (int i = 0; i < n; ++i) {
+        double s = kIteration ? pl[i] + (d[i] - 2.0 * dt[i]) * wl[i] : pl[i];
+        double qa = 0.0;  // sum_{d earlier} hT_cd w_d
+        for (int j = 0; j < k_sides(); ++j) {
+          s += t[j][i] * yo[j][i];
+          if constexpr (kIteration) qa += t[j][i] * wo[j][i];
+        }
+        yl[i] = s;
+        if constexpr (kIteration) ql[i] = qa;
       }
-      yl[i] = s;
-      if constexpr (kIteration) ql[i] = qa;
-    }
+    });
     const double* idt = fw.inv_factor_diagonal.data() + b0;
     const double* tl = fw.coupling[0].data() + b0;
     const double* tu = fw.coupling[1].data() + b0;
@@ -344,13 +360,15 @@ void backwardSolve(const FluidWorkspace& fw, int tile, const double* rho, bool f
       wo[sides] = w + fw.neighbour[2 + k][b0];
       ++sides;
     }
-    for (int i = 0; i < n; ++i) {
-      const double pi = first ? dt[i] * rl[i] : dt[i] * rl[i] + beta * pl[i];
-      pl[i] = pi;
-      double s = pi;
-      for (int j = 0; j < sides; ++j) s += t[j][i] * wo[j][i];
-      wl[i] = s;
-    }
+    withSideCount(sides, [&](auto k_sides) __attribute__((always_inline)) {
+      for (int i = 0; i < n; ++i) {
+        const double pi = first ? dt[i] * rl[i] : dt[i] * rl[i] + beta * pl[i];
+        pl[i] = pi;
+        double s = pi;
+        for (int j = 0; j < k_sides(); ++j) s += t[j][i] * wo[j][i];
+        wl[i] = s;
+      }
+    });
     const double* idt = fw.inv_factor_diagonal.data() + b0;
     const double* tl = fw.coupling[0].data() + b0;
     const double* tu = fw.coupling[1].data() + b0;

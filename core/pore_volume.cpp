@@ -84,6 +84,11 @@ struct LocateBatch {
   alignas(64) std::array<Lane<double>, 3> plane;  // out: plane offsets, m
   alignas(64) std::array<Lane<std::int32_t>, 3> at_lo, at_hi;  // out: cell index terms
   alignas(64) Lane<std::int32_t> mask, far;
+  alignas(64) Lane<std::int32_t> skip;  // in: 1 for a sphere the extent leaves out
+  // out: per axis the least x - r and the greatest x + r of the lanes not skipped (NaNs left
+  // out), and whether any of theirs is NaN (ChunkExtent::add, lane by lane).
+  std::array<double, 3> lo, hi;
+  std::int32_t bad;
 };
 
 struct LocateAxis {
@@ -123,6 +128,19 @@ struct LocateAxis {
       b.at_lo[a][k] = c0 * ax.stride;
       b.at_hi[a][k] = c1 * ax.stride;
     }
+    // (A min and max taken lane by lane and then over the lanes: exact, in any order.)
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lo = inf, hi = -inf;
+    std::int32_t bad = 0;
+#pragma omp simd reduction(min : lo) reduction(max : hi) reduction(| : bad)
+    for (int k = 0; k < count; ++k) {
+      const double l = b.skip[k] ? inf : x[k] - b.r[k], h = b.skip[k] ? -inf : x[k] + b.r[k];
+      lo = l < lo ? l : lo;
+      hi = h > hi ? h : hi;
+      bad |= static_cast<std::int32_t>(!(l == l)) | static_cast<std::int32_t>(!(h == h));
+    }
+    b.lo[a] = lo, b.hi[a] = hi;
+    b.bad = a == 0 ? bad : (b.bad | bad);
   }
 }
 
@@ -162,13 +180,13 @@ struct ChunkExtent {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
   bool bad = false;
-  void add(const Vec3& x, double r) {
+  // A batch's extent (LocateBatch::lo, hi, bad): the same as adding its spheres one by one.
+  void add(const LocateBatch& b) {
     for (int a = 0; a < 3; ++a) {
-      const double l = x[a] - r, h = x[a] + r;
-      lo[a] = l < lo[a] ? l : lo[a];
-      hi[a] = h > hi[a] ? h : hi[a];
-      bad |= !(l == l) || !(h == h);
+      lo[a] = b.lo[a] < lo[a] ? b.lo[a] : lo[a];
+      hi[a] = b.hi[a] > hi[a] ? b.hi[a] : hi[a];
     }
+    bad |= b.bad != 0;
   }
   ChunkBox box(const CellGrid& g, const Vec3& inv_width) const {
     ChunkBox b;
@@ -327,10 +345,10 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
           const Vec3& x = state.x[i0 + j];
           locate.x[0][j] = x[0], locate.x[1][j] = x[1], locate.x[2][j] = x[2];
           locate.r[j] = state.radius[i0 + j];
-          if (!unneeded(i0 + j)) extent.add(x, locate.r[j]);
-          prefetchPieces(fw.pieces, i0 + j, true, false, false);
+          locate.skip[j] = unneeded(i0 + j) ? 1 : 0;
         }
         locateLanes(axes, count, locate);
+        extent.add(locate);
         for (int j = 0; j < count; ++j) {
           const std::size_t i = i0 + j;
           SpherePieces& sp = fw.pieces[i];
@@ -416,10 +434,9 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         const bool carries = advect && !open.beyond(state.x[i], state.radius[i]);
         const Vec3 v = carries ? state.v[i] : Vec3::Zero();
         const Eigen::Vector4d unit_moment(1.0, v[0], v[1], v[2]);
-        forEachPiece(sp, [&](int m, double vol) { content[sp.cell[m]] += vol * unit_moment; });
-        forEachCutFace(sp, [&](int a, int m_lo, int, double area) {
-          face[sp.cell[m_lo]][a] += area;
-        });
+        forEachPieceThenCutFace(
+            sp, [&](int m, double vol) { content[sp.cell[m]] += vol * unit_moment; },
+            [&](int a, int m_lo, int, double area) { face[sp.cell[m_lo]][a] += area; });
       }
       // The chunk's water-boundary elements, for addMovedBoundaryVolume (few or none).
       std::int32_t n_listed = 0;

@@ -140,6 +140,17 @@ template <class F>
   withSplitMask(sp.mask, [&](auto mask) __attribute__((always_inline)) { forEachCutFaceOf<mask()>(sp, f); });
 }
 
+// forEachPiece and then forEachCutFace under one switch on the mask (a loop over spheres in
+// particle order meets the masks at random, and each switch is a mispredicted jump).
+template <class P, class F>
+[[gnu::always_inline]] inline void forEachPieceThenCutFace(const SpherePieces& sp, P&& piece,
+                                                           F&& face) {
+  withSplitMask(sp.mask, [&](auto mask) __attribute__((always_inline)) {
+    forEachPieceOf<mask()>(sp, piece);
+    forEachCutFaceOf<mask()>(sp, face);
+  });
+}
+
 // Which face of axis a, k (SpherePieces) a cut face is: its index k from m_lo.
 constexpr int cutFaceIndex(int a, int m_lo) {
   constexpr int kLo[3] = {1, 0, 0}, kHi[3] = {2, 2, 1};
