@@ -40,20 +40,30 @@ namespace qs::core {
 
 namespace {
 
-// The excess pressure's force on one sphere of volume v: its cut faces' pressure differences
-// (part 1; with the centre rule the gradient over its volume) and its share of its cells' drag.
+// The excess pressure's force on one sphere: its cut faces' pressure differences (part 1) and
+// its share of its cells' drag, from the cells' pressures u(c) and force factors factor(c).
+template <class U, class Factor>
+[[gnu::always_inline]] inline Vec3 cutFaceAndDragForce(const SpherePieces& sp, U&& u,
+                                                       Factor&& factor) {
+  Vec3 f = Vec3::Zero();
+  forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
+    f[a] -= area * (u(sp.cell[m_hi]) - u(sp.cell[m_lo]));
+  });
+  forEachPiece(sp, [&](int m, double vol) { f += vol * factor(sp.cell[m]); });
+  return f;
+}
+
+// The same for a sphere of volume v (with the centre rule: the gradient over its volume and
+// its drag share), from the state's pressures and the workspace's force factors.
 [[gnu::always_inline]] inline Vec3 excessForce(const SpherePieces& sp, const FluidState& fs,
                                                const FluidWorkspace& fw, double v,
                                                bool centre_rule) {
-  Vec3 f = Vec3::Zero();
-  if (centre_rule) {
-    f = -v * fw.gradient[sp.cell[0]];
-  } else {
-    forEachCutFace(sp, [&](int a, int m_lo, int m_hi, double area) {
-      f[a] -= area * (fs.pressure[sp.cell[m_hi]] - fs.pressure[sp.cell[m_lo]]);
-    });
+  const auto factor = [&](int c) -> const Vec3& { return fw.force_factor[c]; };
+  if (!centre_rule) {
+    return cutFaceAndDragForce(sp, [&](int c) { return fs.pressure[c]; }, factor);
   }
-  forEachPiece(sp, [&](int m, double vol) { f += vol * fw.force_factor[sp.cell[m]]; });
+  Vec3 f = -v * fw.gradient[sp.cell[0]];
+  forEachPiece(sp, [&](int m, double vol) { f += vol * factor(sp.cell[m]); });
   return f;
 }
 
@@ -123,6 +133,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
   // (One process of a shared run: the copies' forces are their owners' to compute.)
   const std::uint8_t* const copy_kind = ws.copy_kind.empty() ? nullptr : ws.copy_kind.data();
   fw.sphere_blocks.reset(n_blocks);
+  const Eigen::Vector4d* const factor_pressure = fw.factor_pressure.data();
 #pragma omp parallel num_threads(threadCount(model))
   {
     // Per cell: the face-mean gradient, part 1's share of the cell's grains, and the drag per
@@ -174,6 +185,7 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         const double solid = dragSharingVolume(fm, fs.pore_volume[c]);
         if (centre_rule) part1 = -grad * (vc - fs.pore_volume[c]);
         fw.force_factor[c] = (-grad * vc - part1) / solid;
+        fw.factor_pressure[c] << fw.force_factor[c], u;
       }
     }
 
@@ -190,7 +202,12 @@ void addFluidForces(const Model& model, State& state, Workspace& ws) {
         const double r = state.radius[i];
         const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
         const bool copy = copy_kind != nullptr && copy_kind[i] != kOwnElement;
-        const Vec3 f = copy || beyond(i) ? Vec3::Zero() : excessForce(sp, fs, fw, v, centre_rule);
+        // (Without the centre rule, from FluidWorkspace::factor_pressure: the same values.)
+        const Vec3 f = copy || beyond(i) ? Vec3::Zero()
+                       : centre_rule     ? excessForce(sp, fs, fw, v, true)
+                                         : cutFaceAndDragForce(
+                                           sp, [&](int c) { return factor_pressure[c][3]; },
+                                           [&](int c) { return factor_pressure[c].head<3>(); });
         state.force[i] += f - (rho_w * v) * gravity;
       }
       if (finish) finishElements(model, ws.handoff.inputs, state, blockBegin(n, n_blocks, block), block_end);

@@ -886,6 +886,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   fw.carried_net.assign(n, 0.0);
   fw.cell_permeability_factor.assign(n, 1.0);
   fw.force_factor.assign(n, Vec3::Zero());
+  fw.factor_pressure.assign(n, Eigen::Vector4d::Zero());
   fw.gradient.assign(n, Vec3::Zero());
 
   // Internal faces: each cell to its + neighbour (wrapping on periodic axes of two or more cells),

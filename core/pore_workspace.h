@@ -285,6 +285,9 @@ struct FluidWorkspace {
   std::vector<double> carried_net;
   std::vector<Vec3> gradient;        // per cell: grad u, Pa/m
   std::vector<Vec3> force_factor;    // per cell: drag per unit solid volume, N/m^3
+  // per cell: the force factor and the excess pressure side by side, (N/m^3, Pa), which the
+  // force on a sphere reads for each of its pieces and cut faces: one line a cell, not two
+  std::vector<Eigen::Vector4d> factor_pressure;
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step
   std::int64_t total_iterations = 0;
 };
