@@ -82,7 +82,7 @@ struct Bricks {
 // brick; a tile may not: the rank holding its middle cell solves it), not onto a bounded axis's
 // end faces (the end cells reach out to infinity, and the end bricks own what lies beyond the
 // grid). A brick may be empty when cells are few.
-// With `speed` (per rank, elements a second: Subdomain::rankSpeeds), the parts along each axis
+// With `speed` (per rank, elements a second: Subdomain::load), the parts along each axis
 // hold shares of the elements in proportion to the summed speed of their ranks instead of equal
 // counts, so a rank on a slower core gets fewer (exactly so for slabs; for bricks per axis).
 Bricks cutBricks(const core::Model& model, const core::State& state, int ranks,
