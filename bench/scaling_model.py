@@ -94,13 +94,18 @@ def step_time(n, p, plan, length=None):
         msgs += (neighbours * ALPHA + ghosts * BYTES_DEAL / BETA) / DEAL_EVERY
     solve = cells / p * it * C_CELL_ITER
     if p > 1:
-        # Each iteration: a border exchange after each colour of both sweeps but the forward
-        # sweep's last (the tiles' faces on the cut, half of them a colour) and two allreduces;
-        # after the solve the solution's border, in one exchange.
+        # Each iteration: a colour's border values (the tiles' faces on the cut, half of them a
+        # colour) after each colour of both sweeps but the forward sweep's last, and two
+        # allreduces; after the solve the solution's border, in one exchange. As built, the
+        # backward sweep's colour 0 goes with the forward sweep's (its colour 0 reads no other
+        # tile): 2 exchanges an iteration with two colours; before, one a colour: 3.
         face_cells = 6 * (cells / p) ** (2.0 / 3.0)
-        border = neighbours * ALPHA + face_cells / COLOURS * 8 / BETA
+        borders = 2 * COLOURS - 1
+        exchanges = borders - (1 if plan != "whole" else 0)
+        solve_msgs = (exchanges * neighbours * ALPHA + borders * face_cells / COLOURS * 8 / BETA
+                      + 2 * 2 * ALPHA * log_p)
         whole_border = neighbours * ALPHA + face_cells * 8 / BETA
-        msgs += it * ((2 * COLOURS - 1) * border + 2 * 2 * ALPHA * log_p) + whole_border
+        msgs += it * solve_msgs + whole_border
     if plan == "whole":
         solve += cells * C_CELL_KEPT
         if p > 1:  # every rank's cells to every rank

@@ -39,10 +39,11 @@ class Exchange {
   // the cells of its tiles of cells (fw.tiles), in the solve's order (solveOrder); every tile is
   // one process's.
   virtual const std::vector<std::int32_t>& solveTiles() const = 0;
-  // v at the cells of colour `colour`'s tiles (every colour's: kAllColours) next to another
-  // process's tiles (through a face), to it and from it: after each colour of the sweeps.
+  // v (and u, where not null, in the same message) at the cells of colour `colour`'s tiles
+  // (every colour's: kAllColours) next to another process's tiles (through a face), to it and
+  // from it: after each colour of the sweeps.
   static constexpr int kAllColours = -1;
-  virtual void shareSolveBorder(double* v, int colour) = 0;
+  virtual void shareSolveBorder(double* v, double* u, int colour) = 0;
   // Every process's s added to s, and the largest m; the same on every process.
   virtual void sumSolve(ExactSum& s, double& m) = 0;
   // The water, pressure and face flows of the cells near this process's, from the processes

@@ -397,12 +397,11 @@ double sumTiles(const std::vector<std::int32_t>& tiles, const std::vector<double
 }
 
 // Runs f(t) for each tile t of `tiles` (in the solve's order) colour by colour, forward or
-// backward; after each colour a shared solve sends the colour's border values of v, except
-// after a forward sweep's last colour: no tile reads those (a forward sweep reads the earlier
-// colours' values, and the product A w reads w, sent in full by the backward sweep before).
-template <class F>
+// backward; in a shared solve, after(colour) after each colour (which sends what the next
+// colours read).
+template <class F, class After>
 void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, bool backward,
-              Exchange* exchange, double* v, F&& f) {
+              Exchange* exchange, F&& f, After&& after) {
   const int n = static_cast<int>(tiles.size());
   if (exchange == nullptr) {
     if (backward) {
@@ -419,8 +418,16 @@ void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, 
       if (fw.tile_colour[tiles[k]] != colour) break;
       f(tiles[k]);
     }
-    if (backward || j + 1 < fw.n_colours) exchange->shareSolveBorder(v, colour);
+    after(colour);
   }
+}
+
+// A forward sweep's border messages: after each colour but the last, that colour's border
+// values of v (no tile reads the last colour's: a forward sweep reads the earlier colours').
+inline auto forwardBorders(const FluidWorkspace& fw, Exchange* exchange, double* v) {
+  return [&fw, exchange, v](int colour) {
+    if (colour + 1 < fw.n_colours) exchange->shareSolveBorder(v, nullptr, colour);
+  };
 }
 
 // Conjugate gradients for A u = b from the last pressure, in fw.solution, over `tiles` (this
@@ -436,8 +443,8 @@ void byColour(const FluidWorkspace& fw, const std::vector<std::int32_t>& tiles, 
 // process does; the dot products are per tile, added exactly. Iterations a step over the first
 // 300 steps of the bench beds (10k: 10 x 10 x 13 cells; 100k: 50 x 20 x 13): in plain index
 // order 13.3 and 16.4; by tiles of 8, red and black, 14.0 and 17.7 (17.5 with the odd tile
-// counts across the periodic x and y given colours of their own, eight in all: fifteen border
-// messages an iteration, not three, on two ranks); by tiles of 8 in eight
+// counts across the periodic x and y given colours of their own, eight in all: fourteen border
+// messages an iteration, not two, on two ranks); by tiles of 8 in eight
 // colours (per axis the index mod 2) 13.3 and 16.7, but with four times the messages; by tiles
 // of 4 in eight colours 13.5 and 18.1, the stage 1.5 times as long (shorter chains); the tiles
 // solved alone (block Jacobi) 21.9 and 28.8. (In index order, against 15 with symmetric
@@ -474,7 +481,7 @@ int solvePressure(const FluidModel& fm, FluidWorkspace& fw,
       m = std::max(m, std::fabs(r[c]) * scale[c]);
     });
   }
-  byColour(fw, tiles, false, exchange, rho, [&](std::int32_t t) {
+  byColour(fw, tiles, false, exchange, [&](std::int32_t t) {
     forwardSolve<false>(fw, t, r, nullptr, rho, nullptr);
     double rr_t = 0.0;
     for (int k = fw.tile_row_at[t]; k < fw.tile_row_at[t + 1]; ++k) {
@@ -482,16 +489,31 @@ int solvePressure(const FluidModel& fm, FluidWorkspace& fw,
       for (int c = c0; c < c1; ++c) rr_t += dt[c] * rho[c] * rho[c];
     }
     fw.tile_rr[t] = rr_t;
-  });
+  }, forwardBorders(fw, exchange, rho));
   double rr = sumTiles(tiles, fw.tile_rr, m, exchange);  // r.M^-1 r
   double rr_last = 0.0;
   for (int it = 0;; ++it) {
     if (!(m > fm.solver_tolerance) || it >= fm.solver_max_iterations) return it;
     const double beta = it == 0 ? 0.0 : rr / rr_last;
-    byColour(fw, tiles, true, exchange, w,
-             [&](std::int32_t t) { backwardSolve(fw, t, rho, it == 0, beta, p, w); });
-    byColour(fw, tiles, false, exchange, y,
-             [&](std::int32_t t) { fw.tile_pq[t] = forwardSolve<true>(fw, t, p, w, y, q); });
+    // The backward sweep sends each colour's border values of w for the colours before it,
+    // but colour 0's: the forward sweep's colour 0 reads no other tile (its earlier neighbours
+    // are its own rows), so those go with its y, one message for both.
+    byColour(
+        fw, tiles, true, exchange,
+        [&](std::int32_t t) { backwardSolve(fw, t, rho, it == 0, beta, p, w); },
+        [&](int colour) {
+          if (colour > 0) exchange->shareSolveBorder(w, nullptr, colour);
+        });
+    byColour(
+        fw, tiles, false, exchange,
+        [&](std::int32_t t) { fw.tile_pq[t] = forwardSolve<true>(fw, t, p, w, y, q); },
+        [&, borders = forwardBorders(fw, exchange, y)](int colour) {
+          if (colour == 0) {
+            exchange->shareSolveBorder(w, y, 0);
+          } else {
+            borders(colour);
+          }
+        });
     double no_max = 0.0;
     const double pq = sumTiles(tiles, fw.tile_pq, no_max, exchange);
     if (!(pq > 0.0)) return it;
@@ -588,7 +610,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
       iterations = solvePressure(fm, fw, tiles, exchange);
       // The flows read the solution beside this process's tiles.
       if (exchange != nullptr) {
-        exchange->shareSolveBorder(fw.solution.data(), Exchange::kAllColours);
+        exchange->shareSolveBorder(fw.solution.data(), nullptr, Exchange::kAllColours);
       }
     }
 

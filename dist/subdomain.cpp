@@ -626,18 +626,19 @@ const std::vector<std::int32_t>& Subdomain::solveTiles() const {
   return solve_tiles_;
 }
 
-void Subdomain::shareSolveBorder(double* v, int colour) {
+void Subdomain::shareSolveBorder(double* v, double* u, int colour) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t list = colour == kAllColours ? border_send_.size() - 1 : colour;
   const auto& send = border_send_[list];
   const auto& recv = border_recv_[list];
+  const std::size_t per = u == nullptr ? 1 : 2;  // values a cell
   requests_.clear();
   for (int r = 0; r < size_; ++r) {
     if (recv[r].empty() && send[r].empty()) continue;
-    border_buf_[r].resize(send[r].size() + recv[r].size());
+    border_buf_[r].resize((send[r].size() + recv[r].size()) * per);
     if (!recv[r].empty()) {
       requests_.emplace_back();
-      MPI_Irecv(border_buf_[r].data() + send[r].size(), static_cast<int>(recv[r].size()),
+      MPI_Irecv(border_buf_[r].data() + send[r].size() * per, static_cast<int>(recv[r].size() * per),
                 MPI_DOUBLE, r, kSolveTag, comm_, &requests_.back());
     }
   }
@@ -645,16 +646,22 @@ void Subdomain::shareSolveBorder(double* v, int colour) {
     if (send[r].empty()) continue;
     double* out = border_buf_[r].data();
     for (std::size_t i = 0; i < send[r].size(); ++i) out[i] = v[send[r][i]];
+    if (u != nullptr) {
+      for (std::size_t i = 0; i < send[r].size(); ++i) out[send[r].size() + i] = u[send[r][i]];
+    }
     requests_.emplace_back();
-    MPI_Isend(out, static_cast<int>(send[r].size()), MPI_DOUBLE, r, kSolveTag, comm_,
+    MPI_Isend(out, static_cast<int>(send[r].size() * per), MPI_DOUBLE, r, kSolveTag, comm_,
               &requests_.back());
-    bytes_sent_ += send[r].size() * sizeof(double);
+    bytes_sent_ += send[r].size() * per * sizeof(double);
   }
   if (requests_.empty()) return;
   MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   for (int r = 0; r < size_; ++r) {
-    const double* in = border_buf_[r].data() + send[r].size();
+    const double* in = border_buf_[r].data() + send[r].size() * per;
     for (std::size_t i = 0; i < recv[r].size(); ++i) v[recv[r][i]] = in[i];
+    if (u != nullptr) {
+      for (std::size_t i = 0; i < recv[r].size(); ++i) u[recv[r][i]] = in[recv[r].size() + i];
+    }
   }
   countSolveMessages(t0);
 }

@@ -126,7 +126,7 @@ class Subdomain final : public core::Exchange {
   void plateSums(const core::State& state, core::Vec3& momentum, core::Vec3& force,
                  double& mass) override;
   const std::vector<std::int32_t>& solveTiles() const override;
-  void shareSolveBorder(double* v, int colour) override;
+  void shareSolveBorder(double* v, double* u, int colour) override;
   void sumSolve(core::ExactSum& s, double& m) override;
   void shareWater(core::FluidState& fs) override;
 
