@@ -882,10 +882,7 @@ void prepareFluidWorkspace(const Model& model, const State& state, Workspace& ws
   if (same_grid && fw.pieces.size() == state.size()) return;
   const auto sizePerParticle = [&] {
     fw.pieces.assign(state.size(), SpherePieces{});
-    fw.split_plane.assign(state.size(), Vec3::Zero());
-    fw.split_mask.assign(state.size(), -1);
     fw.piece_mask.assign(state.size(), 0);
-    fw.split_order.assign(state.size(), 0);
     fw.passing_on.assign(state.size(), 0);
     fw.moved_fraction.assign(state.size(), 0.0);
   };

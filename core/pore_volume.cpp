@@ -304,6 +304,18 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
                 fw.face_solid_area.begin() + run.end(g.n[0]), Vec3::Zero());
     }
   }
+  // Each thread's scratch for the splits, as long as the longest chunk (grown, never shrunk).
+  std::size_t longest = 0;
+  for (int k = 0; k < kSumChunks; ++k) {
+    longest = std::max(longest, sumChunkBegin(ws, n, k + 1) - sumChunkBegin(ws, n, k));
+  }
+  if (fw.split_scratch.size() < static_cast<std::size_t>(n_threads)) fw.split_scratch.resize(n_threads);
+  for (FluidWorkspace::SplitScratch& s : fw.split_scratch) {
+    if (s.mask.size() >= longest) continue;
+    s.plane.resize(longest);
+    s.mask.resize(longest);
+    s.order.resize(longest);
+  }
   BlockDealer& chunks = fw.chunks;
   chunks.reset(kSumChunks);
 #pragma omp parallel num_threads(n_threads)
@@ -314,8 +326,12 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
     // every stage, so the pieces stay in its cache from step to step; a thread held up elsewhere
     // has its last chunks taken by the other (BlockDealer: a chunk's result does not depend on
     // which thread computes it).
+    FluidWorkspace::SplitScratch& scratch = fw.split_scratch[omp_get_thread_num()];
     const auto sumChunk = [&](int k) {
       const std::size_t begin = sumChunkBegin(ws, n, k), end = sumChunkBegin(ws, n, k + 1);
+      // (Indexed by particle less the chunk's first.)
+      Vec3* const split_plane = scratch.plane.data();
+      std::int8_t* const split_mask = scratch.mask.data();
       // 1. Which spheres moved, their cells and plane offsets (mask, or -1: unmoved / centre
       // rule).
       std::array<std::int32_t, 9> start{};
@@ -327,7 +343,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
         box.lo = {g.n[0], g.n[1], g.n[2]};
         for (std::size_t i = begin; i < end; ++i) {
           SpherePieces& sp = fw.pieces[i];
-          fw.split_mask[i] = -1;
+          split_mask[i - begin] = -1;
           fw.piece_mask[i] = 0;
           if (unneeded(i)) continue;
           if (!(sp.x == state.x[i])) centreRulePieces(g, state.x[i], state.radius[i], sp);
@@ -362,7 +378,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
             // Unmoved (the cached pieces are exact), or beyond one period (never, for wrapped
             // positions): located one at a time.
             if (!(sp.x == state.x[i])) {
-              mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, fw.split_plane[i]);
+              mask = locateSphere(g, inv_width, state.x[i], state.radius[i], sp, split_plane[i - begin]);
             }
           } else {
             mask = locate.mask[j];
@@ -374,20 +390,20 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
             for (int m = 0; m < 8; ++m) {
               sp.cell[m] = at[0][m & 1] + at[1][(m >> 1) & 1] + at[2][(m >> 2) & 1];
             }
-            fw.split_plane[i] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
+            split_plane[i - begin] = {locate.plane[0][j], locate.plane[1][j], locate.plane[2][j]};
           }
-          fw.split_mask[i] = static_cast<std::int8_t>(mask);
+          split_mask[i - begin] = static_cast<std::int8_t>(mask);
           fw.piece_mask[i] = static_cast<std::int8_t>(sp.mask);
           ++start[mask + 1];
         }
       }
       // 2. Group them by mask (counting sort): every batch then takes one path through the
       // split, without mispredicted branches, and consecutive spheres overlap in the pipeline.
-      std::int32_t* const order = fw.split_order.data() + begin;
+      std::int32_t* const order = scratch.order.data();
       start[0] = 0;
       for (int m = 0; m < 8; ++m) start[m + 1] += start[m];
       for (std::size_t i = begin; i < end; ++i) {
-        const int mask = fw.split_mask[i];
+        const int mask = split_mask[i - begin];
         if (mask >= 0) order[start[mask]++] = static_cast<std::int32_t>(i);
       }
       // 3. The splits, a batch of one mask at a time in SIMD lanes (sphere_split_lanes.h: the
@@ -402,7 +418,7 @@ void computePoreVolumes(const Model& model, State& state, Workspace& ws) {
               static_cast<int>(std::min<std::int32_t>(SplitBatch::kCapacity, group_end - j0));
           for (int k = 0; k < count; ++k) {
             const std::size_t i = static_cast<std::size_t>(order[j0 + k]);
-            const Vec3& p = fw.split_plane[i];
+            const Vec3& p = split_plane[i - begin];
             batch.r[k] = state.radius[i];
             batch.px[k] = p[0], batch.py[k] = p[1], batch.pz[k] = p[2];
           }

@@ -210,10 +210,16 @@ struct FluidWorkspace {
   bool centre_rule = false;                                       // and the volume rule
 
   std::vector<SpherePieces> pieces;  // per particle
-  std::vector<Vec3> split_plane;          // per particle: plane offsets of this step's split, m
-  std::vector<std::int8_t> split_mask;    // per particle: its split mask this step, -1: none
   std::vector<std::int8_t> piece_mask;    // per particle: its pieces' mask (what to prefetch)
-  std::vector<std::int32_t> split_order;  // per chunk's range: its particles to split, by mask
+  // Per thread, for the chunk it splits (indexed from the chunk's first particle): each
+  // particle's plane offsets (m) and split mask this step (-1: none), and the particles to
+  // split, by mask. Reused chunk after chunk, they stay in the core's cache.
+  struct SplitScratch {
+    std::vector<Vec3> plane;
+    std::vector<std::int8_t> mask;
+    std::vector<std::int32_t> order;
+  };
+  std::vector<SplitScratch> split_scratch;
   std::vector<std::int32_t> passing_on;   // per chunk's range: its water-boundary elements
   std::array<std::int32_t, kSumChunks> n_passing_on{};  // per chunk: how many
   // Per listed element (at its place in passing_on): the water room it carries over its volume,
