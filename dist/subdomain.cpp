@@ -631,7 +631,8 @@ void Subdomain::shareSolveBorder(double* v, double* u, int colour) {
   const std::size_t list = colour == kAllColours ? border_send_.size() - 1 : colour;
   const auto& send = border_send_[list];
   const auto& recv = border_recv_[list];
-  const std::size_t per = u == nullptr ? 1 : 2;  // values a cell
+  double* const vs[2] = {v, u};
+  const std::size_t per = u == nullptr ? 1 : 2;  // values a cell, vs[0 .. per - 1]
   requests_.clear();
   for (int r = 0; r < size_; ++r) {
     if (recv[r].empty() && send[r].empty()) continue;
@@ -644,10 +645,9 @@ void Subdomain::shareSolveBorder(double* v, double* u, int colour) {
   }
   for (int r = 0; r < size_; ++r) {
     if (send[r].empty()) continue;
-    double* out = border_buf_[r].data();
-    for (std::size_t i = 0; i < send[r].size(); ++i) out[i] = v[send[r][i]];
-    if (u != nullptr) {
-      for (std::size_t i = 0; i < send[r].size(); ++i) out[send[r].size() + i] = u[send[r][i]];
+    double* const out = border_buf_[r].data();
+    for (std::size_t j = 0; j < per; ++j) {
+      for (std::size_t i = 0; i < send[r].size(); ++i) out[j * send[r].size() + i] = vs[j][send[r][i]];
     }
     requests_.emplace_back();
     MPI_Isend(out, static_cast<int>(send[r].size() * per), MPI_DOUBLE, r, kSolveTag, comm_,
@@ -657,10 +657,9 @@ void Subdomain::shareSolveBorder(double* v, double* u, int colour) {
   if (requests_.empty()) return;
   MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   for (int r = 0; r < size_; ++r) {
-    const double* in = border_buf_[r].data() + send[r].size() * per;
-    for (std::size_t i = 0; i < recv[r].size(); ++i) v[recv[r][i]] = in[i];
-    if (u != nullptr) {
-      for (std::size_t i = 0; i < recv[r].size(); ++i) u[recv[r][i]] = in[recv[r].size() + i];
+    const double* const in = border_buf_[r].data() + send[r].size() * per;
+    for (std::size_t j = 0; j < per; ++j) {
+      for (std::size_t i = 0; i < recv[r].size(); ++i) vs[j][recv[r][i]] = in[j * recv[r].size() + i];
     }
   }
   countSolveMessages(t0);
