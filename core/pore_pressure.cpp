@@ -431,7 +431,8 @@ inline auto forwardBorders(const FluidWorkspace& fw, Exchange* exchange, double*
 }
 
 // Conjugate gradients for A u = b from the last pressure, in fw.solution, over `tiles` (this
-// process's, in the solve's order); returns the iterations.
+// process's, in the solve's order); returns the iterations, and sets fw.last_solve_capped where
+// it stopped at the most it may take short of the tolerance.
 // Serial within a process: an iteration is a few microseconds of work, less than what the
 // barriers between two threads would cost. Stops when max_c |r_c| E_w/PV_c <= tolerance, r the
 // residual b - A u.
@@ -493,7 +494,10 @@ int solvePressure(const FluidModel& fm, FluidWorkspace& fw,
   double rr = sumTiles(tiles, fw.tile_rr, m, exchange);  // r.M^-1 r
   double rr_last = 0.0;
   for (int it = 0;; ++it) {
-    if (!(m > fm.solver_tolerance) || it >= fm.solver_max_iterations) return it;
+    if (!(m > fm.solver_tolerance) || it >= fm.solver_max_iterations) {
+      fw.last_solve_capped = m > fm.solver_tolerance;
+      return it;
+    }
     const double beta = it == 0 ? 0.0 : rr / rr_last;
     // The backward sweep sends each colour's border values of w for the colours before it,
     // but colour 0's: the forward sweep's colour 0 reads no other tile (its earlier neighbours
@@ -516,7 +520,10 @@ int solvePressure(const FluidModel& fm, FluidWorkspace& fw,
         });
     double no_max = 0.0;
     const double pq = sumTiles(tiles, fw.tile_pq, no_max, exchange);
-    if (!(pq > 0.0)) return it;
+    if (!(pq > 0.0)) {  // (the residual is zero, or not finite: the run's blow-up check says)
+      fw.last_solve_capped = false;
+      return it;
+    }
     const double alpha = rr / pq;
     rr_last = rr;
     m = 0.0;
@@ -674,6 +681,7 @@ void implicitStep(const FluidModel& fm, int n_threads, FluidWorkspace& fw, Fluid
   }
   fw.last_iterations = iterations;
   fw.total_iterations += iterations;
+  if (fw.last_solve_capped) ++fw.capped_steps;
 }
 
 void explicitStep(const FluidModel& fm, FluidWorkspace& fw, FluidState& fs, double t0, double t1,

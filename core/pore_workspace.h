@@ -296,6 +296,10 @@ struct FluidWorkspace {
   std::vector<Eigen::Vector4d> factor_pressure;
   int last_iterations = 0;         // CG iterations (implicit) or sub-steps (explicit), last step
   std::int64_t total_iterations = 0;
+  // Implicit: whether the last step's solve stopped at FluidModel::solver_max_iterations short of
+  // the tolerance, and how many steps' did.
+  bool last_solve_capped = false;
+  std::int64_t capped_steps = 0;
 };
 
 }  // namespace qs::core

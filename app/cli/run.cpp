@@ -94,6 +94,10 @@ void printSummary(const Simulation& sim) {
     stages += buf;
   }
   std::cerr << stages << " (total " << total << " s since the last phase change)\n";
+  if (sim.ws.fluid.capped_steps > 0) {
+    std::cerr << "  " << sim.ws.fluid.capped_steps << " steps' pressure solves stopped at their "
+              << "most iterations short of the tolerance\n";
+  }
   if (sim.history.rows.empty()) return;
   const HistoryRow& r = sim.history.rows.back();
   std::fprintf(stderr,
@@ -245,6 +249,7 @@ int runScenario(const RunOptions& opt) {
       << "\n";
   for (const std::string& line : sim.log) err << "  " << line << "\n";
   std::size_t logged = sim.log.size();
+  bool capped_told = false;
 
   std::unique_ptr<HistoryFile> history;
   std::unique_ptr<StripFile> strip;
@@ -352,6 +357,16 @@ int runScenario(const RunOptions& opt) {
         progress.finish();
         err << "  " << sim.log[logged] << "\n";
       }
+      if (!capped_told && sim.ws.fluid.capped_steps > 0) {
+        // Once: the count is in the summary.
+        capped_told = true;
+        progress.finish();
+        err << "  warning: by t = " << sim.state.time << " s the pressure solve had stopped at its "
+            << "most iterations, " << sim.model.fluid.solver_max_iterations
+            << ", short of its tolerance, " << sim.model.fluid.solver_tolerance
+            << " Pa (the test's: water.solver_max_iterations, water.solver_tolerance): its "
+               "pressures are off by more than that (the water is conserved exactly whatever)\n";
+      }
       const bool packing = sim.control.phase == Phase::kPacking && scenario.procedure != Procedure::kPacking;
       progress.setEnd(packing ? scenario.packing_max_time : scenario.end_time, packing);
       progress.update(sim.state.time, steps_run, phaseCaption(sim));
@@ -364,7 +379,13 @@ int runScenario(const RunOptions& opt) {
     const std::string kept = checkpointed ? "; the last good checkpoint is kept in " + ckpt
                                           : "; it blew up before its first checkpoint, so there is none to resume "
                                             "from (the history so far is in " + dir + "/history.csv)";
-    throw DivergedError(std::string(e.what()) + kept);
+    const std::string capped = sim.ws.fluid.capped_steps > 0
+                                   ? "; " + std::to_string(sim.ws.fluid.capped_steps) +
+                                         " steps' pressure solves had stopped at their most iterations (" +
+                                         std::to_string(sim.model.fluid.solver_max_iterations) +
+                                         ") short of the tolerance"
+                                   : "";
+    throw DivergedError(std::string(e.what()) + capped + kept);
   } catch (const InputError&) {
     // Found when the test begins (cells too fine for the packed height): on a line of its own.
     progress.finish();

@@ -77,6 +77,8 @@ const std::vector<Key>& keys() {
       {"water.kozeny_carman", Kind::kAutoBool, 0, 0, false, QS_FIELD(kozeny_carman)},
       {"water.implicit", Kind::kBool, 0, 0, false, QS_FIELD(implicit)},
       {"water.grain_advection", Kind::kAutoBool, 0, 0, false, QS_FIELD(grain_advection)},
+      {"water.solver_tolerance", Kind::kDouble, 0, 1e9, true, QS_FIELD(solver_tolerance)},
+      {"water.solver_max_iterations", Kind::kInt, 1, 1e6, false, QS_FIELD(solver_max_iterations)},
       {"water.sources", Kind::kSources, -1e3, 1e3, false, QS_FIELD(sources)},
 
       {"packing.water", Kind::kBool, 0, 0, false, QS_FIELD(packing_water)},

@@ -185,6 +185,8 @@ void configureModel(Simulation& sim) {
       f.dry_types = static_cast<std::uint8_t>(1u << static_cast<int>(core::ElementType::kLoadingPlate));
     }
     f.bulk_modulus = sim.live.bulk_modulus;
+    f.solver_tolerance = s.solver_tolerance;
+    f.solver_max_iterations = s.solver_max_iterations;
     f.permeability = Vec3(sim.live.permeability[0], sim.live.permeability[1],
                           sim.live.permeability[2]);
     // Each face as the scenario gives it for this phase ([faces]).

@@ -107,6 +107,10 @@ struct Scenario {
   bool implicit = true;               // backward Euler (true) or the seed's explicit update
   int grain_advection = -1;           // the water the grains carry through the cell faces
                                       // (-1: by procedure, on for the oedometer)
+  // The implicit solve's stopping rule in the test (core::FluidModel): the largest cell's
+  // pressure mismatch, Pa, and the most iterations a step.
+  double solver_tolerance = 1.0e-3;
+  int solver_max_iterations = 5000;
   std::vector<SourceSpec> sources;    // sources in cells during the test
 
   // [faces]: the water's conditions at the grid's faces in each phase of the test (the first

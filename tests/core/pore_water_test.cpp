@@ -324,6 +324,58 @@ TEST(PorePressure, SolveInTilesMeetsItsToleranceOnTheWholeSystem) {
   EXPECT_NEAR(totalWaterVolume(s.fluid), water0 + s.fluid.boundary_inflow, 1e-15 * water0);
 }
 
+// The same step under the scenario's stopping rule (water.solver_tolerance and
+// water.solver_max_iterations): a looser tolerance stops sooner, still within it; a cap short of
+// the tolerance stops there and says so; the water is conserved exactly either way.
+TEST(PorePressure, SolveStopsAtItsToleranceOrItsCapAndSaysWhich) {
+  const auto step = [](double tolerance, int cap) {
+    Model m = boxModel(20, 12, 10, 4e-3, {true, false, false});
+    m.fluid.bulk_modulus = 2.2e9;
+    m.fluid.permeability = Vec3::Constant(1e-4);
+    m.fluid.faces[5].condition = FaceCondition::kDrained;
+    m.fluid.solver_tolerance = tolerance;
+    m.fluid.solver_max_iterations = cap;
+    State s;
+    scatterGrains(s, 3000, 3, Vec3::Zero(), m.domain.hi, 1.0e-3);
+    Workspace ws;
+    initFluid(m, s, ws);
+    for (int c = 0; c < m.fluid.grid.count(); ++c) {
+      const Vec3i p = m.fluid.grid.cell(c);
+      setCellPressure(m.fluid, s.fluid, c, 2e4 * std::exp(-(p - Vec3i(10, 6, 5)).squaredNorm() / 8.0));
+    }
+    const double water0 = totalWaterVolume(s.fluid);
+    advanceWater(m, s, ws, 1e-4);
+    const FluidWorkspace& fw = ws.fluid;
+    double mismatch = 0.0;  // max_c |b - A u|_c E_w/PV_c, as the solve measures it
+    for (int c = 0; c < m.fluid.grid.count(); ++c) {
+      double ax = fw.diagonal[c] * fw.solution[c];
+      for (int k = 0; k < 6; ++k) ax -= fw.coupling[k][c] * fw.solution[fw.neighbour[k][c]];
+      mismatch = std::max(mismatch, std::abs(fw.rhs[c] - ax) * m.fluid.bulk_modulus / s.fluid.pore_volume[c]);
+    }
+    // (Each face's volume leaves one cell and enters the other: only the sum over the 2400
+    // cells' volumes rounds, by far less than 2400 ulps of it.)
+    EXPECT_NEAR(totalWaterVolume(s.fluid), water0 + s.fluid.boundary_inflow, 1e-14 * water0);
+    struct Result {
+      int iterations;
+      bool capped;
+      std::int64_t capped_steps;
+      double mismatch;
+    };
+    return Result{fw.last_iterations, fw.last_solve_capped, fw.capped_steps, mismatch};
+  };
+  const auto tight = step(1e-3, 5000), loose = step(10.0, 5000), capped = step(1e-3, 2);
+  EXPECT_FALSE(tight.capped);
+  EXPECT_EQ(tight.capped_steps, 0);
+  EXPECT_LE(tight.mismatch, 1e-3);
+  EXPECT_FALSE(loose.capped);
+  EXPECT_LE(loose.mismatch, 10.0);
+  EXPECT_LT(loose.iterations, tight.iterations);
+  EXPECT_TRUE(capped.capped);
+  EXPECT_EQ(capped.capped_steps, 1);
+  EXPECT_EQ(capped.iterations, 2);
+  EXPECT_GT(capped.mismatch, 1e-3);
+}
+
 TEST(PorePressure, OneDimensionalDiffusionImplicitMatchesSeries) {
   checkConsolidation(FluidModel::Scheme::kImplicit);
 }

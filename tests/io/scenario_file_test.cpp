@@ -222,6 +222,13 @@ TEST(Scenario, BadInputNamesFileKeyValueAndExpectation) {
   EXPECT_NE(e.find("time.dt"), std::string::npos) << e;
   EXPECT_NE(e.find("> 0"), std::string::npos) << e;
 
+  e = errorOf("[water]\nsolver_tolerance = 0\n");
+  EXPECT_NE(e.find("water.solver_tolerance"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  e = errorOf("[water]\nsolver_max_iterations = 0\n");
+  EXPECT_NE(e.find("water.solver_max_iterations"), std::string::npos) << e;
+  EXPECT_NE(e.find(">= 1"), std::string::npos) << e;
+
   e = errorOf("[cyclic]\ncycles = 2.5\n");
   EXPECT_NE(e.find("cyclic.cycles"), std::string::npos) << e;
   EXPECT_NE(e.find("integer"), std::string::npos) << e;

@@ -17,6 +17,21 @@ namespace {
 
 using namespace qs::app::testing;
 
+// The scenario's stopping rule of the pressure solve reaches the test's water model.
+TEST(SandBoiling, TheTestsWaterSolvesToTheScenariosTolerance) {
+  const Scenario s = readScenario("demo", {"specimen.cache_dir=" + specimenCache(), "scenario.procedure=sand-boiling",
+                                           "water.solver_tolerance=0.5", "water.solver_max_iterations=77",
+                                           "time.end_time=0.001"});
+  Simulation sim = openSimulation(s);
+  // (Packed first where the specimen cache has none for this engine: packing.max_time ends it.)
+  while (sim.control.phase == Phase::kPacking) advanceSimulation(sim, 500);
+  advanceSimulation(sim, 5);
+  ASSERT_NE(sim.control.phase, Phase::kPacking);
+  EXPECT_EQ(sim.model.fluid.solver_tolerance, 0.5);
+  EXPECT_EQ(sim.model.fluid.solver_max_iterations, 77);
+  EXPECT_LE(sim.ws.fluid.last_iterations, 77);
+}
+
 TEST(SandBoiling, InjectionLiftsTheGrainsAboveIt) {
   const Scenario s = readScenario("demo", {"specimen.cache_dir=" + specimenCache(), "scenario.procedure=sand-boiling",
                                            "boiling.injection_cell=[2,2,2]", "boiling.kz_factor=10",
