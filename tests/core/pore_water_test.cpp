@@ -284,95 +284,81 @@ TEST(PressureTiles, CoverTheGridOnceAndNeighbourTilesDifferInColour) {
 }
 
 // One implicit step on a grid of several tiles a side, periodic across three tile widths (two
-// tiles: the second 12 cells long) and drained on top, from a blob of excess water in sand: the
-// solution the CG stops at solves the step's system to its tolerance, max_c |b - A u|_c E_w/PV_c,
-// computed here anew from the matrix it was given, and the water is conserved.
-TEST(PorePressure, SolveInTilesMeetsItsToleranceOnTheWholeSystem) {
-  Model m = boxModel(20, 12, 10, 4e-3, {true, false, false});
+// tiles: the second 12 cells long) and drained on top, from a blob of excess water in sand,
+// under the stopping rule (tolerance, Pa; most iterations); with the water before the step and
+// the mismatch the solution it stopped at leaves, max_c |b - A u|_c E_w/PV_c, computed here
+// anew from the matrix it was given.
+struct BlobStep {
+  Model m;
+  State s;
+  Workspace ws;
+  double water0 = 0.0, mismatch = 0.0;
+};
+BlobStep blobStep(double tolerance, int cap) {
+  BlobStep b{boxModel(20, 12, 10, 4e-3, {true, false, false}), State{}, Workspace{}};
+  Model& m = b.m;
   m.fluid.bulk_modulus = 2.2e9;
   m.fluid.permeability = Vec3::Constant(1e-4);
   m.fluid.faces[5].condition = FaceCondition::kDrained;
-  State s;
-  scatterGrains(s, 3000, 3, Vec3::Zero(), m.domain.hi, 1.0e-3);
-  Workspace ws;
-  initFluid(m, s, ws);
+  m.fluid.solver_tolerance = tolerance;
+  m.fluid.solver_max_iterations = cap;
+  scatterGrains(b.s, 3000, 3, Vec3::Zero(), m.domain.hi, 1.0e-3);
+  initFluid(m, b.s, b.ws);
   for (int c = 0; c < m.fluid.grid.count(); ++c) {
     const Vec3i p = m.fluid.grid.cell(c);
-    const double r2 = (p - Vec3i(10, 6, 5)).squaredNorm();
-    setCellPressure(m.fluid, s.fluid, c, 2e4 * std::exp(-r2 / 8.0));
+    setCellPressure(m.fluid, b.s.fluid, c, 2e4 * std::exp(-(p - Vec3i(10, 6, 5)).squaredNorm() / 8.0));
   }
-  const double water0 = totalWaterVolume(s.fluid);
-  advanceWater(m, s, ws, 1e-4);
-  const FluidWorkspace& fw = ws.fluid;
-  EXPECT_GT(fw.last_iterations, 0);
-  EXPECT_LT(fw.last_iterations, 60);
-  double mismatch = 0.0, symmetry = 0.0;
+  b.water0 = totalWaterVolume(b.s.fluid);
+  advanceWater(m, b.s, b.ws, 1e-4);
+  const FluidWorkspace& fw = b.ws.fluid;
   for (int c = 0; c < m.fluid.grid.count(); ++c) {
     double ax = fw.diagonal[c] * fw.solution[c];
+    for (int k = 0; k < 6; ++k) ax -= fw.coupling[k][c] * fw.solution[fw.neighbour[k][c]];
+    b.mismatch = std::max(b.mismatch, std::abs(fw.rhs[c] - ax) * m.fluid.bulk_modulus / b.s.fluid.pore_volume[c]);
+  }
+  return b;
+}
+
+// The solution the CG stops at solves the step's system to its tolerance, the matrix is
+// symmetric bit for bit, and the water is conserved.
+TEST(PorePressure, SolveInTilesMeetsItsToleranceOnTheWholeSystem) {
+  const BlobStep b = blobStep(1e-3, 5000);
+  const FluidWorkspace& fw = b.ws.fluid;
+  EXPECT_GT(fw.last_iterations, 0);
+  EXPECT_LT(fw.last_iterations, 60);
+  double symmetry = 0.0;
+  for (int c = 0; c < b.m.fluid.grid.count(); ++c) {
     for (int k = 0; k < 6; ++k) {
       const int d = fw.neighbour[k][c];
-      ax -= fw.coupling[k][c] * fw.solution[d];
       if (fw.face_of[k][c] >= 0) {
         symmetry = std::max(symmetry, std::abs(fw.coupling[k][c] - fw.coupling[k ^ 1][d]));
       }
     }
-    mismatch = std::max(mismatch, std::abs(fw.rhs[c] - ax) * m.fluid.bulk_modulus /
-                                      s.fluid.pore_volume[c]);
   }
   EXPECT_EQ(symmetry, 0.0);
-  EXPECT_LE(mismatch, m.fluid.solver_tolerance);
-  EXPECT_NEAR(totalWaterVolume(s.fluid), water0 + s.fluid.boundary_inflow, 1e-15 * water0);
+  EXPECT_LE(b.mismatch, b.m.fluid.solver_tolerance);
+  EXPECT_NEAR(totalWaterVolume(b.s.fluid), b.water0 + b.s.fluid.boundary_inflow, 1e-15 * b.water0);
 }
 
 // The same step under the scenario's stopping rule (water.solver_tolerance and
 // water.solver_max_iterations): a looser tolerance stops sooner, still within it; a cap short of
-// the tolerance stops there and says so; the water is conserved exactly either way.
+// the tolerance stops there and says so; the water is conserved exactly either way (each face's
+// volume leaves one cell and enters the other: only the sum over the 2400 cells' volumes rounds,
+// by far less than 2400 ulps of it).
 TEST(PorePressure, SolveStopsAtItsToleranceOrItsCapAndSaysWhich) {
-  const auto step = [](double tolerance, int cap) {
-    Model m = boxModel(20, 12, 10, 4e-3, {true, false, false});
-    m.fluid.bulk_modulus = 2.2e9;
-    m.fluid.permeability = Vec3::Constant(1e-4);
-    m.fluid.faces[5].condition = FaceCondition::kDrained;
-    m.fluid.solver_tolerance = tolerance;
-    m.fluid.solver_max_iterations = cap;
-    State s;
-    scatterGrains(s, 3000, 3, Vec3::Zero(), m.domain.hi, 1.0e-3);
-    Workspace ws;
-    initFluid(m, s, ws);
-    for (int c = 0; c < m.fluid.grid.count(); ++c) {
-      const Vec3i p = m.fluid.grid.cell(c);
-      setCellPressure(m.fluid, s.fluid, c, 2e4 * std::exp(-(p - Vec3i(10, 6, 5)).squaredNorm() / 8.0));
-    }
-    const double water0 = totalWaterVolume(s.fluid);
-    advanceWater(m, s, ws, 1e-4);
-    const FluidWorkspace& fw = ws.fluid;
-    double mismatch = 0.0;  // max_c |b - A u|_c E_w/PV_c, as the solve measures it
-    for (int c = 0; c < m.fluid.grid.count(); ++c) {
-      double ax = fw.diagonal[c] * fw.solution[c];
-      for (int k = 0; k < 6; ++k) ax -= fw.coupling[k][c] * fw.solution[fw.neighbour[k][c]];
-      mismatch = std::max(mismatch, std::abs(fw.rhs[c] - ax) * m.fluid.bulk_modulus / s.fluid.pore_volume[c]);
-    }
-    // (Each face's volume leaves one cell and enters the other: only the sum over the 2400
-    // cells' volumes rounds, by far less than 2400 ulps of it.)
-    EXPECT_NEAR(totalWaterVolume(s.fluid), water0 + s.fluid.boundary_inflow, 1e-14 * water0);
-    struct Result {
-      int iterations;
-      bool capped;
-      std::int64_t capped_steps;
-      double mismatch;
-    };
-    return Result{fw.last_iterations, fw.last_solve_capped, fw.capped_steps, mismatch};
-  };
-  const auto tight = step(1e-3, 5000), loose = step(10.0, 5000), capped = step(1e-3, 2);
-  EXPECT_FALSE(tight.capped);
-  EXPECT_EQ(tight.capped_steps, 0);
+  const BlobStep tight = blobStep(1e-3, 5000), loose = blobStep(10.0, 5000), capped = blobStep(1e-3, 2);
+  for (const BlobStep* b : {&tight, &loose, &capped}) {
+    EXPECT_NEAR(totalWaterVolume(b->s.fluid), b->water0 + b->s.fluid.boundary_inflow, 1e-14 * b->water0);
+  }
+  EXPECT_FALSE(tight.ws.fluid.last_solve_capped);
+  EXPECT_EQ(tight.ws.fluid.capped_steps, 0);
   EXPECT_LE(tight.mismatch, 1e-3);
-  EXPECT_FALSE(loose.capped);
+  EXPECT_FALSE(loose.ws.fluid.last_solve_capped);
   EXPECT_LE(loose.mismatch, 10.0);
-  EXPECT_LT(loose.iterations, tight.iterations);
-  EXPECT_TRUE(capped.capped);
-  EXPECT_EQ(capped.capped_steps, 1);
-  EXPECT_EQ(capped.iterations, 2);
+  EXPECT_LT(loose.ws.fluid.last_iterations, tight.ws.fluid.last_iterations);
+  EXPECT_TRUE(capped.ws.fluid.last_solve_capped);
+  EXPECT_EQ(capped.ws.fluid.capped_steps, 1);
+  EXPECT_EQ(capped.ws.fluid.last_iterations, 2);
   EXPECT_GT(capped.mismatch, 1e-3);
 }
 
