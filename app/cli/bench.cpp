@@ -47,7 +47,20 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       ->check(wholeNumber(1, 100000000, "a sphere count"));
   cmd->add_option("--screenshot", render->screenshot,
                   "write the last frame of the first count as PNG (with --render)");
-  cmd->callback([opt, fluid, balance, render, render_on, size, &action] {
+#endif
+  // The bed's bench from its options (with or without the renderer's bench beside it).
+  const auto bedBench = [opt, fluid, balance, &action] {
+    if (opt->bed.empty()) throw CLI::RequiredError("--bed");
+    opt->fluid = *fluid != "off";
+    opt->fluid_compare = *fluid == "compare";
+    opt->balance = *balance == "on";
+    if (opt->fluid_compare && opt->near == "compare") {
+      throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
+    }
+    action = [opt] { return runBedBench(*opt, std::cout); };
+  };
+#ifdef QS_WITH_RENDER
+  cmd->callback([bedBench, render, render_on, size, &action] {
     if (*render_on) {
       if (!parseSize(*size, render->width, render->height)) {
         throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720, got " + *size);
@@ -55,26 +68,10 @@ void addBenchCommand(CLI::App& cli, Action& action) {
       action = [render] { return runRenderBench(*render, std::cout); };
       return;
     }
-    if (opt->bed.empty()) throw CLI::RequiredError("--bed");
-    opt->fluid = *fluid != "off";
-    opt->fluid_compare = *fluid == "compare";
-    opt->balance = *balance == "on";
-    if (opt->fluid_compare && opt->near == "compare") {
-      throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
-    }
-    action = [opt] { return runBedBench(*opt, std::cout); };
+    bedBench();
   });
 #else
-  cmd->callback([opt, fluid, balance, &action] {
-    if (opt->bed.empty()) throw CLI::RequiredError("--bed");
-    opt->fluid = *fluid != "off";
-    opt->fluid_compare = *fluid == "compare";
-    opt->balance = *balance == "on";
-    if (opt->fluid_compare && opt->near == "compare") {
-      throw CLI::ValidationError("--fluid compare", "compares one thing at a time: not with --near compare");
-    }
-    action = [opt] { return runBedBench(*opt, std::cout); };
-  });
+  cmd->callback(bedBench);
 #endif
 }
 
