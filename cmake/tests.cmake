@@ -54,6 +54,12 @@ if(QS_WITH_MPI)
   add_test(NAME Dist.RunPacking COMMAND ${QS_RUN_SHARED} packing 0.04 2 4)
   add_test(NAME Dist.RunCyclicTorsion COMMAND ${QS_RUN_SHARED} demo 0.05 2 3 4 -- 0.06)
   add_test(NAME Dist.RunSandBoiling COMMAND ${QS_RUN_SHARED} sand-boiling 0.03 2 3)
+  # The demo specimen boiling with its solves stopped at 5 iterations (most steps' then stop
+  # short of the tolerance), through the injection's start (a new model, dealt anew): still the
+  # one-process bytes, and told alike.
+  add_test(NAME Dist.RunCappedSolvesAreTold COMMAND ${QS_RUN_SHARED} demo 0.03 2)
+  set_tests_properties(Dist.RunCappedSolvesAreTold PROPERTIES ENVIRONMENT
+                       "QS_SET=scenario.procedure=sand-boiling water.solver_max_iterations=5;QS_CAPPED=1")
   set_tests_properties(Dist.RunPacking Dist.RunCyclicTorsion Dist.RunSandBoiling
-                       PROPERTIES TIMEOUT 900 PROCESSORS 2)
+                       Dist.RunCappedSolvesAreTold PROPERTIES TIMEOUT 900 PROCESSORS 2)
 endif()

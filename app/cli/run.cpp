@@ -94,8 +94,8 @@ void printSummary(const Simulation& sim) {
     stages += buf;
   }
   std::cerr << stages << " (total " << total << " s since the last phase change)\n";
-  if (sim.ws.fluid.capped_steps > 0) {
-    std::cerr << "  " << sim.ws.fluid.capped_steps << " steps' pressure solves stopped at their "
+  if (cappedSolves(sim) > 0) {
+    std::cerr << "  " << cappedSolves(sim) << " steps' pressure solves stopped at their "
               << "most iterations short of the tolerance\n";
   }
   if (sim.history.rows.empty()) return;
@@ -357,7 +357,7 @@ int runScenario(const RunOptions& opt) {
         progress.finish();
         err << "  " << sim.log[logged] << "\n";
       }
-      if (!capped_told && sim.ws.fluid.capped_steps > 0) {
+      if (!capped_told && cappedSolves(sim) > 0) {
         // Once: the count is in the summary.
         capped_told = true;
         progress.finish();
@@ -379,8 +379,8 @@ int runScenario(const RunOptions& opt) {
     const std::string kept = checkpointed ? "; the last good checkpoint is kept in " + ckpt
                                           : "; it blew up before its first checkpoint, so there is none to resume "
                                             "from (the history so far is in " + dir + "/history.csv)";
-    const std::string capped = sim.ws.fluid.capped_steps > 0
-                                   ? "; " + std::to_string(sim.ws.fluid.capped_steps) +
+    const std::string capped = cappedSolves(sim) > 0
+                                   ? "; " + std::to_string(cappedSolves(sim)) +
                                          " steps' pressure solves had stopped at their most iterations (" +
                                          std::to_string(sim.model.fluid.solver_max_iterations) +
                                          ") short of the tolerance"

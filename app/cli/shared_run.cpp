@@ -53,6 +53,7 @@ bool SharedRun::dealBySpeed(Simulation& sim, const std::vector<double>& speed, b
   MPI_Comm_size(comm_, &size);
   const dist::Bricks bricks = dist::cutBricks(sim.model, sim.state, size, speed);
   if (!always && !first && sameCuts(bricks, part_->bricks())) return false;
+  capped_before_ = cappedSolves();  // (the new part's workspace counts from zero)
   part_ = std::make_unique<dist::Subdomain>(comm_, sim.model, sim.state, &bricks);
   steps_dealt_ = 0;
   sim.dealt_version = sim.model_version;
@@ -69,6 +70,11 @@ const dist::Subdomain& SharedRun::part(Simulation& sim) {
     deal(sim);
   }
   return *part_;
+}
+
+std::int64_t SharedRun::cappedSolves() const {
+  // (Every rank's solve stops alike: its sums are every rank's.)
+  return capped_before_ + (part_ == nullptr ? 0 : part_->workspace().fluid.capped_steps);
 }
 
 bool SharedRun::anyJoinsSides(double y_low, double y_high) {

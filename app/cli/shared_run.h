@@ -25,6 +25,7 @@ class SharedRun final : public Stepper {
   void gather(Simulation& sim) override;
   void deal(Simulation& sim) override;
   bool anyJoinsSides(double y_low, double y_high) override;
+  std::int64_t cappedSolves() const override;
 
   // This rank's part, dealt from sim.state (whole) if no step has dealt it yet.
   const dist::Subdomain& part(Simulation& sim);
@@ -42,6 +43,7 @@ class SharedRun final : public Stepper {
   MPI_Comm comm_;
   std::unique_ptr<dist::Subdomain> part_;
   std::int64_t steps_dealt_ = 0;  // steps since the part was dealt
+  std::int64_t capped_before_ = 0;  // cappedSolves() of the parts before this one
 };
 
 }  // namespace qs::app

@@ -253,6 +253,7 @@ void configureModel(Simulation& sim) {
     throw InputError(buf);
   }
   // A change of the grid invalidates the pore-water scratch; any change the contact law's.
+  sim.capped_solves_before += sim.ws.fluid.capped_steps;
   sim.ws.fluid = core::FluidWorkspace{};
   ++sim.model_version;  // a shared run deals it anew (Stepper)
 }

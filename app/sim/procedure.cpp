@@ -302,6 +302,7 @@ void beginTest(Simulation& sim) {
   assignTypesAndPhase(sim);
   setStressRegion(sim);
   sim.history.rows.clear();
+  sim.capped_solves_before += sim.ws.fluid.capped_steps;
   sim.ws = core::Workspace{};
   configureModel(sim);
   checkCellsInGrid(sim);

@@ -138,6 +138,11 @@ void wholeState(Simulation& sim) {
 
 void checkDivergence(const Simulation& sim) { divergenceCheck(sim); }
 
+std::int64_t cappedSolves(const Simulation& sim) {
+  return sim.stepper != nullptr ? sim.stepper->cappedSolves()
+                                : sim.capped_solves_before + sim.ws.fluid.capped_steps;
+}
+
 bool simulationDone(const Simulation& sim) { return sim.control.phase == Phase::kDone; }
 
 std::int64_t stepsIn(double seconds, double dt) {

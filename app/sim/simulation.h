@@ -106,6 +106,9 @@ class Stepper {
   // Whether an interior element of any process lies below y_low or above y_high, where
   // core::joinSides makes it a side element.
   virtual bool anyJoinsSides(double y_low, double y_high) = 0;
+  // The steps whose pressure solve stopped at its most iterations short of the tolerance
+  // (core::FluidWorkspace::capped_steps), over every part this run was dealt as.
+  virtual std::int64_t cappedSolves() const = 0;
 };
 
 struct Simulation {
@@ -132,10 +135,15 @@ struct Simulation {
   bool whole = true;
   std::int64_t model_version = 0;
   std::int64_t dealt_version = -1;  // the model_version the stepper last dealt (it sets it)
+  // One process: the capped solves (cappedSolves) of the water's workspaces before this one.
+  std::int64_t capped_solves_before = 0;
 };
 
 // Makes sim.state the whole run (Stepper::gather) if it is not.
 void wholeState(Simulation& sim);
+// The steps so far whose pressure solve stopped at its most iterations short of the tolerance:
+// the stepper's count, or this process's workspace's.
+std::int64_t cappedSolves(const Simulation& sim);
 
 // Rebuilds the Model from the scenario, the controller's phase, the live parameters and the
 // element types in the state. A pure function of those, so a resumed run gets the same Model.

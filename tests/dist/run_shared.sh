@@ -5,6 +5,9 @@
 # usage: run_shared.sh QUICKSAND SCENARIO UNTIL RANKS... [-- RESUME_UNTIL]
 #   With "-- T": the last rank count's run is then resumed to T on each rank count below it and
 #   on one process, and each compared with one process run straight to T.
+#   QS_SET="key=value ...": scenario keys for every run. QS_CAPPED=1: the pressure solves stop
+#   at their cap (QS_SET's water.solver_max_iterations), and every run must say so as one
+#   process does: one warning, at the same time, and in the summary the same count of steps.
 set -euo pipefail
 qs=$1 scenario=$2 until=$3
 shift 3
@@ -21,6 +24,12 @@ export OMP_NUM_THREADS=1
 common=(--threads 1 --vtk --set "specimen.cache_dir=$work/specimens")
 # The packing ends on its thresholds, not at --until: cut it at UNTIL instead.
 [ "$scenario" = packing ] && common+=(--set "packing.max_time=$until" --set "packing.min_time=$until")
+for kv in ${QS_SET:-}; do common+=(--set "$kv"); done
+told() {  # $1: a run's log; prints when it warned of the capped solves and their count
+  [ "$(grep -c 'warning: by t = .* the pressure solve had stopped' "$1")" = 1 ] || return 0
+  grep -o 'warning: by t = [0-9.e+-]*' "$1"
+  grep -o "[0-9]* steps' pressure solves stopped" "$1"
+}
 mpi() { mpirun --allow-run-as-root --oversubscribe -np "$1" "${@:2}"; }
 points() { grep -a -h -o 'NumberOfPoints="[0-9]*"' "$@" | tr -dc '0-9\n' | awk '{s += $1} END {print s + 0}'; }
 same() {  # $1 $2: the one-process run's folder and a shared run's
@@ -53,6 +62,12 @@ for n in "${ranks[@]}"; do
     { cat "$work/r$n.log"; exit 1; }
   same "$work/one" "$work/r$n"
   echo "$scenario to $until s on $n ranks: the one-process bytes"
+  if [ -n "${QS_CAPPED:-}" ]; then
+    c1=$(told "$work/one.log") cn=$(told "$work/r$n.log")
+    [ -n "$c1" ] && [ "$c1" = "$cn" ] ||
+      { echo "FAIL: the capped solves told on $n ranks: '$cn'; in one process: '$c1'"; exit 1; }
+    echo "  and it tells the capped solves when and as one process does: $(echo $cn)"
+  fi
 done
 if [ -n "$resume" ]; then
   "$qs" run "$scenario" --until "$resume" "${common[@]}" --out "$work/one" >"$work/one.log" 2>&1
